@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.22)
+project(robosmc VERSION 0.1.0 DESCRIPTION "Sliding-mode control of robot manipulators" LANGUAGES CXX)
+
+option(ROBOSMC_BUILD_TESTS "Build the test suite" ON)
+option(ROBOSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(ROBOSMC_BUILD_APP "Build the robosmc command-line tool" ON)
+option(ROBOSMC_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+
+# warnings for project targets only (never for third-party headers)
+add_library(robosmc_warnings INTERFACE)
+target_compile_options(robosmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>)
+if(ROBOSMC_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- the library: layers fractional, model, estimation, control, sim --------------------------
+add_library(robosmc_lib)
+add_library(robosmc::robosmc ALIAS robosmc_lib)
+set_target_properties(robosmc_lib PROPERTIES OUTPUT_NAME robosmc EXPORT_NAME robosmc
+                                             VERSION ${PROJECT_VERSION})
+target_include_directories(robosmc_lib PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(robosmc_lib PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco
+                      $<BUILD_INTERFACE:robosmc_warnings>)
+target_compile_features(robosmc_lib PUBLIC cxx_std_20)
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/robosmc/version.hpp @ONLY)
+foreach(layer core fractional model estimation control sim)
+  add_subdirectory(src/${layer})
+endforeach()
+
+# --- the command-line tool ---------------------------------------------------------------------
+if(ROBOSMC_BUILD_APP)
+  add_subdirectory(app)
+endif()
+
+# --- tests and benchmarks ----------------------------------------------------------------------
+if(ROBOSMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROBOSMC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# --- install and export robosmc::robosmc -------------------------------------------------------
+install(TARGETS robosmc_lib EXPORT robosmcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/robosmc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/robosmc/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/robosmc)
+install(EXPORT robosmcTargets NAMESPACE robosmc::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/robosmc)
+configure_package_config_file(cmake/robosmcConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/robosmcConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/robosmc)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/robosmcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/robosmcConfig.cmake ${PROJECT_BINARY_DIR}/robosmcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/robosmc)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosmc/robots)

@@ -1,0 +1,21 @@
+// robosmc command-line tool: see DESIGN.md's command-line contract and `robosmc --help`.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "robosmc/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{"robosmc — sliding-mode control of robot manipulators"};
+  cli.set_version_flag("--version", robosmc::kVersion);
+  cli.require_subcommand(1);
+  int exit_code = robosmc::app::kExitOk;
+  robosmc::app::add_list_command(cli, exit_code);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = cli.exit(e);
+    return status == 0 ? 0 : robosmc::app::kExitBadInput;
+  }
+  return exit_code;
+}

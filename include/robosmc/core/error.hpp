@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// Error values for configuration and validation (never thrown from the real-time path).
+///
+/// A message names the value, the index and the rule, e.g.
+/// `"kp[2] = -1 must be > 0"` or `"sample_time = 0 must be > 0"`.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "robosmc/core/types.hpp"
+
+namespace robosmc {
+
+struct Error {
+  std::string message;
+};
+
+/// The result of a validation or configuration step: empty on success.
+using MaybeError = std::optional<Error>;
+
+/// Prefixes an error's message with a context such as "controller 'pd': ".
+MaybeError with_context(MaybeError error, std::string_view context);
+
+// ---- checks used by the parameter structs' validate() ------------------------------------------
+// Each returns an Error whose message names `name`, the offending index and the rule.
+
+MaybeError require_size(std::string_view name, const Vector& v, Eigen::Index n);
+MaybeError require_finite(std::string_view name, const Vector& v);
+MaybeError require_positive(std::string_view name, const Vector& v);      ///< every v[i] > 0
+MaybeError require_nonnegative(std::string_view name, const Vector& v);   ///< every v[i] >= 0
+MaybeError require_positive(std::string_view name, double v);
+MaybeError require_nonnegative(std::string_view name, double v);
+/// lo <(=) v[i] <(=) hi, with `lo_open`/`hi_open` choosing strict bounds; messages print
+/// the interval as "(0.5, 1]".
+MaybeError require_in(std::string_view name, const Vector& v, double lo, double hi, bool lo_open,
+                      bool hi_open);
+MaybeError require_in(std::string_view name, double v, double lo, double hi, bool lo_open,
+                      bool hi_open);
+
+/// Runs checks in order and returns the first failure: `first_error(require_x(..), require_y(..))`.
+template <typename... E>
+MaybeError first_error(E&&... errors) {
+  MaybeError result;
+  ((result = result ? result : std::forward<E>(errors)), ...);
+  return result;
+}
+
+}  // namespace robosmc

@@ -1,0 +1,34 @@
+# Sourced by run.sh and test.sh: installs the Debian packages robosmc needs when any is missing.
+# One line each on why is in the README's dependency list.
+ROBOSMC_PACKAGES=(
+  g++ cmake make pkgconf git
+  libeigen3-dev        # linear algebra
+  libmujoco-dev        # MJCF/URDF models and physics
+  libqhull-dev         # named by libmujoco-dev's CMake config (its headers must exist)
+  libyaml-cpp-dev      # scenario files
+  libcli11-dev         # command line
+  nlohmann-json3-dev   # summary.json
+  libssl-dev           # SHA-256 of scenario files in the manifest
+  libgtest-dev         # tests
+  libbenchmark-dev     # benchmarks
+)
+
+robosmc_missing_packages() {
+  local missing=()
+  for p in "${ROBOSMC_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  echo "${missing[@]}"
+}
+
+robosmc_install_packages() {
+  local missing
+  missing=$(robosmc_missing_packages)
+  [ -z "$missing" ] && return 0
+  echo "robosmc: installing Debian packages: $missing"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -q
+  # shellcheck disable=SC2086
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends $missing
+}
