@@ -22,10 +22,12 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 
-# warnings for project targets only (never for third-party headers)
+# warnings for project targets only (never for third-party headers). -Wno-restrict: GCC 12 reports
+# false positives inside std::string's operator+ at -O2 (GCC bug 105329).
 add_library(robosmc_warnings INTERFACE)
 target_compile_options(robosmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>)
+                       -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                       $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>)
 if(ROBOSMC_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
