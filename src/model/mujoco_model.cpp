@@ -1,0 +1,228 @@
+#include "robosmc/model/mujoco_model.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+
+namespace robosmc {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// mj_loadXML keeps global parser state in MuJoCo 2.2.2: one load at a time
+std::mutex& load_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::string joint_name(const mjModel* m, int j) {
+  const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+  return name && *name ? "'" + std::string(name) + "'" : "#" + std::to_string(j);
+}
+
+const char* joint_type(int type) {
+  switch (type) {
+    case mjJNT_FREE:
+      return "free";
+    case mjJNT_BALL:
+      return "ball";
+    case mjJNT_SLIDE:
+      return "slide";
+    case mjJNT_HINGE:
+      return "hinge";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::unique_ptr<MujocoModel> MujocoModel::load(const std::string& path,
+                                               const MujocoModelOptions& options) {
+  char error[1024] = "";
+  mjModel* m = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(load_mutex());
+    m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  }
+  if (!m)
+    throw std::runtime_error("cannot load robot model '" + path + "': " +
+                             (*error ? std::string(error) : std::string("unknown MuJoCo error")));
+  // hinge and slide joints only: one coordinate per degree of freedom
+  auto reject = [&](const std::string& why) {
+    mj_deleteModel(m);
+    throw std::runtime_error("robot model '" + path + "': " + why);
+  };
+  if (m->nv == 0) reject("has no joints (nv = 0)");
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)
+      reject("joint " + joint_name(m, j) + " is a " + joint_type(m->jnt_type[j]) +
+             " joint; only hinge and slide joints are supported (nq = " + std::to_string(m->nq) +
+             ", nv = " + std::to_string(m->nv) + ")");
+  if (m->nq != m->nv) reject("nq = " + std::to_string(m->nq) + " != nv = " + std::to_string(m->nv));
+  if (!options.ee_body.empty() && mj_name2id(m, mjOBJ_BODY, options.ee_body.c_str()) < 0)
+    reject("no body named '" + options.ee_body + "' for the end effector");
+  return std::unique_ptr<MujocoModel>(new MujocoModel(m, path, options));
+}
+
+MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOptions& options)
+    : model_(model), path_(std::move(path)), options_(options) {
+  const mjModel* m = model_;
+  data_ = mj_makeData(m);
+  scratch_ = mj_makeData(m);
+  if (!data_ || !scratch_) {
+    if (data_) mj_deleteData(data_);
+    if (scratch_) mj_deleteData(scratch_);
+    mj_deleteModel(model_);
+    throw std::runtime_error("robot model '" + path_ + "': mj_makeData failed");
+  }
+  const int n = m->nv;
+  init_dof(n);
+
+  // friction: viscous = dof_damping, Coulomb = dof_frictionloss
+  Vector viscous(n), coulomb(n);
+  for (int i = 0; i < n; ++i) {
+    viscous[i] = m->dof_damping[i];
+    coulomb[i] = m->dof_frictionloss[i];
+  }
+  set_friction(viscous, coulomb);
+
+  // joint limits from jnt_range where jnt_limited (hinge/slide: qposadr = dofadr)
+  Vector q_min = Vector::Constant(n, -kInf), q_max = Vector::Constant(n, kInf);
+  for (int j = 0; j < m->njnt; ++j)
+    if (m->jnt_limited[j]) {
+      q_min[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
+      q_max[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
+    }
+  set_joint_limits(q_min, q_max);
+
+  // torque limits from the limited actuators that drive a single joint; their forces add up
+  Vector tau_max = Vector::Zero(n);
+  Eigen::VectorXi limited = Eigen::VectorXi::Zero(n), unlimited = Eigen::VectorXi::Zero(n);
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] != mjTRN_JOINT) continue;
+    const int dof = m->jnt_dofadr[m->actuator_trnid[2 * a]];
+    double limit = kInf;
+    if (m->actuator_ctrllimited[a])
+      limit = std::max(std::abs(m->actuator_ctrlrange[2 * a]),
+                       std::abs(m->actuator_ctrlrange[2 * a + 1])) *
+              std::abs(m->actuator_gear[6 * a]);
+    if (m->actuator_forcelimited[a])
+      limit = std::min(limit, std::max(std::abs(m->actuator_forcerange[2 * a]),
+                                       std::abs(m->actuator_forcerange[2 * a + 1])));
+    if (std::isfinite(limit) && limit > 0.0) {
+      tau_max[dof] += limit;
+      ++limited[dof];
+    } else {
+      ++unlimited[dof];
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (limited[i] == 0 || unlimited[i] > 0) tau_max[i] = kInf;
+  set_torque_limit(tau_max);
+
+  ee_site_ = options_.ee_site.empty() ? -1 : mj_name2id(m, mjOBJ_SITE, options_.ee_site.c_str());
+  if (ee_site_ < 0 && !options_.ee_body.empty())
+    ee_body_ = mj_name2id(m, mjOBJ_BODY, options_.ee_body.c_str());
+
+  full_m_ = Matrix::Zero(n, n);
+  v_ = hp_ = hm_ = Vector::Zero(n);
+}
+
+MujocoModel::~MujocoModel() {
+  mj_deleteData(scratch_);
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+std::string MujocoModel::name() const {
+  return std::string(model_->names);
+}
+
+std::unique_ptr<RobotModel> MujocoModel::clone() const {
+  mjModel* copy = mj_copyModel(nullptr, model_);
+  if (!copy) throw std::runtime_error("robot model '" + path_ + "': mj_copyModel failed");
+  std::unique_ptr<MujocoModel> c(new MujocoModel(copy, path_, options_));
+  // keep what the caller may have changed since loading
+  c->set_friction(viscous_friction(), coulomb_friction());
+  c->set_joint_limits(q_min(), q_max());
+  c->set_torque_limit(torque_limit());
+  return c;
+}
+
+void MujocoModel::set_position(const Vector& q) {
+  std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
+  mj_kinematics(model_, scratch_);
+  mj_comPos(model_, scratch_);
+}
+
+void MujocoModel::rne(const Vector& qdot, Eigen::Ref<Vector> h) {
+  std::copy(qdot.data(), qdot.data() + model_->nv, scratch_->qvel);
+  mj_comVel(model_, scratch_);
+  // flg_acc = 0: h = C(q, q̇) q̇ + g(q), MuJoCo's qfrc_bias
+  mj_rne(model_, scratch_, 0, scratch_->qfrc_bias);
+  std::copy(scratch_->qfrc_bias, scratch_->qfrc_bias + model_->nv, h.data());
+}
+
+void MujocoModel::mass_matrix(const Vector& q, Eigen::Ref<Matrix> M) {
+  set_position(q);
+  // composite rigid body: sparse qM (with armature), expanded to the dense matrix
+  mj_crb(model_, scratch_);
+  mj_fullM(model_, full_m_.data(), scratch_->qM);
+  M = full_m_;
+}
+
+void MujocoModel::bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) {
+  set_position(q);
+  rne(qdot, h);
+}
+
+void MujocoModel::gravity(const Vector& q, Eigen::Ref<Vector> g) {
+  set_position(q);
+  v_.setZero();
+  rne(v_, g);
+}
+
+void MujocoModel::coriolis_matrix(const Vector& q, const Vector& qdot, Eigen::Ref<Matrix> C) {
+  set_position(q);
+  // column j = B(e_j, q̇) with B(u, v) = (h(v + u) − h(v − u)) / 4 the polarised quadratic form;
+  // u = s e_j with s ~ |q̇| keeps both terms of the same size
+  const double s = std::max(1.0, qdot.lpNorm<Eigen::Infinity>());
+  for (Eigen::Index j = 0; j < dof(); ++j) {
+    v_ = qdot;
+    v_[j] += s;
+    rne(v_, hp_);
+    v_[j] -= 2.0 * s;
+    rne(v_, hm_);
+    C.col(j) = (0.25 / s) * (hp_ - hm_);
+  }
+}
+
+double MujocoModel::potential_energy(const Vector& q) {
+  std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
+  mj_kinematics(model_, scratch_);
+  if (model_->opt.disableflags & mjDSBL_GRAVITY) return 0.0;
+  // V = −Σ_b m_b g·x_b over the bodies' centres of mass (world origin as reference)
+  const mjtNum* gvec = model_->opt.gravity;
+  double v = 0.0;
+  for (int b = 1; b < model_->nbody; ++b) {
+    const mjtNum* x = scratch_->xipos + 3 * b;
+    v -= model_->body_mass[b] * (gvec[0] * x[0] + gvec[1] * x[1] + gvec[2] * x[2]);
+  }
+  return v;
+}
+
+Eigen::Vector3d MujocoModel::end_effector_position(const Vector& q) {
+  if (!has_end_effector())
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
+  mj_kinematics(model_, scratch_);
+  const mjtNum* x =
+      ee_site_ >= 0 ? scratch_->site_xpos + 3 * ee_site_ : scratch_->xpos + 3 * ee_body_;
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+}  // namespace robosmc
