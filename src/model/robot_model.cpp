@@ -62,7 +62,8 @@ void RobotModel::inverse_dynamics(const Vector& q, const Vector& qdot, const Vec
 
 double RobotModel::kinetic_energy(const Vector& q, const Vector& qdot) {
   mass_matrix(q, M_);
-  return 0.5 * qdot.dot(M_ * qdot);
+  h_.noalias() = M_ * qdot;  // into the workspace: dot(M_ * qdot) would allocate a temporary
+  return 0.5 * qdot.dot(h_);
 }
 
 Eigen::Vector3d RobotModel::end_effector_position(const Vector&) {

@@ -1,0 +1,296 @@
+#include "robosmc/model/planar_arm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "model/model_checks.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/tolerance.hpp"
+
+namespace robosmc {
+namespace {
+
+using test::near;
+
+constexpr int kSamples = 20;
+
+// n links with distinct, non-uniform parameters, so that index mistakes show
+PlanarArmParams varied(Eigen::Index n) {
+  PlanarArmParams p;
+  p.lengths = Vector::LinSpaced(n, 1.0, 0.4);
+  p.masses = Vector::LinSpaced(n, 3.0, 0.7);
+  p.com = 0.45 * p.lengths;
+  p.com[0] = 0.3;
+  p.inertia = Vector::LinSpaced(n, 0.05, 0.01);
+  p.armature = Vector::LinSpaced(n, 0.0, 0.02);
+  return p;
+}
+
+class PlanarArmN : public ::testing::TestWithParam<int> {};
+INSTANTIATE_TEST_SUITE_P(Links, PlanarArmN, ::testing::Values(1, 2, 3, 5));
+
+TEST_P(PlanarArmN, MassMatrixSymmetricPositiveDefinite) {
+  PlanarArm arm(varied(GetParam()));
+  std::mt19937 rng(test::test_seed());
+  for (int s = 0; s < kSamples; ++s)
+    test::expect_mass_matrix_spd(arm, test::random_configuration(rng, arm));
+}
+
+TEST_P(PlanarArmN, MdotMinus2CSkewSymmetric) {
+  PlanarArm arm(varied(GetParam()));
+  std::mt19937 rng(test::test_seed() + 1);
+  for (int s = 0; s < kSamples; ++s)
+    test::expect_mdot_minus_2c_skew(arm, test::random_configuration(rng, arm),
+                                    test::random_vector(rng, arm.dof(), 3.0));
+}
+
+TEST_P(PlanarArmN, BiasEqualsCoriolisTimesQdotPlusGravity) {
+  PlanarArm arm(varied(GetParam()));
+  std::mt19937 rng(test::test_seed() + 2);
+  for (int s = 0; s < kSamples; ++s)
+    test::expect_bias_consistent(arm, test::random_configuration(rng, arm),
+                                 test::random_vector(rng, arm.dof(), 3.0));
+}
+
+TEST_P(PlanarArmN, CoriolisAndGravityFollowFromTheEnergies) {
+  PlanarArm arm(varied(GetParam()));
+  std::mt19937 rng(test::test_seed() + 3);
+  for (int s = 0; s < kSamples; ++s)
+    test::expect_lagrangian(arm, test::random_configuration(rng, arm),
+                            test::random_vector(rng, arm.dof(), 3.0));
+}
+
+TEST_P(PlanarArmN, EnergyConservedWithoutFrictionAndTorque) {
+  PlanarArm arm(varied(GetParam()));
+  std::mt19937 rng(test::test_seed() + 4);
+  const Vector q0 = test::random_configuration(rng, arm);
+  const Vector qd0 = test::random_vector(rng, arm.dof(), 1.0);
+  // RK4 at 0.25 ms for 3 s: the drift is O(h⁴)
+  const double drift = test::relative_energy_drift(arm, q0, qd0, 2.5e-4, 3.0);
+  EXPECT_TRUE(near(drift, 0.0, {1e-7, 0.0}));
+}
+
+TEST_P(PlanarArmN, EndEffectorIsTheTipOfTheLastLink) {
+  const auto p = varied(GetParam());
+  PlanarArm arm(p);
+  std::mt19937 rng(test::test_seed() + 5);
+  const Vector q = test::random_configuration(rng, arm);
+  Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+  double phi = 0.0;
+  for (Eigen::Index a = 0; a < arm.dof(); ++a) {
+    phi += q[a];
+    tip += p.lengths[a] * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+  }
+  ASSERT_TRUE(arm.has_end_effector());
+  EXPECT_TRUE(near(arm.end_effector_position(q), tip, {1e-14, 0.0}));
+}
+
+TEST_P(PlanarArmN, QueriesDoNotAllocate) {
+#ifndef ROBOSMC_ALLOC_COUNTER
+  GTEST_SKIP() << "allocation counter not available (sanitizer build)";
+#else
+  const Eigen::Index n = GetParam();
+  PlanarArm arm(varied(n));
+  const Vector q = Vector::LinSpaced(n, 0.3, -0.5), qd = Vector::LinSpaced(n, 1.0, -2.0);
+  const Vector tau = Vector::Ones(n);
+  Matrix M(n, n), C(n, n);
+  Vector g(n), h(n), qdd(n);
+  double sink = 0.0;
+  {
+    test::AllocationScope scope;
+    arm.mass_matrix(q, M);
+    arm.coriolis_matrix(q, qd, C);
+    arm.gravity(q, g);
+    arm.bias(q, qd, h);
+    arm.forward_dynamics(q, qd, tau, qdd);
+    arm.inverse_dynamics(q, qd, qdd, h);
+    sink += arm.end_effector_position(q).x() + arm.potential_energy(q) + arm.kinetic_energy(q, qd);
+    EXPECT_EQ(scope.count(), 0u);
+  }
+  EXPECT_TRUE(std::isfinite(sink));
+#endif
+}
+
+// ---- closed forms ------------------------------------------------------------------------------
+
+TEST(PlanarArm, OneLinkClosedForm) {
+  PlanarArmParams p;
+  p.lengths = Vector::Constant(1, 0.7);
+  p.masses = Vector::Constant(1, 2.5);
+  p.com = Vector::Constant(1, 0.3);
+  p.inertia = Vector::Constant(1, 0.04);
+  p.armature = Vector::Constant(1, 0.01);
+  PlanarArm arm(p);
+  const double lc = 0.3, m = 2.5, grav = 9.81;
+  for (double q0 : {-2.0, -0.3, 0.0, 0.9, 3.0}) {
+    const Vector q = Vector::Constant(1, q0), qd = Vector::Constant(1, 1.7);
+    Matrix M(1, 1), C(1, 1);
+    Vector g(1), h(1);
+    arm.mass_matrix(q, M);
+    arm.coriolis_matrix(q, qd, C);
+    arm.gravity(q, g);
+    arm.bias(q, qd, h);
+    // M = I + m lc² + armature, C = 0, g = m g lc cos q, V = m g lc sin q
+    EXPECT_TRUE(near(M(0, 0), 0.04 + m * lc * lc + 0.01, {1e-15, 0.0}));
+    EXPECT_TRUE(near(C(0, 0), 0.0, {1e-15, 0.0}));
+    EXPECT_TRUE(near(g[0], m * grav * lc * std::cos(q0), {1e-14, 0.0}));
+    EXPECT_TRUE(near(h[0], g[0], {1e-14, 0.0}));
+    EXPECT_TRUE(near(arm.potential_energy(q), m * grav * lc * std::sin(q0), {1e-14, 0.0}));
+  }
+}
+
+TEST(PlanarArm, TwoLinkTextbookClosedForm) {
+  // Spong, Hutchinson & Vidyasagar, "Robot Modeling and Control", §7.4.1 (two-link planar arm)
+  PlanarArmParams p;
+  p.lengths = Vector{{1.0, 0.8}};
+  p.masses = Vector{{2.0, 1.5}};
+  PlanarArm arm(p);
+  const double l1 = 1.0, lc1 = 0.5, lc2 = 0.4, m1 = 2.0, m2 = 1.5, g0 = 9.81;
+  const double I1 = m1 * 1.0 / 12.0, I2 = m2 * 0.64 / 12.0;
+  std::mt19937 rng(test::test_seed() + 6);
+  for (int s = 0; s < kSamples; ++s) {
+    const Vector q = test::random_vector(rng, 2, M_PI), qd = test::random_vector(rng, 2, 3.0);
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    Matrix Me(2, 2), Ce(2, 2);
+    const double d12 = m2 * (lc2 * lc2 + l1 * lc2 * c2) + I2;
+    Me << m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2 + 2 * l1 * lc2 * c2) + I1 + I2, d12, d12,
+        m2 * lc2 * lc2 + I2;
+    const double hh = -m2 * l1 * lc2 * s2;
+    Ce << hh * qd[1], hh * qd[1] + hh * qd[0], -hh * qd[0], 0.0;
+    Vector ge(2);
+    ge << (m1 * lc1 + m2 * l1) * g0 * std::cos(q[0]) + m2 * lc2 * g0 * std::cos(q[0] + q[1]),
+        m2 * lc2 * g0 * std::cos(q[0] + q[1]);
+    Matrix M(2, 2), C(2, 2);
+    Vector g(2);
+    arm.mass_matrix(q, M);
+    arm.coriolis_matrix(q, qd, C);
+    arm.gravity(q, g);
+    EXPECT_TRUE(near(M, Me, {1e-13, 0.0}));
+    EXPECT_TRUE(near(C, Ce, {1e-13, 0.0}));
+    EXPECT_TRUE(near(g, ge, {1e-13, 0.0}));
+  }
+}
+
+TEST(PlanarArm, GravityDirectionAndMagnitude) {
+  // gravity along −x: the stretched arm at q = 0 hangs, g = 0; at q1 = π/2 it is horizontal
+  PlanarArmParams p = PlanarArmParams::uniform(2, 1.0, 1.0);
+  p.gravity = 3.0;
+  p.gravity_direction = Eigen::Vector2d(-2.0, 0.0);
+  PlanarArm arm(p);
+  Vector g(2);
+  arm.gravity(Vector::Zero(2), g);
+  EXPECT_TRUE(near(g, Vector::Zero(2), {1e-15, 0.0}));
+  arm.gravity(Vector{{M_PI / 2, 0.0}}, g);
+  // arm along +y, pulled towards −x, which turns it the positive way: g = ∂V/∂q < 0, with first
+  // moments ρ = (1·0.5 + 1·1.0, 1·0.5)
+  EXPECT_TRUE(near(g, Vector{{-3.0 * (1.5 + 0.5), -3.0 * 0.5}}, {1e-14, 0.0}));
+  p.gravity = 0.0;
+  PlanarArm horizontal(p);
+  horizontal.gravity(Vector{{0.4, 1.1}}, g);
+  EXPECT_TRUE(near(g, Vector::Zero(2), {0.0, 0.0}));
+  EXPECT_EQ(horizontal.potential_energy(Vector{{0.4, 1.1}}), 0.0);
+}
+
+// ---- parameters --------------------------------------------------------------------------------
+
+TEST(PlanarArm, DefaultsAreUniformRods) {
+  PlanarArm arm(PlanarArmParams{});
+  EXPECT_EQ(arm.dof(), 2);
+  EXPECT_EQ(arm.name(), "planar_arm(2)");
+  Matrix M(2, 2);
+  // q2 = π/2: M22 = m lc² + m l²/12 = 1/4 + 1/12 = 1/3
+  arm.mass_matrix(Vector{{0.0, M_PI / 2}}, M);
+  EXPECT_TRUE(near(M(1, 1), 1.0 / 3.0, {1e-15, 0.0}));
+  EXPECT_TRUE((arm.torque_limit().array() == std::numeric_limits<double>::infinity()).all());
+  EXPECT_TRUE((arm.q_min().array() == -std::numeric_limits<double>::infinity()).all());
+  EXPECT_TRUE((arm.viscous_friction().array() == 0.0).all());
+}
+
+TEST(PlanarArm, LimitsAndFrictionArePassedToTheModel) {
+  PlanarArmParams p = PlanarArmParams::uniform(3);
+  p.viscous_friction = Vector{{0.1, 0.2, 0.3}};
+  p.coulomb_friction = Vector{{0.0, 0.5, 0.0}};
+  p.q_min = Vector::Constant(3, -1.0);
+  p.q_max = Vector::Constant(3, 2.0);
+  p.torque_limit = Vector{{50.0, 20.0, std::numeric_limits<double>::infinity()}};
+  PlanarArm arm(p);
+  EXPECT_EQ(arm.viscous_friction(), p.viscous_friction);
+  EXPECT_EQ(arm.coulomb_friction(), p.coulomb_friction);
+  EXPECT_EQ(arm.q_min(), p.q_min);
+  EXPECT_EQ(arm.q_max(), p.q_max);
+  EXPECT_EQ(arm.torque_limit(), p.torque_limit);
+  Vector f(3);
+  arm.friction(Vector{{1.0, -2.0, 0.0}}, f);
+  EXPECT_TRUE(near(f, Vector{{0.1, -0.4 - 0.5, 0.0}}, {1e-15, 0.0}));
+}
+
+TEST(PlanarArm, ValidateNamesTheFieldTheIndexAndTheRule) {
+  auto message = [](const PlanarArmParams& p) {
+    auto e = p.validate();
+    return e ? e->message : std::string("(valid)");
+  };
+  PlanarArmParams p = PlanarArmParams::uniform(3);
+  EXPECT_EQ(message(p), "(valid)");
+  p.lengths[1] = -0.5;
+  EXPECT_EQ(message(p), "lengths[1] = -0.5 must be > 0 and finite");
+  p = PlanarArmParams::uniform(3);
+  p.masses = Vector::Ones(2);
+  EXPECT_EQ(message(p), "masses has 2 values, expected 3");
+  p = PlanarArmParams::uniform(3);
+  p.inertia = Vector{{0.1, -0.2, 0.1}};
+  EXPECT_EQ(message(p), "inertia[1] = -0.2 must be >= 0 and finite");
+  p = PlanarArmParams::uniform(3);
+  p.armature = Vector{{0.0, 0.0, std::nan("")}};
+  EXPECT_EQ(message(p), "armature[2] = nan must be >= 0 and finite");
+  p = PlanarArmParams::uniform(3);
+  p.gravity = -9.81;
+  EXPECT_EQ(message(p), "gravity = -9.81 must be >= 0 and finite");
+  p = PlanarArmParams::uniform(3);
+  p.gravity_direction = Eigen::Vector2d::Zero();
+  EXPECT_NE(message(p).find("gravity_direction"), std::string::npos);
+  p = PlanarArmParams::uniform(3);
+  p.q_min = Vector::Zero(3);
+  p.q_max = Vector{{1.0, 0.0, 1.0}};
+  EXPECT_NE(message(p).find("q_min[1]"), std::string::npos) << message(p);
+  p = PlanarArmParams::uniform(3);
+  p.torque_limit = Vector{{1.0, 0.0, 1.0}};
+  EXPECT_NE(message(p).find("torque_limit[1]"), std::string::npos) << message(p);
+  p = PlanarArmParams::uniform(2);
+  p.com = Vector::Zero(2);
+  p.inertia = Vector::Zero(2);
+  EXPECT_NE(message(p).find("link 0"), std::string::npos) << message(p);
+  p = PlanarArmParams::uniform(1);
+  p.lengths = Vector();
+  EXPECT_NE(message(p).find("lengths"), std::string::npos) << message(p);
+}
+
+TEST(PlanarArm, ConstructorThrowsTheValidationMessage) {
+  PlanarArmParams p = PlanarArmParams::uniform(2);
+  p.masses[0] = 0.0;
+  try {
+    PlanarArm arm(p);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("masses[0] = 0 must be > 0"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PlanarArm, CloneIsIndependentAndEqual) {
+  PlanarArm arm(varied(3));
+  auto copy = arm.clone();
+  ASSERT_EQ(copy->dof(), 3);
+  const Vector q{{0.1, 0.2, 0.3}};
+  Matrix M1(3, 3), M2(3, 3);
+  arm.mass_matrix(q, M1);
+  copy->mass_matrix(q, M2);
+  EXPECT_TRUE(near(M1, M2, {0.0, 0.0}));
+  EXPECT_EQ(copy->name(), arm.name());
+}
+
+}  // namespace
+}  // namespace robosmc
