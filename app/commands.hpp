@@ -13,5 +13,6 @@ inline constexpr int kExitFailure = 1;    ///< a run failed (e.g. a controller d
 inline constexpr int kExitBadInput = 2;   ///< bad scenario file, value or argument
 
 void add_list_command(CLI::App& cli, int& exit_code);
+void add_run_command(CLI::App& cli, int& exit_code);
 
 }  // namespace robosmc::app

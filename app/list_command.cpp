@@ -1,13 +1,54 @@
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/registry.hpp"
 
 namespace robosmc::app {
+
+std::string scenarios_dir() {
+  // the source tree when run from a build, else the installed data folder
+  for (const char* dir : {ROBOSMC_SOURCE_DIR "/scenarios", ROBOSMC_DATA_DIR "/scenarios"})
+    if (std::filesystem::is_directory(dir)) return dir;
+  return "scenarios";
+}
+
+void print_list(std::ostream& out) {
+  auto row = [&out](const std::string& name, const std::string& text) {
+    out << "  " << std::left << std::setw(34) << name << text << '\n';
+  };
+  out << "controllers:\n";
+  for (const auto& c : controller_types()) row(c.type, c.description);
+  out << "plants:\n";
+  for (const auto& p : plant_types()) row(p.type, p.description);
+  out << "trajectories:\n";
+  for (const auto& t : trajectory_types()) row(t.type, t.description);
+  out << "scenarios (" << scenarios_dir() << "):\n";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(scenarios_dir()))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    std::string description;
+    try {
+      const YAML::Node n = YAML::LoadFile(f.string());
+      if (n["description"]) description = n["description"].as<std::string>();
+    } catch (const std::exception& e) {
+      description = std::string("(does not parse: ") + e.what() + ")";
+    }
+    const auto first_line = description.substr(0, description.find('\n'));
+    row(std::filesystem::relative(f, scenarios_dir()).string(), first_line);
+  }
+}
 
 void add_list_command(CLI::App& cli, int& exit_code) {
   auto* cmd = cli.add_subcommand("list", "List the controllers, plants and bundled scenarios");
   cmd->callback([&exit_code] {
-    std::cout << "controllers:\n  (none yet)\n";
+    print_list(std::cout);
     exit_code = kExitOk;
   });
 }

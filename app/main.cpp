@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   int exit_code = robosmc::app::kExitOk;
   robosmc::app::add_list_command(cli, exit_code);
+  robosmc::app::add_run_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

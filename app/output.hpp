@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// Output files of `robosmc run` (the command-line contract): summary.json and one CSV per run,
+/// each written to a temporary file and renamed, so a reader never sees a half-written file.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/scenario.hpp"
+#include "robosmc/sim/simulator.hpp"
+
+namespace robosmc::app {
+
+/// Writes `content` to `path` through a temporary file in the same folder and a rename.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// The log as CSV with a header row (full double precision).
+std::string to_csv(const RunLog& log);
+
+/// The manifest: version, commit, scenario sha256, seed, compiler, build type, MuJoCo version.
+nlohmann::json manifest(const Scenario& scenario);
+
+/// One run's entry of summary.json.
+nlohmann::json run_entry(const std::string& controller, const RunResult& result,
+                         const std::string& timeseries_file);
+
+/// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
+nlohmann::json metrics_json(const Metrics& metrics);
+
+}  // namespace robosmc::app

@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// Scenario files: one YAML file describes a plant, a reference trajectory, the sampled-data
+/// conditions (sample time, noise, disturbances, delays, seed) and the controllers to compare.
+/// See docs/scenarios.md for every key. Loading builds and validates everything up front, so a bad
+/// file fails before anything runs or is written.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/yaml_node.hpp"
+#include "robosmc/control/controller.hpp"
+#include "robosmc/sim/simulator.hpp"
+
+namespace robosmc::app {
+
+struct NamedController {
+  std::string name;  ///< unique within the scenario; names the CSV file
+  std::unique_ptr<Controller> controller;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;    ///< path as given
+  std::string sha256;  ///< of the file's bytes
+  std::vector<std::string> overrides;  ///< the --set assignments applied
+  std::string plant;   ///< plant type
+  std::string plant_name;  ///< the model's name
+  Eigen::Index dof = 0;
+  bool has_end_effector = false;
+  Simulator simulator;
+  std::vector<NamedController> controllers;
+};
+
+struct LoadOptions {
+  std::vector<std::string> overrides;    ///< --set key=value
+  std::vector<std::string> controllers;  ///< --controller NAME (empty = all)
+};
+
+/// Reads, validates and builds a scenario. Throws ScenarioError (one message naming the file, the
+/// key, the line where known, and what was expected).
+Scenario load_scenario(const std::string& path, const LoadOptions& options = {});
+
+/// Hex SHA-256 of a byte string.
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace robosmc::app

@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// A checked view of a YAML scenario node: typed reads with messages that name the file, the key
+/// path and the line, scalars broadcast to per-joint vectors, and unknown keys reported as errors
+/// (a typo in a gain must never be silently ignored).
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "robosmc/core/error.hpp"
+#include "robosmc/core/types.hpp"
+
+namespace robosmc::app {
+
+/// A bad scenario file or value: exit status 2 with this one message.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class YamlNode {
+ public:
+  YamlNode(YAML::Node node, std::string path, std::string file);
+
+  const std::string& path() const noexcept { return path_; }
+  const std::string& file() const noexcept { return file_; }
+  const YAML::Node& raw() const noexcept { return node_; }
+  bool is_map() const { return node_.IsMap(); }
+  bool has(const std::string& key) const;
+
+  /// The child at `key`; throws if missing.
+  YamlNode child(const std::string& key) const;
+  /// The elements of the sequence at `key` (empty if the key is absent and !required).
+  std::vector<YamlNode> sequence(const std::string& key, bool required = true) const;
+  std::vector<YamlNode> elements() const;
+
+  double number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  long integer(const std::string& key) const;
+  long integer(const std::string& key, long fallback) const;
+  bool boolean(const std::string& key, bool fallback) const;
+  std::string string(const std::string& key) const;
+  std::string string(const std::string& key, const std::string& fallback) const;
+  /// A per-joint vector: a list of exactly n numbers, or one number used for every joint.
+  Vector vector(const std::string& key, Eigen::Index n) const;
+  Vector vector(const std::string& key, Eigen::Index n, const Vector& fallback) const;
+  /// A list of numbers of any length (or one number).
+  Vector list(const std::string& key) const;
+  /// A list of lists of numbers, each of length n (e.g. via points).
+  std::vector<Vector> rows(const std::string& key, Eigen::Index n) const;
+
+  /// Throws if this map has keys that were never read (lists the known ones).
+  void reject_unknown_keys() const;
+  /// Marks a key as known without reading it (read elsewhere).
+  void accept(const std::string& key) const;
+
+  /// "file: line L: path.key: what" — for errors about a key of this node.
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  /// Same, for a library validation error about this node's values.
+  [[noreturn]] void fail(const Error& error) const;
+
+ private:
+  YAML::Node get(const std::string& key) const;  // throws when missing
+  std::string where(const YAML::Node& n, const std::string& key) const;
+  YAML::Node node_;
+  std::string path_;
+  std::string file_;
+  std::shared_ptr<std::set<std::string>> used_;
+};
+
+/// Applies a `--set key=value` override to a scenario tree. `key` is a dotted path; a segment
+/// that addresses a list is an index or, for a list of maps, the `name` of an element
+/// (`controllers.pd.kp=[50,50]`). `value` is parsed as YAML.
+void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file);
+
+}  // namespace robosmc::app

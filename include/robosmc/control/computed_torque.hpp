@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// Computed torque: inverse dynamics of the controller's model with PD on the acceleration
+/// (as Drake's InverseDynamicsController does):
+/// \f[ a = \ddot q_d + K_p (q_d - q) + K_d (\dot q_d - \dot q), \qquad
+///     \tau = \hat M(q)\, a + \hat C(q,\dot q)\dot q + \hat g(q) + \hat F_v \dot q
+///            + \hat F_c\,\mathrm{sign}(\dot q) \f]
+/// With an exact model the error obeys ë + K_d ė + K_p e = 0; K_p = ω², K_d = 2ζω gives a
+/// second-order closed loop of natural frequency ω per joint.
+
+#include <memory>
+
+#include "robosmc/control/controller.hpp"
+#include "robosmc/core/error.hpp"
+#include "robosmc/model/robot_model.hpp"
+
+namespace robosmc {
+
+struct ComputedTorqueParams {
+  Vector kp;  ///< acceleration-level proportional gains [1/s²], > 0
+  Vector kd;  ///< acceleration-level derivative gains [1/s], >= 0
+
+  MaybeError validate(Eigen::Index dof) const;
+};
+
+class ComputedTorqueController final : public Controller {
+ public:
+  /// `model` (required) is the controller's nominal model. Not real-time safe.
+  MaybeError configure(const ComputedTorqueParams& params, std::unique_ptr<RobotModel> model);
+  std::string_view type() const noexcept override { return "computed_torque"; }
+
+ protected:
+  void do_reset(const JointState&, double) noexcept override {}
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+
+ private:
+  ComputedTorqueParams params_;
+  std::unique_ptr<RobotModel> model_;
+  Vector a_;
+};
+
+}  // namespace robosmc

@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// Joint-space PD control with optional gravity compensation:
+/// \f[ \tau = K_p (q_d - q) + K_d (\dot q_d - \dot q) \;[+\; \hat g(q)] \f]
+/// where \f$\hat g\f$ is the gravity torque of the controller's own (nominal) model.
+///
+/// \code
+///   robosmc::PdParams p;
+///   p.kp = Vector::Constant(2, 100.0);
+///   p.kd = Vector::Constant(2, 20.0);
+///   robosmc::PdController pd;
+///   if (auto err = pd.configure(p)) throw std::runtime_error(err->message);
+/// \endcode
+
+#include <memory>
+
+#include "robosmc/control/controller.hpp"
+#include "robosmc/core/error.hpp"
+#include "robosmc/model/robot_model.hpp"
+
+namespace robosmc {
+
+struct PdParams {
+  Vector kp;                          ///< proportional gains per joint [N·m/rad], > 0
+  Vector kd;                          ///< derivative gains per joint [N·m·s/rad], >= 0
+  bool gravity_compensation = false;  ///< add ĝ(q) of the controller's model
+
+  /// Checks sizes against `dof` and signs; the message names the gain and index.
+  MaybeError validate(Eigen::Index dof) const;
+};
+
+class PdController final : public Controller {
+ public:
+  /// `model` is required when gravity_compensation is set. Not real-time safe.
+  MaybeError configure(const PdParams& params, std::unique_ptr<RobotModel> model = nullptr);
+  std::string_view type() const noexcept override { return "pd"; }
+  const PdParams& params() const noexcept { return params_; }
+
+ protected:
+  void do_reset(const JointState&, double) noexcept override {}
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+
+ private:
+  PdParams params_;
+  std::unique_ptr<RobotModel> model_;
+  Vector g_;
+};
+
+}  // namespace robosmc

@@ -1,0 +1,119 @@
+#pragma once
+/// \file
+/// The sampled-data simulation loop. One control sample k, at t_k = k h:
+///
+///   1. reference   r_k = trajectory(t_k)
+///   2. sense       y_k = quantize(x(t_k) + noise)         (then delayed by `sensors.delay` samples)
+///   3. control     u_k = controller.update(t_k, y_{k−d}, r_k)
+///   4. actuate     τ_k = saturate(u_{k−a})                (actuation delay a samples, torque limits)
+///   5. log         t_k, q, q_d, e = q_d − q, τ_k, controller signals; metrics
+///   6. perturb     random perturbations draw their value held over [t_k, t_{k+1})
+///   7. integrate   x(t_{k+1}) from x(t_k) with τ_k held (RK4 at h/k or MuJoCo's integrator)
+///   8. check       non-finite or runaway state ends the run with status `diverged`
+///
+/// All randomness (sensor noise, random perturbations) comes from one std::mt19937_64 seeded with
+/// `seed` at the start of every run: the same seed gives the same run, and every controller of a
+/// scenario sees the same noise sequence.
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robosmc/control/controller.hpp"
+#include "robosmc/core/error.hpp"
+#include "robosmc/sim/metrics.hpp"
+#include "robosmc/sim/perturbation.hpp"
+#include "robosmc/sim/plant.hpp"
+#include "robosmc/sim/trajectory.hpp"
+
+namespace robosmc {
+
+/// How the controller's velocity measurement is formed.
+enum class VelocitySource {
+  state,                ///< the plant's q̇ (plus velocity noise)
+  backward_difference,  ///< (y_k − y_{k−1}) / h of the measured positions
+};
+
+struct SensorParams {
+  Vector position_noise_std;    ///< Gaussian noise on q, per joint [rad] (empty = none)
+  Vector position_noise_bound;  ///< uniform noise on q in ±bound, per joint [rad] (empty = none)
+  Vector velocity_noise_std;    ///< Gaussian noise on q̇ [rad/s] (empty = none)
+  Vector velocity_noise_bound;  ///< uniform noise on q̇ [rad/s] (empty = none)
+  double position_quantum = 0.0;  ///< encoder resolution [rad]; 0 = none
+  double velocity_quantum = 0.0;  ///< velocity resolution [rad/s]; 0 = none
+  VelocitySource velocity = VelocitySource::state;
+  int delay = 0;  ///< measurement delay [samples]
+
+  MaybeError validate(Eigen::Index dof) const;
+};
+
+struct SimulationParams {
+  double sample_time = 1e-3;  ///< controller period h [s]
+  double duration = 1.0;      ///< [s]; N = round(duration / h) samples
+  int substeps = 0;           ///< integrator steps per sample; 0 = the plant's default
+  std::uint64_t seed = 1;     ///< one generator for every random source
+  SensorParams sensors;
+  int actuation_delay = 0;    ///< [samples]
+  bool saturate = true;       ///< clip τ to the plant model's torque limits
+  std::vector<PerturbationParams> torque_disturbances;         ///< d(t, x) [N·m]
+  std::vector<PerturbationParams> acceleration_perturbations;  ///< added to q̈ [rad/s²]
+  double runaway_position = 1e3;  ///< |q_i| beyond this [rad] means diverged
+  double runaway_velocity = 1e5;  ///< |q̇_i| beyond this [rad/s] means diverged
+  MetricsOptions metrics;
+
+  MaybeError validate(Eigen::Index dof) const;
+  Eigen::Index samples() const noexcept;
+};
+
+enum class RunStatus { ok, diverged };
+std::string_view to_string(RunStatus s) noexcept;
+
+/// The logged time series: one row per sample, columns named as in the CSV contract.
+struct RunLog {
+  std::vector<std::string> columns;
+  Matrix data;  ///< rows = samples actually run
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::ok;
+  std::string message;  ///< why it diverged
+  Metrics metrics;
+  RunLog log;
+  Eigen::VectorXi saturated_samples;  ///< samples at the torque limit, per joint
+  long input_not_finite = 0;          ///< samples where the controller held its command (input)
+  long output_not_finite = 0;         ///< samples where the controller held its command (law)
+};
+
+/// Runs controllers on one plant, trajectory and set of conditions. Not real-time: it allocates the
+/// log at the start of each run; the loop itself does not allocate.
+class Simulator {
+ public:
+  /// `x0` is the true initial state. Checks sizes and parameters.
+  MaybeError configure(const SimulationParams& params, std::unique_ptr<Plant> plant,
+                       std::unique_ptr<Trajectory> trajectory, const JointState& x0);
+  RunResult run(Controller& controller);
+
+  Plant& plant() noexcept { return *plant_; }
+  const SimulationParams& params() const noexcept { return params_; }
+  int substeps() const noexcept { return substeps_; }
+
+ private:
+  class External;
+  void sense(const JointState& x, JointState& y) noexcept;
+
+  SimulationParams params_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Trajectory> trajectory_;
+  std::unique_ptr<RobotModel> kinematics_;  // separate copy for end-effector positions
+  std::vector<Perturbation> torque_perturbations_, accel_perturbations_;
+  JointState x0_;
+  int substeps_ = 1;
+  std::mt19937_64 rng_;
+  Vector previous_position_;
+};
+
+}  // namespace robosmc

@@ -1,0 +1,71 @@
+// Baseline controllers: zero torque, PD (+ gravity compensation), computed torque.
+#include "robosmc/control/computed_torque.hpp"
+#include "robosmc/control/pd.hpp"
+#include "robosmc/control/zero_torque.hpp"
+
+namespace robosmc {
+
+MaybeError ZeroTorqueController::configure(Eigen::Index dof) {
+  if (dof <= 0) return Error{"dof = " + std::to_string(dof) + " must be > 0"};
+  set_dof(dof);
+  return std::nullopt;
+}
+
+MaybeError PdParams::validate(Eigen::Index dof) const {
+  return first_error(require_size("kp", kp, dof), require_size("kd", kd, dof),
+                     require_positive("kp", kp), require_nonnegative("kd", kd));
+}
+
+MaybeError PdController::configure(const PdParams& params, std::unique_ptr<RobotModel> model) {
+  if (auto err = params.validate(params.kp.size())) return err;
+  if (params.gravity_compensation) {
+    if (!model) return Error{"gravity_compensation needs a model"};
+    if (model->dof() != params.kp.size())
+      return Error{"model has " + std::to_string(model->dof()) + " joints, gains have " +
+                   std::to_string(params.kp.size())};
+  }
+  params_ = params;
+  model_ = std::move(model);
+  g_ = Vector::Zero(params.kp.size());
+  set_dof(params.kp.size());
+  return std::nullopt;
+}
+
+ControlStatus PdController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  tau = params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
+  if (params_.gravity_compensation) {
+    model_->gravity(x.q, g_);
+    tau += g_;
+  }
+  return ControlStatus::ok;
+}
+
+MaybeError ComputedTorqueParams::validate(Eigen::Index dof) const {
+  return first_error(require_size("kp", kp, dof), require_size("kd", kd, dof),
+                     require_positive("kp", kp), require_nonnegative("kd", kd));
+}
+
+MaybeError ComputedTorqueController::configure(const ComputedTorqueParams& params,
+                                               std::unique_ptr<RobotModel> model) {
+  if (!model) return Error{"computed torque needs the controller's model"};
+  if (auto err = params.validate(model->dof())) return err;
+  params_ = params;
+  model_ = std::move(model);
+  a_ = Vector::Zero(model_->dof());
+  set_dof(model_->dof());
+  return std::nullopt;
+}
+
+ControlStatus ComputedTorqueController::compute(const ControlInput& in,
+                                                Eigen::Ref<Vector> tau) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  // commanded acceleration: feedforward plus PD on the error
+  a_ = r.qddot + params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
+  model_->inverse_dynamics(x.q, x.qdot, a_, tau);
+  return ControlStatus::ok;
+}
+
+}  // namespace robosmc
