@@ -48,9 +48,13 @@ std::unique_ptr<MujocoModel> MujocoModel::load(const std::string& path,
     std::lock_guard<std::mutex> lock(load_mutex());
     m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   }
-  if (!m)
-    throw std::runtime_error("cannot load robot model '" + path + "': " +
-                             (*error ? std::string(error) : std::string("unknown MuJoCo error")));
+  if (!m) {
+    // MuJoCo's text spans lines ("XML parse error 3:\nError=..."): one line for the CLI
+    std::string text = *error ? std::string(error) : std::string("unknown MuJoCo error");
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    throw std::runtime_error("cannot load robot model '" + path + "': " + text);
+  }
   // hinge and slide joints only: one coordinate per degree of freedom
   auto reject = [&](const std::string& why) {
     mj_deleteModel(m);

@@ -111,6 +111,12 @@ TEST_P(PlanarArmN, QueriesDoNotAllocate) {
     sink += arm.end_effector_position(q).x() + arm.potential_energy(q) + arm.kinetic_energy(q, qd);
     EXPECT_EQ(scope.count(), 0u);
   }
+  {
+    test::AllocationScope scope;  // the counter is live
+    Vector v = Vector::Constant(64, sink);
+    sink += v.sum();
+    EXPECT_GT(scope.count(), 0u);
+  }
   EXPECT_TRUE(std::isfinite(sink));
 #endif
 }
