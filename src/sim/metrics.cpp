@@ -116,8 +116,7 @@ MaybeError compute_metrics(const Vector& t, const Matrix& e, const Matrix& tau, 
   if (tau.rows() != e.rows() || tau.cols() != e.cols())
     return Error{"tau is " + shape(tau) + ", expected " + shape(e) + " (like e)"};
   if (task_error && (task_error->rows() != n || task_error->cols() != 3))
-    return Error{"task_error is " + shape(*task_error) + ", expected " + std::to_string(n) +
-                 "x3"};
+    return Error{"task_error is " + shape(*task_error) + ", expected " + std::to_string(n) + "x3"};
 
   MetricsAccumulator acc;
   if (auto err = acc.configure(e.cols(), sample_time, task_error != nullptr, options)) return err;

@@ -74,8 +74,8 @@ MaybeError validate_nonempty(std::string_view name, const Vector& v) {
 }
 
 // rest-to-rest q0 + Δ σ(τ) with σ given by its coefficients in τ
-void evaluate_rest_to_rest(const PointToPointParams& p, const double* sigma, int n_coeffs,
-                           double t, Reference& ref) noexcept {
+void evaluate_rest_to_rest(const PointToPointParams& p, const double* sigma, int n_coeffs, double t,
+                           Reference& ref) noexcept {
   size_reference(ref, p.q0.size());
   if (std::isnan(t)) return fill_nan(ref);
   if (t < p.t0) return hold(p.q0.data(), ref);
@@ -143,9 +143,9 @@ MaybeError SinusoidParams::validate() const {
   const Eigen::Index n = offset.size();
   return first_error(validate_nonempty("offset", offset), require_finite("offset", offset),
                      require_size("amplitude", amplitude, n),
-                     require_finite("amplitude", amplitude),
-                     require_size("omega", omega, n), require_finite("omega", omega),
-                     require_size("phase", phase, n), require_finite("phase", phase));
+                     require_finite("amplitude", amplitude), require_size("omega", omega, n),
+                     require_finite("omega", omega), require_size("phase", phase, n),
+                     require_finite("phase", phase));
 }
 
 SinusoidTrajectory::SinusoidTrajectory(const SinusoidParams& params) : p_(params) {
@@ -196,9 +196,8 @@ MaybeError ViaPointParams::validate() const {
   if (velocities.size() == 0) return std::nullopt;
   if (velocities.rows() != points.rows() || velocities.cols() != k)
     return Error{"velocities is " + std::to_string(velocities.rows()) + "x" +
-                 std::to_string(velocities.cols()) + ", expected " +
-                 std::to_string(points.rows()) + "x" + std::to_string(k) +
-                 " (like points) or empty for automatic velocities"};
+                 std::to_string(velocities.cols()) + ", expected " + std::to_string(points.rows()) +
+                 "x" + std::to_string(k) + " (like points) or empty for automatic velocities"};
   for (Eigen::Index c = 0; c < velocities.cols(); ++c)
     for (Eigen::Index r = 0; r < velocities.rows(); ++r)
       if (!std::isfinite(velocities(r, c)))
@@ -234,8 +233,8 @@ ViaPointTrajectory::ViaPointTrajectory(const ViaPointParams& params) {
   dof_ = params.points.rows();
   times_ = params.times;
   points_ = params.points;
-  velocities_ = params.velocities.size() == 0 ? automatic_velocities(times_, points_)
-                                              : params.velocities;
+  velocities_ =
+      params.velocities.size() == 0 ? automatic_velocities(times_, points_) : params.velocities;
   // coefficients of q(s) = p0 + Δ h(s) + T (v0 g0(s) + v1 g1(s)) in powers of s
   const Eigen::Index segments = points_.cols() - 1;
   coeffs_.assign(static_cast<std::size_t>(segments * dof_ * 8), 0.0);
@@ -284,8 +283,8 @@ MaybeError check_within_limits(const Trajectory& trajectory, const Vector& q_min
     return err;
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(q_min[i] <= q_max[i]))
-      return Error{"q_min[" + std::to_string(i) + "] = " + number(q_min[i]) +
-                   " must be <= q_max[" + std::to_string(i) + "] = " + number(q_max[i])};
+      return Error{"q_min[" + std::to_string(i) + "] = " + number(q_min[i]) + " must be <= q_max[" +
+                   std::to_string(i) + "] = " + number(q_max[i])};
 
   Reference ref(n);
   auto check_at = [&](double t) -> MaybeError {

@@ -23,7 +23,9 @@ Vector vec(std::initializer_list<double> values) {
   return v;
 }
 
-bool all_nan(const Vector& v) { return v.size() > 0 && v.array().isNaN().all(); }
+bool all_nan(const Vector& v) {
+  return v.size() > 0 && v.array().isNaN().all();
+}
 
 void expect_all_nan(const Metrics& m) {
   EXPECT_TRUE(all_nan(m.mae));

@@ -151,21 +151,24 @@ TEST(Trajectory, DerivativesMatchCentralFiniteDifferences) {
     std::vector<double> times;  // away from the switching instants
   };
   std::vector<Case> cases;
-  cases.push_back({"constant", std::make_unique<ConstantTrajectory>(ConstantParams{vec({1, 2})}),
-                   {0.0, 1.0}});
-  cases.push_back({"cubic", std::make_unique<CubicTrajectory>(point_to_point()),
+  cases.push_back(
+      {"constant", std::make_unique<ConstantTrajectory>(ConstantParams{vec({1, 2})}), {0.0, 1.0}});
+  cases.push_back(
+      {"cubic", std::make_unique<CubicTrajectory>(point_to_point()), {0.0, 0.7, 1.3, 2.2, 3.0}});
+  cases.push_back({"quintic",
+                   std::make_unique<QuinticTrajectory>(point_to_point()),
                    {0.0, 0.7, 1.3, 2.2, 3.0}});
-  cases.push_back({"quintic", std::make_unique<QuinticTrajectory>(point_to_point()),
-                   {0.0, 0.7, 1.3, 2.2, 3.0}});
-  cases.push_back({"sinusoid", std::make_unique<SinusoidTrajectory>(sinusoid()),
-                   {-1.0, 0.0, 0.9, 2.5}});
-  cases.push_back({"via_points", std::make_unique<ViaPointTrajectory>(via_points()),
+  cases.push_back(
+      {"sinusoid", std::make_unique<SinusoidTrajectory>(sinusoid()), {-1.0, 0.0, 0.9, 2.5}});
+  cases.push_back({"via_points",
+                   std::make_unique<ViaPointTrajectory>(via_points()),
                    {-0.5, 0.2, 0.5, 1.1, 1.7, 1.9, 2.4, 3.0, 4.0}});
   ViaPointParams given = via_points();
   given.velocities.resize(2, 5);
   given.velocities << 0.3, -0.5, 0.0, 1.0, -0.2,  //
       0.0, 2.0, 0.7, -1.0, 0.4;
-  cases.push_back({"via_points_given_velocities", std::make_unique<ViaPointTrajectory>(given),
+  cases.push_back({"via_points_given_velocities",
+                   std::make_unique<ViaPointTrajectory>(given),
                    {0.2, 0.5, 1.1, 1.7, 1.9, 2.4, 3.0}});
 
   const double d = 1e-6;

@@ -51,17 +51,18 @@ struct MetricsOptions {
 
 /// The metrics of one run (definitions in the file comment). Per-joint vectors have dof entries.
 struct Metrics {
-  Vector mae;            ///< mean |e_i| per joint [rad]
-  double rms_norm = std::numeric_limits<double>::quiet_NaN();  ///< sqrt(mean_k ‖e_k‖²) [rad],
-                                                               ///< Ferrara 2015 eq. (43)
+  Vector mae;  ///< mean |e_i| per joint [rad]
+  /// sqrt(mean_k ‖e_k‖²) [rad], Ferrara 2015 eq. (43)
+  double rms_norm = std::numeric_limits<double>::quiet_NaN();
   Vector max_abs;        ///< max_k |e_{k,i}| per joint [rad]
   Vector final_abs;      ///< |e_{N−1,i}| per joint [rad]
   Vector settling_time;  ///< [s] first sample time after which |e_i| <= band; NaN if never settled
   Vector chattering;     ///< total variation of τ_i divided by the duration N h [N·m/s]
-  double control_energy = std::numeric_limits<double>::quiet_NaN();  ///< Σ_k ‖τ_k‖² h [N²·m²·s]
+  /// Σ_k ‖τ_k‖² h [N²·m²·s]
+  double control_energy = std::numeric_limits<double>::quiet_NaN();
   std::optional<Eigen::Vector3d> mae_task;  ///< mean |p_ee − p_ee,d| per axis [m] (with a task)
-  Eigen::Index samples = 0;          ///< N, including invalid samples
-  Eigen::Index invalid_samples = 0;  ///< samples with a non-finite or missing value
+  Eigen::Index samples = 0;                 ///< N, including invalid samples
+  Eigen::Index invalid_samples = 0;         ///< samples with a non-finite or missing value
 };
 
 /// Streaming accumulation of Metrics. configure() allocates; reset() and add() are real-time safe.
