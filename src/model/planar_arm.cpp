@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace robosmc {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // an optional per-link vector: empty, or n values checked by `check`
 template <typename Check>
@@ -19,6 +17,14 @@ MaybeError optional_vector(std::string_view name, const Vector& v, Eigen::Index 
 
 Vector or_default(const Vector& v, const Vector& fallback) {
   return v.size() ? v : fallback;
+}
+
+// numbers in messages as the core checks print them
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
 }
 
 }  // namespace
@@ -39,7 +45,7 @@ MaybeError PlanarArmParams::validate() const {
   auto positive_or_inf = [](std::string_view name, const Vector& v) -> MaybeError {
     for (Eigen::Index i = 0; i < v.size(); ++i)
       if (!(v[i] > 0.0))
-        return Error{std::string(name) + '[' + std::to_string(i) + "] = " + std::to_string(v[i]) +
+        return Error{std::string(name) + '[' + std::to_string(i) + "] = " + num(v[i]) +
                      " must be > 0 (+inf for no limit)"};
     return std::nullopt;
   };
@@ -54,14 +60,14 @@ MaybeError PlanarArmParams::validate() const {
           optional_vector("torque_limit", torque_limit, n, positive_or_inf)))
     return e;
   if (!gravity_direction.allFinite() || !(gravity_direction.norm() > 0.0))
-    return Error{"gravity_direction = (" + std::to_string(gravity_direction.x()) + ", " +
-                 std::to_string(gravity_direction.y()) + ") must be finite and non-zero"};
+    return Error{"gravity_direction = (" + num(gravity_direction.x()) + ", " +
+                 num(gravity_direction.y()) + ") must be finite and non-zero"};
   if (q_min.size() != q_max.size())
     return Error{"q_min and q_max must both be given or both be empty"};
   for (Eigen::Index i = 0; i < q_min.size(); ++i)
     if (!(q_min[i] < q_max[i]))
-      return Error{"q_min[" + std::to_string(i) + "] = " + std::to_string(q_min[i]) +
-                   " must be < q_max[" + std::to_string(i) + "] = " + std::to_string(q_max[i])};
+      return Error{"q_min[" + std::to_string(i) + "] = " + num(q_min[i]) + " must be < q_max[" +
+                   std::to_string(i) + "] = " + num(q_max[i])};
   // each link must resist rotation about its own joint, so that M(q) > 0 everywhere
   const Vector lc = or_default(com, 0.5 * lengths);
   const Vector I = or_default(inertia, masses.cwiseProduct(lengths.cwiseAbs2()) / 12.0);
@@ -70,7 +76,7 @@ MaybeError PlanarArmParams::validate() const {
     const double about_joint = I[k] + masses[k] * lc[k] * lc[k] + J[k];
     if (!(about_joint > 0.0))
       return Error{"link " + std::to_string(k) + ": inertia + mass * com^2 + armature = " +
-                   std::to_string(about_joint) + " must be > 0 (M would be singular)"};
+                   num(about_joint) + " must be > 0 (M would be singular)"};
   }
   return std::nullopt;
 }

@@ -261,14 +261,15 @@ TEST(PlanarArm, ValidateNamesTheFieldTheIndexAndTheRule) {
   p = PlanarArmParams::uniform(3);
   p.q_min = Vector::Zero(3);
   p.q_max = Vector{{1.0, 0.0, 1.0}};
-  EXPECT_NE(message(p).find("q_min[1]"), std::string::npos) << message(p);
+  EXPECT_EQ(message(p), "q_min[1] = 0 must be < q_max[1] = 0");
   p = PlanarArmParams::uniform(3);
   p.torque_limit = Vector{{1.0, 0.0, 1.0}};
-  EXPECT_NE(message(p).find("torque_limit[1]"), std::string::npos) << message(p);
+  EXPECT_EQ(message(p), "torque_limit[1] = 0 must be > 0 (+inf for no limit)");
   p = PlanarArmParams::uniform(2);
   p.com = Vector::Zero(2);
   p.inertia = Vector::Zero(2);
-  EXPECT_NE(message(p).find("link 0"), std::string::npos) << message(p);
+  EXPECT_EQ(message(p),
+            "link 0: inertia + mass * com^2 + armature = 0 must be > 0 (M would be singular)");
   p = PlanarArmParams::uniform(1);
   p.lengths = Vector();
   EXPECT_NE(message(p).find("lengths"), std::string::npos) << message(p);
