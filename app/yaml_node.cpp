@@ -48,7 +48,15 @@ void YamlNode::fail(const std::string& key, const std::string& what) const {
   throw ScenarioError(where(n, key) + what);
 }
 
-void YamlNode::fail(const Error& error) const { throw ScenarioError(where(node_, "") + error.message); }
+void YamlNode::fail(const Error& error) const {
+  // a library message starts with the parameter's name ("kd[0] = -1 must be ..."): point at the
+  // line of that key when this node has it
+  const std::string& m = error.message;
+  const std::string key = m.substr(0, m.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_"));
+  YAML::Node at = node_;
+  if (!key.empty() && node_.IsMap() && node_[key].IsDefined()) at = node_[key];
+  throw ScenarioError(where(at, "") + m);
+}
 
 bool YamlNode::has(const std::string& key) const {
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();

@@ -1,0 +1,102 @@
+// The real-time contract: no heap allocation in reset() and update() after configure(), for every
+// controller registered in the app (so a new controller is covered as soon as it is registered).
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "app/registry.hpp"
+#include "robosmc/model/mujoco_model.hpp"
+#include "robosmc/model/planar_arm.hpp"
+#include "support/alloc_counter.hpp"
+
+namespace robosmc {
+namespace {
+
+/// Allocations made by `steps` reset+update calls of a configured controller.
+std::size_t allocations_in_loop(Controller& c, Eigen::Index n, int steps) {
+  JointState x(n);
+  Reference r(n);
+  Vector tau(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x.q[i] = 0.1 * static_cast<double>(i + 1);
+    r.q[i] = -0.05 * static_cast<double>(i);
+  }
+  test::AllocationScope scope;
+  c.reset(x, 0.0);
+  for (int k = 0; k < steps; ++k) {
+    const double t = 1e-3 * k;
+    r.q[0] = std::sin(t);
+    r.qdot[0] = std::cos(t);
+    x.q[0] += 1e-4;
+    c.update({t, x, r}, tau);
+    if (k == steps / 2) {  // the non-finite path too
+      x.q[0] = std::nan("");
+      c.update({t, x, r}, tau);
+      x.q[0] = 0.1;
+    }
+  }
+  return scope.count();
+}
+
+/// A controller that breaks the contract, to show the check can fail.
+class AllocatingController final : public Controller {
+ public:
+  void configure(Eigen::Index n) { set_dof(n); }
+  std::string_view type() const noexcept override { return "allocating"; }
+
+ protected:
+  void do_reset(const JointState&, double) noexcept override {}
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+    Vector e = in.reference.q - in.measured.q;  // a temporary vector: one allocation
+    tau = e;
+    return ControlStatus::ok;
+  }
+};
+
+struct PlantCase {
+  const char* name;
+  std::function<std::unique_ptr<RobotModel>()> model;
+};
+
+std::vector<PlantCase> plants() {
+  return {
+      {"planar_arm(3)",
+       [] { return std::make_unique<PlanarArm>(PlanarArmParams::uniform(3, 0.5, 2.0)); }},
+      {"panda",
+       [] { return MujocoModel::load(ROBOSMC_SOURCE_DIR "/robots/panda_arm_torque.xml"); }},
+  };
+}
+
+TEST(ControllerAllocation, DetectorCatchesAnAllocatingUpdate) {
+#ifndef ROBOSMC_ALLOC_COUNTER
+  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
+#endif
+  AllocatingController c;
+  c.configure(3);
+  EXPECT_GT(allocations_in_loop(c, 3, 10), 0u);
+}
+
+TEST(ControllerAllocation, NoRegisteredControllerAllocatesAfterConfigure) {
+#ifndef ROBOSMC_ALLOC_COUNTER
+  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
+#endif
+  ASSERT_FALSE(app::controller_types().empty());
+  for (const auto& plant : plants()) {
+    const Eigen::Index n = plant.model()->dof();
+    for (const auto& type : app::controller_types()) {
+      SCOPED_TRACE(std::string(plant.name) + ": " + type.type);
+      // the type's defaults, with gravity compensation on where the controller has it
+      YAML::Node node;
+      node["type"] = type.type;
+      if (type.type == "pd") node["gravity_compensation"] = true;
+      app::ControllerContext ctx{n, 1e-3, plant.model};
+      std::unique_ptr<Controller> c;
+      ASSERT_NO_THROW(c = app::make_controller(app::YamlNode(node, "", "test"), ctx));
+      ASSERT_TRUE(c && c->configured());
+      EXPECT_EQ(allocations_in_loop(*c, n, 200), 0u);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace robosmc
