@@ -116,4 +116,16 @@ double GrunwaldLetnikov::update(double sample) noexcept {
   return value_ = y;
 }
 
+double GrunwaldLetnikov::peek(double sample) const noexcept {
+  if (!configured_) return 0.0;
+  if (!std::isfinite(sample)) sample = last_input_;
+  const double x = params_.caputo ? sample - initial_ : sample;
+  // the sum as update() would form it: x at j = 0, then the history (newest first from pos_)
+  const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(steps_ + 1, capacity_));
+  const double sum = x + (n > 1 ? detail::dot(weights_.data() + 1, buffer_.data() + pos_, n - 1)
+                                : 0.0);
+  const double y = detail::scale_by_step(sum, scale_, divide_);
+  return std::isfinite(y) ? y : value_;
+}
+
 }  // namespace robosmc

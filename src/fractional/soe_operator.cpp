@@ -19,6 +19,7 @@ constexpr std::size_t kExhaustive = 4096;  // weights checked one by one up to h
 constexpr double kGridRatio = 1.002;       // then on a geometric grid
 constexpr double kTau = 2.0;               // nodes with s < kTau / L are lumped
 constexpr std::size_t kPad = 4;            // exponentials padded to a multiple of this
+constexpr double kWeightShare = 0.25;      // weights are fitted to this share of the tolerance
 
 // ln(Γ(j + a) / Γ(j + b)) for large j: (a − b) ln j + Σ_{n=2}^{7} d_n j^{1−n} with
 // d_n = (−1)^n (B_n(a) − B_n(b)) / (n (n − 1)), B_n the Bernoulli polynomials (DLMF 5.11.13)
@@ -195,8 +196,8 @@ MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact
   if (!(order > -1.0 && order < 0.0))
     return Error{"order = " + number(order) + " must be in (-1, 0) (SoeOperator reduces any order "
                  "to this range with exact differences or sums)"};
-  if (!(tolerance >= 1e-12 && tolerance <= 0.1))
-    return Error{"tolerance = " + number(tolerance) + " must be in [1e-12, 0.1]"};
+  if (!(tolerance >= 1e-13 && tolerance <= 0.1))
+    return Error{"tolerance = " + number(tolerance) + " must be in [1e-13, 0.1]"};
   if (exact_terms < 1 || exact_terms > kExhaustive)
     return Error{"exact_terms = " + std::to_string(exact_terms) + " must be in [1, 4096]"};
   if (max_history > (std::size_t{1} << 40))
@@ -245,8 +246,8 @@ MaybeError SoeParams::validate() const {
   if (!std::isfinite(order) || std::abs(order) > 10.0)
     return Error{"order = " + number(order) + " must be finite and in [-10, 10]"};
   if (auto e = require_positive("sample_time", sample_time)) return e;
-  if (!(tolerance >= 1e-12 && tolerance <= 0.1))
-    return Error{"tolerance = " + number(tolerance) + " must be in [1e-12, 0.1]"};
+  if (!(tolerance >= 1e-11 && tolerance <= 0.1))
+    return Error{"tolerance = " + number(tolerance) + " must be in [1e-11, 0.1]"};
   if (max_history < 1 || max_history > (std::size_t{1} << 40))
     return Error{"max_history = " + std::to_string(max_history) + " must be in [1, 2^40]"};
   if (exact_terms < 1 || exact_terms > kExhaustive)
@@ -267,8 +268,8 @@ MaybeError SoeOperator::configure(const SoeParams& params) {
   ExponentialSum sum;
   sum.order = p;
   if (p != 0.0) {
-    if (auto e = fit_exponential_sum(p, params.tolerance, params.exact_terms, params.max_history,
-                                     sum))
+    if (auto e = fit_exponential_sum(p, kWeightShare * params.tolerance, params.exact_terms,
+                                     params.max_history, sum))
       return with_context(e, "SoeOperator: ");
   }
   params_ = params;
@@ -326,48 +327,15 @@ double SoeOperator::update(double sample) noexcept {
     ++non_finite_;
   }
   last_input_ = sample;
-  double g = params_.caputo ? sample - initial_ : sample;
+  const double g = integer_part(sample, level_.data(), level_c_.data());
 
-  // integer part: m backward differences / h, or |m| running sums · h (compensated)
-  if (m_ > 0) {
-    for (double& prev : level_) {
-      const double d = (g - prev) / h_;
-      prev = g;
-      g = d;
-    }
-  } else if (m_ < 0) {
-    for (std::size_t l = 0; l < level_.size(); ++l) {
-      const double y = g * h_ - level_c_[l];
-      const double t = level_[l] + y;
-      level_c_[l] = (t - level_[l]) - y;
-      level_[l] = t;
-      g = t;
-    }
-  }
-
-  // the sample leaving the exact window feeds the history sums
+  // the sample leaving the exact window feeds the history sums; then g joins the window
   const double leaving = ring_[pos_ + k0_ - 1];
+  const double y = fractional_part(g, leaving, hist_.data());
   pos_ = pos_ == 0 ? k0_ - 1 : pos_ - 1;
   ring_[pos_] = g;
   ring_[pos_ + k0_] = g;
   ++steps_;
-
-  // exact window: Σ_{j < K0} w_j^{(p)} g_{k−j}
-  double sum = detail::dot(window_w_.data(), ring_.data() + pos_, k0_);
-  // tail: H_i ← e^{−s_i} H_i + g_{k−K0};  Σ_i c_i e^{−s_i K0} H_i
-  const std::size_t n = a_.size();
-  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
-  for (std::size_t i = 0; i < n; i += 4) {
-    hist_[i] = a_[i] * hist_[i] + leaving;
-    hist_[i + 1] = a_[i + 1] * hist_[i + 1] + leaving;
-    hist_[i + 2] = a_[i + 2] * hist_[i + 2] + leaving;
-    hist_[i + 3] = a_[i + 3] * hist_[i + 3] + leaving;
-    t0 += b_[i] * hist_[i];
-    t1 += b_[i + 1] * hist_[i + 1];
-    t2 += b_[i + 2] * hist_[i + 2];
-    t3 += b_[i + 3] * hist_[i + 3];
-  }
-  sum += (t0 + t1) + (t2 + t3);
 
   // error-bound bookkeeping (three flops): Σ_{j=K0}^{k} w_j^{(p)} and max |g|
   const std::uint64_t k = steps_ - 1;
@@ -381,7 +349,6 @@ double SoeOperator::update(double sample) noexcept {
     if (status == FractionalStatus::ok) status = FractionalStatus::beyond_memory;
   }
 
-  const double y = sum * scale_;
   if (!std::isfinite(y)) {
     status_ = FractionalStatus::output_not_finite;
     return value_;
@@ -390,11 +357,70 @@ double SoeOperator::update(double sample) noexcept {
   return value_ = y;
 }
 
+double SoeOperator::integer_part(double sample, double* level, double* level_c) const noexcept {
+  double g = params_.caputo ? sample - initial_ : sample;
+  const std::size_t levels = level_.size();
+  if (m_ > 0) {
+    // m backward differences / h
+    for (std::size_t l = 0; l < levels; ++l) {
+      const double d = (g - level_[l]) / h_;
+      level[l] = g;
+      g = d;
+    }
+  } else if (m_ < 0) {
+    // |m| running sums · h, compensated (Kahan)
+    for (std::size_t l = 0; l < levels; ++l) {
+      const double y = g * h_ - level_c_[l];
+      const double t = level_[l] + y;
+      level_c[l] = (t - level_[l]) - y;
+      level[l] = t;
+      g = t;
+    }
+  }
+  return g;
+}
+
+double SoeOperator::fractional_part(double g, double leaving, double* hist) const noexcept {
+  // exact window Σ_{j < K0} w_j^{(p)} g_{k−j}: g at j = 0, then g_{k−1} … from the ring
+  double sum = g + (k0_ > 1 ? detail::dot(window_w_.data() + 1, ring_.data() + pos_, k0_ - 1)
+                            : 0.0);
+  // tail: H_i ← e^{−s_i} H_i + g_{k−K0};  Σ_i c_i e^{−s_i K0} H_i
+  const std::size_t n = a_.size();
+  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+  for (std::size_t i = 0; i < n; i += 4) {
+    const double h0 = a_[i] * hist_[i] + leaving;
+    const double h1 = a_[i + 1] * hist_[i + 1] + leaving;
+    const double h2 = a_[i + 2] * hist_[i + 2] + leaving;
+    const double h3 = a_[i + 3] * hist_[i + 3] + leaving;
+    t0 += b_[i] * h0;
+    t1 += b_[i + 1] * h1;
+    t2 += b_[i + 2] * h2;
+    t3 += b_[i + 3] * h3;
+    if (hist != nullptr) {
+      hist[i] = h0;
+      hist[i + 1] = h1;
+      hist[i + 2] = h2;
+      hist[i + 3] = h3;
+    }
+  }
+  sum += (t0 + t1) + (t2 + t3);
+  return sum * scale_;
+}
+
+double SoeOperator::peek(double sample) const noexcept {
+  if (!configured_) return 0.0;
+  if (!std::isfinite(sample)) sample = last_input_;
+  double level[10], level_c[10];  // |m| <= 10
+  const double g = integer_part(sample, level, level_c);
+  const double y = fractional_part(g, ring_[pos_ + k0_ - 1], nullptr);
+  return std::isfinite(y) ? y : value_;
+}
+
 double SoeOperator::error_bound() const noexcept {
   if (!configured_) return 0.0;
   if (steps_ > sum_.max_history + 1 && sum_.exponents.size() > 0)
     return std::numeric_limits<double>::infinity();
-  return params_.tolerance * scale_ * g_max_ * tail_weight_sum_;
+  return kWeightShare * params_.tolerance * scale_ * g_max_ * tail_weight_sum_;
 }
 
 }  // namespace robosmc

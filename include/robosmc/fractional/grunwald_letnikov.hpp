@@ -106,6 +106,11 @@ class GrunwaldLetnikov {
   /// Pushes the sample f_k and returns y_k. Real-time safe: noexcept, no allocation.
   double update(double sample) noexcept;
 
+  /// The value update(sample) would return, without changing the state: for implicit schemes,
+  /// which solve for the new sample (the operator is affine in it, with slope h^{−q} w_0 = h^{−q}).
+  /// Real-time safe.
+  double peek(double sample) const noexcept;
+
   /// y_k of the last update() (0 after reset).
   double value() const noexcept { return value_; }
   FractionalStatus status() const noexcept { return status_; }

@@ -32,17 +32,19 @@
 /// s_i < 1/L (where e^{−s_i j} is nearly constant for j ≤ L) are lumped into a few Gauss nodes of
 /// their discrete measure (Lanczos), and the far-left geometric tail is summed in closed form.
 /// Δu is then refined until the measured maximum of |ŵ_j − w_j| / w_j over K0 ≤ j ≤ L is at most
-/// the tolerance (all j ≤ 4096, then a geometric grid of ratio 1.002; the exact w_j from the
+/// ε_w = tolerance / 4 (all j ≤ 4096, then a geometric grid of ratio 1.002; the exact w_j from the
 /// recursion in long double, and for j > 4096 from the asymptotic expansion of Γ(j−p)/Γ(j+1)).
 /// The first K0 weights are applied exactly to the last K0 samples (a short exact window).
 ///
-/// **Error (the guarantee).** With ε = tolerance, for every step k ≤ L
+/// **Error (the guarantee).** With ε_w = tolerance / 4, for every step k ≤ L
 /// \f[
-///   |y_k - y^{GL}_k| \le \varepsilon\, h^{-p} \sum_{j=K_0}^{k} w^{(p)}_j |g_{k-j}|
-///   \le \varepsilon\, h^{-p} \max_{i \le k} |g_i| \sum_{j=K_0}^{k} w^{(p)}_j ,
+///   |y_k - y^{GL}_k| \le \varepsilon_w\, h^{-p} \sum_{j=K_0}^{k} w^{(p)}_j |g_{k-j}|
+///   \le \varepsilon_w\, h^{-p} \max_{i \le k} |g_i| \sum_{j=K_0}^{k} w^{(p)}_j ,
 /// \f]
-/// plus rounding; error_bound() returns the right-hand bound for the last step. On smooth signals
-/// the measured relative error max|y − y^GL| / max|y^GL| is well below ε (docs/fractional.md).
+/// plus rounding; error_bound() returns the right-hand bound for the last step. The share 1/4 is
+/// there so that the relative error the issue measures, max_k |y_k − y^GL_k| / max_k |y^GL_k|,
+/// stays below the tolerance on smooth signals (sin 2πt, t², 1 − e^{−t} at 2 ms over 10⁶ steps:
+/// measured 0.1–0.35 × tolerance; with ε_w = tolerance it reached 1.3 × on sin 2πt, q = 0.3).
 /// Past L samples the tail weights decay faster than w_j (the slowest exponential is about
 /// e^{−j/L}): the operator keeps running, status() reports beyond_memory, error_bound() is +∞.
 ///
@@ -71,7 +73,7 @@
 namespace robosmc {
 
 /// ŵ_j = Σ_i c_i e^{−s_i j}, an approximation of the GL weights w_j^{(p)}, p ∈ (−1, 0), for
-/// K0 ≤ j ≤ L with relative error max_relative_error.
+/// K0 ≤ j ≤ L with relative error max_relative_error (SoeOperator fits it to tolerance / 4).
 struct ExponentialSum {
   double order = 0.0;                ///< p [-]
   std::size_t exact_terms = 0;       ///< K0 [samples]
@@ -92,8 +94,8 @@ MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact
 struct SoeParams {
   double order = 0.5;                   ///< q [-]; |q| <= 10
   double sample_time = 2e-3;            ///< h [s], > 0
-  double tolerance = 1e-6;              ///< ε: bound on every tail weight's relative error [-],
-                                        ///< in [1e-12, 0.1]
+  double tolerance = 1e-6;              ///< relative error target [-], in [1e-11, 0.1]: the tail
+                                        ///< weights are fitted to tolerance / 4 (relative)
   std::size_t max_history = 1'000'000;  ///< L: the bound holds up to L samples since reset
   std::size_t exact_terms = 8;          ///< K0: weights applied exactly, in [1, 4096]
   bool caputo = false;                  ///< subtract the initial value (Property 2); q > 0
@@ -118,6 +120,10 @@ class SoeOperator {
   /// Pushes f_k, returns y_k. Real-time safe: noexcept, no allocation, fixed cost.
   double update(double sample) noexcept;
 
+  /// The value update(sample) would return, without changing the state (for implicit schemes:
+  /// the value is affine in the sample). Real-time safe.
+  double peek(double sample) const noexcept;
+
   double value() const noexcept { return value_; }
   FractionalStatus status() const noexcept { return status_; }
   bool configured() const noexcept { return configured_; }
@@ -130,7 +136,7 @@ class SoeOperator {
   /// m = ⌈q⌉: backward differences (m > 0) or running sums (m < 0) applied before the sum.
   int integer_steps() const noexcept { return m_; }
 
-  /// The bound ε h^{−p} max|g| Σ_{j=K0}^{k} w_j^{(p)} on |value() − full-memory GL| for the last
+  /// The bound ε_w h^{−p} max|g| Σ_{j=K0}^{k} w_j^{(p)} on |value() − full-memory GL| for the last
   /// step (rounding not included); +∞ past max_history. Real-time safe.
   double error_bound() const noexcept;
 
@@ -151,6 +157,12 @@ class SoeOperator {
   std::vector<double> a_, b_, hist_;  // e^{−s_i}, c_i e^{−s_i K0}, history sums (padded)
   std::vector<double> level_;         // per integer step: previous input (∇) or running sum (Σ)
   std::vector<double> level_c_;       // Kahan compensation of the running sums
+
+  // g_k from the sample (integer steps); writes the new level state into level/level_c
+  double integer_part(double sample, double* level, double* level_c) const noexcept;
+  // h^{−p} (window + tail) for the new g before it is pushed; the history sums after the step
+  // go into hist (nullptr: not stored)
+  double fractional_part(double g, double leaving, double* hist) const noexcept;
   double h_ = 0.0;
   double scale_ = 1.0;            // h^{−p}
   double initial_ = 0.0;
