@@ -33,6 +33,23 @@ foreach(src ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
-  add_subdirectory(packaging)
+
+# The installed package, consumed by an outside project (tests/packaging).
+add_test(NAME packaging.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/packaging -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
+set_tests_properties(packaging.find_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The command-line tool itself: exit statuses and messages of the contract.
+function(robosmc_cli_test name status regex)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:robosmc_cli>;${ARGN}"
+           -DSTATUS=${status} "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+endfunction()
+if(TARGET robosmc_cli)
+  robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
+                   run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)
+  robosmc_cli_test(list 0 "computed_torque.*basics/planar2" list)
+  robosmc_cli_test(version 0 "0\\.1\\.0" --version)
 endif()

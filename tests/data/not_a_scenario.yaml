@@ -1,0 +1,3 @@
+name: broken
+plantt:
+  type: planar_arm
