@@ -14,5 +14,6 @@ inline constexpr int kExitBadInput = 2;   ///< bad scenario file, value or argum
 
 void add_list_command(CLI::App& cli, int& exit_code);
 void add_run_command(CLI::App& cli, int& exit_code);
+void add_reproduce_command(CLI::App& cli, int& exit_code);
 
 }  // namespace robosmc::app

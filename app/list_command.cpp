@@ -27,6 +27,8 @@ void print_list(std::ostream& out) {
   for (const auto& p : plant_types()) row(p.type, p.description);
   out << "trajectories:\n";
   for (const auto& t : trajectory_types()) row(t.type, t.description);
+  out << "reproductions (robosmc reproduce PAPER):\n";
+  for (const auto& r : reproductions()) row(r.paper, r.description);
   out << "scenarios (" << scenarios_dir() << "):\n";
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(scenarios_dir()))

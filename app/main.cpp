@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = robosmc::app::kExitOk;
   robosmc::app::add_list_command(cli, exit_code);
   robosmc::app::add_run_command(cli, exit_code);
+  robosmc::app::add_reproduce_command(cli, exit_code);
   robosmc::app::add_fracdiff_command(cli, exit_code);
   try {
     cli.parse(argc, argv);

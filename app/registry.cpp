@@ -109,13 +109,30 @@ std::unique_ptr<Controller> computed_torque(const YamlNode& node, const Controll
 
 }  // namespace
 
+/// The baseline entries followed by each paper's, in a fixed order.
+template <typename T>
+std::vector<T> with_papers(std::vector<T> base, std::vector<T> RegistryPart::*member) {
+  for (auto part : {wang2020_registry(), galicki2015_registry(), ferrara2015_registry()})
+    for (auto& entry : part.*member) base.push_back(std::move(entry));
+  return base;
+}
+
 const std::vector<PlantType>& plant_types() {
-  static const std::vector<PlantType> types = {
-      {"planar_arm", "planar n-link revolute arm with uniform links (analytic, RK4)", planar_arm,
-       false},
-      {"mujoco", "any MJCF or URDF model, simulated by MuJoCo (file: path)", mujoco_model, true},
-  };
+  static const std::vector<PlantType> types = with_papers<PlantType>(
+      {
+          {"planar_arm", "planar n-link revolute arm with uniform links (analytic, RK4)",
+           planar_arm, false},
+          {"mujoco", "any MJCF or URDF model, simulated by MuJoCo (file: path)", mujoco_model,
+           true},
+      },
+      &RegistryPart::plants);
   return types;
+}
+
+const std::vector<Reproduction>& reproductions() {
+  static const std::vector<Reproduction> papers =
+      with_papers<Reproduction>({}, &RegistryPart::reproductions);
+  return papers;
 }
 
 const PlantType& plant_type(const YamlNode& node) { return find_type(plant_types(), node, "plant"); }
@@ -191,12 +208,14 @@ std::unique_ptr<Trajectory> make_trajectory(const YamlNode& node, const Vector& 
 }
 
 const std::vector<ControllerType>& controller_types() {
-  static const std::vector<ControllerType> types = {
-      {"zero_torque", "tau = 0 (for validating a plant model)", zero_torque},
-      {"pd", "joint PD, optional gravity compensation from the nominal model", pd},
-      {"computed_torque", "inverse dynamics of the nominal model with PD on the acceleration",
-       computed_torque},
-  };
+  static const std::vector<ControllerType> types = with_papers<ControllerType>(
+      {
+          {"zero_torque", "tau = 0 (for validating a plant model)", zero_torque},
+          {"pd", "joint PD, optional gravity compensation from the nominal model", pd},
+          {"computed_torque", "inverse dynamics of the nominal model with PD on the acceleration",
+           computed_torque},
+      },
+      &RegistryPart::controllers);
   return types;
 }
 

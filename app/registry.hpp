@@ -4,6 +4,7 @@
 /// from its YAML node. Adding a controller to robosmc = one entry in controller_types().
 
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,5 +61,29 @@ struct ControllerType {
 const std::vector<ControllerType>& controller_types();
 /// Builds one controller from its node (`type:` selects the entry). Throws ScenarioError.
 std::unique_ptr<Controller> make_controller(const YamlNode& node, const ControllerContext& context);
+
+// ---- paper reproductions -----------------------------------------------------------------------
+
+/// `robosmc reproduce PAPER`: runs the paper's bundled scenarios, prints its table with our numbers
+/// beside the published ones and a verdict per claim. Returns an exit status.
+struct Reproduction {
+  std::string paper;  ///< e.g. "wang2020"
+  std::string description;
+  std::function<int(const std::string& out_dir, std::ostream& out, std::ostream& err)> run;
+};
+const std::vector<Reproduction>& reproductions();
+
+// ---- what each paper adds ----------------------------------------------------------------------
+
+/// The plants, controllers and reproduction one paper brings; each paper's app/<paper>.cpp defines
+/// its function, so adding a paper's pieces never edits another paper's file.
+struct RegistryPart {
+  std::vector<PlantType> plants;
+  std::vector<ControllerType> controllers;
+  std::vector<Reproduction> reproductions;
+};
+RegistryPart wang2020_registry();     ///< app/wang2020.cpp
+RegistryPart galicki2015_registry();  ///< app/galicki2015.cpp
+RegistryPart ferrara2015_registry();  ///< app/ferrara2015.cpp
 
 }  // namespace robosmc::app
