@@ -42,8 +42,8 @@ void print_list(std::ostream& out) {
     } catch (const std::exception& e) {
       description = std::string("(does not parse: ") + e.what() + ")";
     }
-    const auto first_line = description.substr(0, description.find('\n'));
-    row(std::filesystem::relative(f, scenarios_dir()).string(), first_line);
+    out << "  " << std::filesystem::relative(f, scenarios_dir()).string() << '\n';
+    if (!description.empty()) out << "      " << description.substr(0, description.find('\n')) << '\n';
   }
 }
 
