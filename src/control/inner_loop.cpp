@@ -1,0 +1,69 @@
+#include "robosmc/control/inner_loop.hpp"
+
+#include <cmath>
+
+namespace robosmc {
+
+MaybeError InnerLoopParams::validate() const {
+  if (!std::isfinite(scale)) return Error{"inner_loop.scale must be finite"};
+  return std::nullopt;
+}
+
+MaybeError InnerLoopController::configure_inner_loop(const InnerLoopParams& params,
+                                                     std::unique_ptr<RobotModel> model,
+                                                     std::vector<std::string> signal_names) {
+  if (!model) return Error{"the inner loop tau = B(q) u + n_hat needs the controller's model"};
+  if (auto err = params.validate()) return err;
+  const Eigen::Index n = model->dof();
+  inner_ = params;
+  model_ = std::move(model);
+  B_ = Matrix::Zero(n, n);
+  u_ = n_hat_ = friction_ = Vector::Zero(n);
+  set_dof(n, std::move(signal_names));
+  return std::nullopt;
+}
+
+ControlStatus InnerLoopController::compute(const ControlInput& in,
+                                           Eigen::Ref<Vector> tau) noexcept {
+  const ControlStatus status = acceleration(in, u_);
+  const Vector& q = in.measured.q;
+  const Vector& qdot = in.measured.qdot;
+  // n_hat: the modelled part of n(q, q̇), Ferrara 2015 eq. (33)
+  n_hat_.setZero();
+  if (inner_.coriolis_gravity) model_->bias(q, qdot, n_hat_);
+  const Vector& fv = model_->viscous_friction();
+  const Vector& fs = model_->coulomb_friction();
+  for (Eigen::Index i = 0; i < n_hat_.size(); ++i) {
+    if (inner_.viscous_friction) n_hat_[i] += fv[i] * qdot[i];
+    if (inner_.static_friction) n_hat_[i] += fs[i] * ((qdot[i] > 0.0) - (qdot[i] < 0.0));
+  }
+  model_->mass_matrix(q, B_);
+  tau.noalias() = B_ * u_;
+  tau += inner_.scale * n_hat_;
+  return status;
+}
+
+MaybeError InnerLoopPdParams::validate(Eigen::Index dof) const {
+  return first_error(require_size("kp", kp, dof), require_size("kd", kd, dof),
+                     require_positive("kp", kp), require_nonnegative("kd", kd),
+                     inner_loop.validate());
+}
+
+MaybeError InnerLoopPdController::configure(const InnerLoopPdParams& params,
+                                            std::unique_ptr<RobotModel> model) {
+  if (!model) return Error{"inner_loop_pd needs the controller's model"};
+  if (auto err = params.validate(model->dof())) return err;
+  params_ = params;
+  return configure_inner_loop(params.inner_loop, std::move(model));
+}
+
+ControlStatus InnerLoopPdController::acceleration(const ControlInput& in,
+                                                  Eigen::Ref<Vector> u) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  u = params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
+  if (params_.feedforward) u += r.qddot;
+  return ControlStatus::ok;
+}
+
+}  // namespace robosmc
