@@ -1,0 +1,43 @@
+# Ferrara & Incremona 2015, simulation setting (Sec. IV-C, Table I).
+# STAND-INS (not published; NOTES.md §3): the COMAU SMART3-S2 model parameters (plant
+# comau_smart3: Smart SiX lengths, masses (20, 12, 3) kg, 1 kg·m² rotor inertia,
+# F_v = diag(10, 10, 3), F_s = diag(10, 10, 3)); the cubic's duration (2 s, ending at t_f); the run
+# length (3 s); the PD gains (the paper gives none); the differentiator's L (default 2 U_max).
+name: ferrara2015_table1_held_noise
+description: >-
+  COMAU SMART3-S2 stand-in, Table I gains, cubic (0,0,0) -> (pi/6, pi/4, -pi/4) in 2 s, uniform
+  acceleration noise |eta| <= (20, 80, 100) redrawn every 1 ms sample and held (the paper's model).
+plant:
+  type: comau_smart3       # stand-in parameters (see the header)
+trajectory:
+  type: cubic
+  q1: [0.5235987755982988, 0.7853981633974483, -0.7853981633974483]  # (pi/6, pi/4, -pi/4)
+  t0: 0.0
+  duration: 2.0            # s, stand-in (the paper does not give it)
+sample_time: 0.001         # s, t_s
+duration: 3.0              # s, stand-in
+substeps: 10
+seed: 1
+acceleration_perturbations:
+  # eta of (34): uniform in +-bound, a new draw every sample, held (Ferrara 2015, (40)-(42))
+  - kind: uniform
+    amplitude: [20.0, 80.0, 100.0]   # rad/s^2
+controllers:
+  - name: pd
+    type: inner_loop_pd
+    kp: 100.0     # 1/s^2, stand-in: double pole at -10 rad/s = m of the sliding surfaces
+    kd: 20.0      # 1/s
+  - name: ssosm
+    type: ssosm
+    m: 10.0
+    alpha_star: 0.9
+    u_max: [630.0, 2130.0, 10250.0]  # Table I
+    t0: 0.1
+  - name: issosm
+    type: issosm
+    m: 10.0
+    alpha_star: 0.9
+    u_max: [630.0, 2130.0, 10250.0]  # Table I
+    t0: 0.1
+    tf: 2.0
+    sdot_start: differentiator

@@ -1,0 +1,314 @@
+#include "robosmc/control/suboptimal.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace robosmc {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+double sgn(double v) noexcept { return (v > 0.0) - (v < 0.0); }
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+// ---- condition (13) ----------------------------------------------------------------------------
+
+double suboptimal_u_max_bound(double alpha_star, double f0, double g1, double g2) noexcept {
+  // Ferrara 2015, eq. (13)
+  return std::max(f0 / (alpha_star * g1), 4.0 * f0 / (3.0 * g1 - alpha_star * g2));
+}
+
+MaybeError check_suboptimal_condition(double alpha_star, double u_max, double f0, double g1,
+                                      double g2, std::string_view label) {
+  const std::string l(label);
+  if (!(g1 > 0.0) || !(g2 >= g1) || !std::isfinite(g2))
+    return Error{"g1 = " + num(g1) + ", g2 = " + num(g2) + " must satisfy 0 < g1 <= g2 (eq. (3))"};
+  if (!(f0 >= 0.0) || !std::isfinite(f0))
+    return Error{"perturbation_bound" + l + " = " + num(f0) + " must be >= 0 and finite"};
+  const double alpha_limit = std::min(1.0, 3.0 * g1 / g2);
+  const bool open_top = 3.0 * g1 / g2 <= 1.0;  // (0, 3 G1/G2) is open at its end
+  if (!(alpha_star > 0.0) || alpha_star > alpha_limit || (open_top && alpha_star >= alpha_limit))
+    return Error{"alpha_star" + l + " = " + num(alpha_star) + " must be in (0, 1] ∩ (0, 3 g1/g2 = " +
+                 num(3.0 * g1 / g2) + ")"};
+  const double bound = suboptimal_u_max_bound(alpha_star, f0, g1, g2);
+  if (!(u_max > bound) || !std::isfinite(u_max))
+    return Error{"u_max" + l + " = " + num(u_max) + " must be > max(F0/(alpha* g1), 4 F0/(3 g1 - " +
+                 "alpha* g2)) = " + num(bound) + " (eq. (13) with F0 = " + num(f0) + ")"};
+  return std::nullopt;
+}
+
+MaybeError check_issosm_condition(double alpha_star, double u_max, double f0, double g1, double g2,
+                                  const TransientFunction& phi, std::string_view label) {
+  // the perturbation of Σ̈ = s̈ − φ̈ is F − φ̈ (NOTES.md §3)
+  return check_suboptimal_condition(alpha_star, u_max, f0 + phi.max_abs_second_derivative(), g1,
+                                    g2, label);
+}
+
+// ---- the scalar algorithm ----------------------------------------------------------------------
+
+MaybeError SuboptimalAlgorithmParams::validate() const {
+  if (!(alpha_star > 0.0 && alpha_star <= 1.0))
+    return Error{"alpha_star = " + num(alpha_star) + " must be in (0, 1]"};
+  return first_error(require_positive("u_max", u_max), require_nonnegative("dead_band", dead_band));
+}
+
+MaybeError SuboptimalAlgorithm::configure(const SuboptimalAlgorithmParams& params) {
+  if (auto err = params.validate()) return err;
+  p_ = params;
+  reset(0.0);
+  return std::nullopt;
+}
+
+void SuboptimalAlgorithm::reset(double xi1_t0) noexcept {
+  xi_max_ = xi1_t0;  // step 3
+  extremum_ = xi1_t0;
+  direction_ = 0;
+  alpha_ = 1.0;
+  latched_ = false;
+}
+
+double SuboptimalAlgorithm::update(double xi1, double xi2_estimate) noexcept {
+  // step 4: α* between ½ξ_max and ξ_max, else 1
+  alpha_ = (xi1 - 0.5 * xi_max_) * (xi_max_ - xi1) > 0.0 ? p_.alpha_star : 1.0;
+  // step 5: latch ξ_max at an extremum of ξ1
+  latched_ = false;
+  if (p_.peak_detection == PeakDetection::derivative_sign) {
+    const int d = static_cast<int>(sgn(xi2_estimate));
+    if (d != 0) {
+      if (direction_ != 0 && d != direction_) {
+        xi_max_ = xi1;
+        latched_ = true;
+      }
+      direction_ = d;
+    }
+  } else {
+    // running extremum since the last reversal; a retreat beyond the dead-band is a reversal
+    if (direction_ >= 0 && xi1 > extremum_) extremum_ = xi1;
+    if (direction_ <= 0 && xi1 < extremum_) extremum_ = xi1;
+    if (direction_ == 0) {
+      if (std::abs(xi1 - xi_max_) > p_.dead_band) direction_ = xi1 > xi_max_ ? 1 : -1;
+    } else if (direction_ * (extremum_ - xi1) > p_.dead_band) {
+      xi_max_ = extremum_;
+      latched_ = true;
+      direction_ = -direction_;
+      extremum_ = xi1;
+    }
+  }
+  // step 6: eq. (12)
+  return -alpha_ * p_.u_max * sgn(xi1 - 0.5 * xi_max_);
+}
+
+// ---- the transient function --------------------------------------------------------------------
+
+void TransientFunction::design(double s0, double sdot0, double t0, double tf) noexcept {
+  // Ferrara 2015, eqs. (19)–(20)
+  const double T = tf - t0;
+  t0_ = t0;
+  tf_ = tf;
+  c0_ = s0 / (T * T);
+  c1_ = sdot0 / (T * T) + 2.0 * s0 / (T * T * T);
+}
+
+double TransientFunction::value(double t) const noexcept {
+  if (t > tf_) return 0.0;
+  const double d = t - tf_;
+  return d * d * (c0_ + c1_ * (t - t0_));  // eq. (18)
+}
+
+double TransientFunction::derivative(double t) const noexcept {
+  if (t > tf_) return 0.0;
+  const double d = t - tf_;
+  return 2.0 * d * (c0_ + c1_ * (t - t0_)) + c1_ * d * d;
+}
+
+double TransientFunction::second_derivative(double t) const noexcept {
+  if (t > tf_) return 0.0;
+  return 2.0 * (c0_ + c1_ * (t - t0_)) + 4.0 * c1_ * (t - tf_);
+}
+
+double TransientFunction::max_abs_second_derivative() const noexcept {
+  return std::max(std::abs(second_derivative(t0_)), std::abs(second_derivative(tf_)));
+}
+
+// ---- the joint-space controllers ---------------------------------------------------------------
+
+SuboptimalParams SuboptimalParams::uniform(Eigen::Index n, double m, double alpha_star,
+                                           double u_max) {
+  SuboptimalParams p;
+  p.m = Vector::Constant(n, m);
+  p.alpha_star = Vector::Constant(n, alpha_star);
+  p.u_max = Vector::Constant(n, u_max);
+  return p;
+}
+
+SuboptimalParams SuboptimalParams::table_one() {
+  SuboptimalParams p = uniform(3);
+  p.u_max = Vector{{630.0, 2130.0, 10250.0}};  // Ferrara 2015, Table I
+  return p;
+}
+
+SuboptimalParams SuboptimalParams::table_two() {
+  SuboptimalParams p = uniform(3);
+  p.u_max = Vector{{630.0, 1820.0, 15230.0}};  // Ferrara 2015, Table II
+  return p;
+}
+
+MaybeError SuboptimalParams::validate(Eigen::Index dof) const {
+  if (auto err = first_error(
+          require_size("m", m, dof), require_positive("m", m), require_size("alpha_star", alpha_star, dof),
+          require_size("u_max", u_max, dof), require_positive("u_max", u_max),
+          require_nonnegative("t0", t0), inner_loop.validate()))
+    return err;
+  if (!(tf > t0) || !std::isfinite(tf))
+    return Error{"tf = " + num(tf) + " must be > t0 = " + num(t0)};
+  if (dead_band.size())
+    if (auto err = first_error(require_size("dead_band", dead_band, dof),
+                               require_nonnegative("dead_band", dead_band)))
+      return err;
+  if (lipschitz.size())
+    if (auto err = first_error(require_size("lipschitz", lipschitz, dof),
+                               require_positive("lipschitz", lipschitz)))
+      return err;
+  if (perturbation_bound.size())
+    if (auto err = require_size("perturbation_bound", perturbation_bound, dof)) return err;
+  for (Eigen::Index i = 0; i < dof; ++i) {
+    const double f0 = perturbation_bound.size() ? perturbation_bound[i] : 0.0;
+    if (!perturbation_bound.size() && !(u_max[i] > 0.0)) continue;
+    // with F0 = 0 this checks α* and G only (U_max > 0 already holds)
+    if (auto err = check_suboptimal_condition(alpha_star[i], u_max[i], f0, g1, g2,
+                                              "[" + std::to_string(i) + "]"))
+      return err;
+  }
+  return std::nullopt;
+}
+
+MaybeError SuboptimalController::configure(const SuboptimalParams& params,
+                                           std::unique_ptr<RobotModel> model, double sample_time) {
+  if (!model) return Error{std::string(type()) + " needs the controller's model"};
+  const Eigen::Index n = model->dof();
+  if (auto err = params.validate(n)) return err;
+  if (auto err = require_positive("sample_time", sample_time)) return err;
+  params_ = params;
+  h_ = sample_time;
+  lipschitz_ = params.lipschitz.size() ? params.lipschitz : Vector(2.0 * params.u_max);
+  algorithm_.assign(size_t(n), SuboptimalAlgorithm{});
+  differentiator_.assign(size_t(n), LevantDifferentiator{});
+  phi_.assign(size_t(n), TransientFunction{});
+  for (Eigen::Index i = 0; i < n; ++i) {
+    SuboptimalAlgorithmParams a;
+    a.alpha_star = params.alpha_star[i];
+    a.u_max = params.u_max[i];
+    a.peak_detection = params.peak_detection;
+    a.dead_band = params.dead_band.size() ? params.dead_band[i] : 0.0;
+    if (auto err = algorithm_[size_t(i)].configure(a))
+      return with_context(err, "joint " + std::to_string(i));
+    // Levant's first-order differentiator on s, eqs. (21)–(22)
+    LevantParams d;
+    d.order = 1;
+    d.lipschitz = lipschitz_[i];
+    d.discretization = params.discretization;
+    d.sample_time = sample_time;
+    if (auto err = differentiator_[size_t(i)].configure(d))
+      return with_context(err, "differentiator " + std::to_string(i));
+  }
+  s_ = s_prev_ = xi1_ = sdot_hat_ = u_ = s_t0_ = sdot_t0_ = Vector::Zero(n);
+  margin_ = Vector::Constant(n, kNaN);
+  std::vector<std::string> names;
+  for (const char* base : {"s_", "xi1_", "xi_max_", "sdot_hat_", "u_"})
+    for (Eigen::Index i = 0; i < n; ++i) names.push_back(base + std::to_string(i + 1));
+  return configure_inner_loop(params.inner_loop, std::move(model), std::move(names));
+}
+
+void SuboptimalController::do_reset(const JointState&, double) noexcept {
+  first_sample_ = true;
+  started_ = false;
+  s_.setZero();
+  s_prev_.setZero();
+  xi1_.setZero();
+  sdot_hat_.setZero();
+  u_.setZero();
+  s_t0_.setZero();
+  sdot_t0_.setZero();
+  margin_.setConstant(kNaN);
+  for (auto& a : algorithm_) a.reset(0.0);
+}
+
+void SuboptimalController::start(double t) noexcept {
+  const bool integral = variant_ == SuboptimalVariant::integral;
+  for (size_t i = 0; i < algorithm_.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    double sdot0 = sdot_hat_[k];
+    if (params_.sdot_start != SlidingRateAtStart::differentiator) {
+      // Remark 2: restart the differentiator at t0 from s(t0) and the chosen ṡ(t0)
+      sdot0 = params_.sdot_start == SlidingRateAtStart::zero ? 0.0 : (s_[k] - s_prev_[k]) / h_;
+      const std::array<double, 1> z1{sdot0};
+      differentiator_[i].reset(s_[k], z1);
+      sdot_hat_[k] = sdot0;
+    }
+    s_t0_[k] = s_[k];
+    sdot_t0_[k] = sdot0;
+    // φ(t0) = s(t0), φ̇(t0) = ṡ(t0): Σ(t0) = 0 (ISSOSM); SSOSM has φ ≡ 0
+    phi_[i].design(integral ? s_[k] : 0.0, integral ? sdot0 : 0.0, t, params_.tf);
+    algorithm_[i].reset(s_[k] - phi_[i].value(t));
+    const double f0 = params_.perturbation_bound.size() ? params_.perturbation_bound[k] : 0.0;
+    const double bound = f0 + (integral ? phi_[i].max_abs_second_derivative() : 0.0);
+    margin_[k] = params_.u_max[k] -
+                 suboptimal_u_max_bound(params_.alpha_star[k], bound, params_.g1, params_.g2);
+  }
+  started_ = true;
+}
+
+ControlStatus SuboptimalController::acceleration(const ControlInput& in,
+                                                 Eigen::Ref<Vector> u) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  // s = m e + ė, e = q_d − q (36)
+  s_ = params_.m.cwiseProduct(r.q - x.q) + (r.qdot - x.qdot);
+  for (size_t i = 0; i < differentiator_.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    if (first_sample_) differentiator_[i].reset(s_[k]);
+    else differentiator_[i].update(s_[k]);
+    sdot_hat_[k] = differentiator_[i].z(1);
+  }
+  if (first_sample_) s_prev_ = s_;
+  first_sample_ = false;
+  if (!started_ && in.t >= params_.t0 - 0.5 * h_) start(in.t);
+  if (started_) {
+    for (size_t i = 0; i < algorithm_.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      // ξ1 = Σ = s − φ, its rate from the estimate of ṡ (Remark 1)
+      xi1_[k] = s_[k] - phi_[i].value(in.t);
+      const double xi2 = sdot_hat_[k] - phi_[i].derivative(in.t);
+      // s̈ = … − w (38): the plant's g is −1, so u̇ is the algorithm's w with the sign flipped
+      u_[k] -= h_ * algorithm_[i].update(xi1_[k], xi2);  // u = ∫ w dt (39)
+    }
+  } else {
+    xi1_ = s_;
+  }
+  s_prev_ = s_;
+  u = u_;
+  return ControlStatus::ok;
+}
+
+void SuboptimalController::signals(Eigen::Ref<Vector> out) const noexcept {
+  const Eigen::Index n = dof();
+  out.segment(0, n) = s_;
+  out.segment(n, n) = xi1_;
+  for (Eigen::Index i = 0; i < n; ++i) out[2 * n + i] = algorithm_[size_t(i)].xi_max();
+  out.segment(3 * n, n) = sdot_hat_;
+  out.segment(4 * n, n) = u_;
+}
+
+}  // namespace robosmc
