@@ -1,0 +1,279 @@
+// Galicki 2015's finite-time TSM controller, eq. (12), (14)–(17), (25)–(26).
+#include "robosmc/control/galicki_tsm.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace robosmc {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+// the real branch x^p = sign(x)|x|^p (Galicki 2015, Section 1)
+inline double rpow(double x, double p) noexcept { return std::copysign(std::pow(std::abs(x), p), x); }
+
+MaybeError require_greater(std::string_view name, double v, double lo, std::string_view why) {
+  if (std::isfinite(v) && v > lo) return std::nullopt;
+  return Error{std::string(name) + " = " + num(v) + " must be > " + num(lo) + " (" +
+               std::string(why) + ")"};
+}
+
+}  // namespace
+
+MaybeError GalickiTsmParams::validate(Eigen::Index dof) const {
+  if (auto e = first_error(
+          require_greater("lambda0", lambda0, 0.0, "Theorem 1"),
+          require_greater("lambda1", lambda1, 0.0, "Theorem 1"),
+          require_greater("lambda2", lambda2, 0.0, "Theorem 1"),
+          require_greater("Lambda", Lambda, 0.0, "Theorem 1"),
+          require_greater("kappa", kappa, 1.0, "Theorem 1"),
+          require_in("beta", beta, 0.0, 1.0, true, true), require_nonnegative("c1", c1),
+          require_nonnegative("c2", c2), require_nonnegative("c3", c3),
+          require_nonnegative("c4", c4), require_nonnegative("c5", c5),
+          require_nonnegative("alpha0_const", alpha0_const),
+          require_nonnegative("alpha0_position", alpha0_position),
+          require_nonnegative("alpha0_velocity", alpha0_velocity),
+          require_nonnegative("alpha1_const", alpha1_const),
+          require_nonnegative("alpha1_velocity", alpha1_velocity),
+          require_nonnegative("alpha1_acceleration", alpha1_acceleration),
+          require_positive("sample_time", sample_time), require_positive("gamma", gamma),
+          require_nonnegative("switch_time", switch_time)))
+    return e;
+  if (std::isnan(m_inv_min) != std::isnan(m_inv_max))
+    return Error{"m_inv_min and m_inv_max must both be given or both be NaN (from the model)"};
+  if (!std::isnan(m_inv_min)) {
+    if (auto e = require_positive("m_inv_min", m_inv_min)) return e;
+    if (!(m_inv_max >= m_inv_min) || !std::isfinite(m_inv_max))
+      return Error{"m_inv_max = " + num(m_inv_max) + " must be finite and >= m_inv_min = " +
+                   num(m_inv_min)};
+  }
+  if (!std::isnan(lipschitz))
+    if (auto e = require_positive("lipschitz", lipschitz)) return e;
+  if (initial_acceleration.size())
+    if (auto e = first_error(require_size("initial_acceleration", initial_acceleration, dof),
+                             require_finite("initial_acceleration", initial_acceleration)))
+      return e;
+  if (initial_torque.size())
+    if (auto e = first_error(require_size("initial_torque", initial_torque, dof),
+                             require_finite("initial_torque", initial_torque)))
+      return e;
+  return std::nullopt;
+}
+
+MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
+                                           std::unique_ptr<RobotModel> model) {
+  if (!model) return Error{"galicki_tsm needs the controller's nominal model"};
+  const Eigen::Index n = model->dof();
+  if (auto e = params.validate(n)) return e;
+  M_ = Mp_ = Mm_ = Matrix::Zero(n, n);
+
+  // λmin, λmax of M⁻¹ over the workspace: given, or sampled from the nominal model
+  double lo = params.m_inv_min, hi = params.m_inv_max;
+  if (std::isnan(lo)) {
+    std::mt19937 rng(20150101u);
+    lo = std::numeric_limits<double>::infinity();
+    hi = 0.0;
+    Vector q(n);
+    for (int k = 0; k < 512; ++k) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double a = std::isfinite(model->q_min()[i]) ? model->q_min()[i] : -M_PI;
+        const double b = std::isfinite(model->q_max()[i]) ? model->q_max()[i] : M_PI;
+        q[i] = k == 0 ? 0.5 * (a + b) : std::uniform_real_distribution<double>(a, b)(rng);
+      }
+      model->mass_matrix(q, M_);
+      Eigen::SelfAdjointEigenSolver<Matrix> eig(M_, Eigen::EigenvaluesOnly);
+      if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0.0))
+        return Error{"galicki_tsm: the nominal model's M(q) is not positive definite"};
+      lo = std::min(lo, 1.0 / eig.eigenvalues().maxCoeff());
+      hi = std::max(hi, 1.0 / eig.eigenvalues().minCoeff());
+    }
+  }
+  m_inv_min_ = lo;
+  m_inv_max_ = hi;
+  m_hat_ = 2.0 / (lo + hi);         // Galicki 2015, below eq. (9)
+  rho_ = (hi - lo) / (hi + lo);     // ρ < 1 whenever λmin > 0
+  if (!(rho_ < 1.0)) return Error{"rho = " + num(rho_) + " must be < 1 (eq. (9))"};
+
+  if (params.source == DerivativeSource::differentiator) {
+    LevantParams lp;
+    lp.order = 2;
+    lp.lipschitz = std::isnan(params.lipschitz) ? 1.0 : params.lipschitz;
+    if (params.differentiator_gains == DifferentiatorGains::printed)
+      lp.lambda = levant_recursive_coefficients(2);  // (1.1, 1.5, 2) as Galicki prints (25)
+    lp.discretization = params.differentiator_discretization;
+    lp.sample_time = params.sample_time;
+    if (auto e = diff_.configure(lp, n)) return with_context(e, "differentiator: ");
+  }
+
+  params_ = params;
+  model_ = std::move(model);
+  llt_ = Eigen::LLT<Matrix>(n);
+  for (Vector* x : {&v_, &integral_, &q0_, &q_prev_, &qdot_prev_, &qd_, &qdd_, &e_, &ed_, &edd_,
+                    &w_, &s_, &un_, &ur_, &vdot_, &F_, &a_now_, &a_prev_, &tmp_, &tmp2_, &qp_,
+                    &qm_, &vp_, &vm_, &hp_, &hm_})
+    *x = Vector::Zero(n);
+  diff_init_ = {Vector::Zero(n), Vector::Zero(n)};
+  std::vector<std::string> names;
+  for (Eigen::Index i = 1; i <= n; ++i) names.push_back("s_" + std::to_string(i));
+  names.push_back("K");
+  names.push_back("ur_norm");
+  for (Eigen::Index i = 1; i <= n; ++i) names.push_back("qdot_hat_" + std::to_string(i));
+  for (Eigen::Index i = 1; i <= n; ++i) names.push_back("qddot_hat_" + std::to_string(i));
+  names.push_back("L");
+  set_dof(n, std::move(names));
+  return std::nullopt;
+}
+
+void GalickiTsmController::model_acceleration(const Vector& q, const Vector& qdot,
+                                              const Vector& tau, Vector& qddot) noexcept {
+  // nominal q̈ = M⁻¹(τ − C q̇ − g), friction left out (unknown to the law)
+  model_->mass_matrix(q, M_);
+  model_->bias(q, qdot, hp_);
+  tmp_ = tau - hp_;
+  llt_.compute(M_);
+  qddot = llt_.solve(tmp_);
+}
+
+void GalickiTsmController::model_rate(const Vector& q, const Vector& qdot,
+                                      const Vector& qddot) noexcept {
+  // F̂ = d/dt [M(q) q̈ + h(q, q̇)] with q̈ frozen, by central differences along (q̇, q̈)
+  const double eps = 1e-6 / (1.0 + qdot.norm() + qddot.norm());
+  qp_ = q + eps * qdot;
+  qm_ = q - eps * qdot;
+  vp_ = qdot + eps * qddot;
+  vm_ = qdot - eps * qddot;
+  model_->mass_matrix(qp_, Mp_);
+  model_->mass_matrix(qm_, Mm_);
+  model_->bias(qp_, vp_, hp_);
+  model_->bias(qm_, vm_, hm_);
+  Mp_ -= Mm_;
+  F_.noalias() = Mp_ * qddot;
+  F_ += hp_ - hm_;
+  F_ /= 2.0 * eps;
+}
+
+void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
+  t0_ = t0;
+  first_ = true;
+  q0_ = x0.q;
+  q_prev_ = x0.q;
+  qdot_prev_ = x0.qdot;
+  integral_.setZero();
+  if (params_.initial_torque.size())
+    v_ = params_.initial_torque;
+  else
+    v_.setZero();
+  gain_ = ur_norm_ = 0.0;
+  s_.setZero();
+  qd_ = x0.qdot;
+  // the "good initial guess" of the paper: the nominal q̈ at the initial state and torque
+  if (params_.initial_acceleration.size())
+    qdd_ = params_.initial_acceleration;
+  else
+    model_acceleration(x0.q, x0.qdot, v_, qdd_);
+  L_ = std::isnan(params_.lipschitz) ? 1.0 : params_.lipschitz;
+  if (params_.source == DerivativeSource::differentiator) {
+    diff_init_[0] = x0.qdot;
+    diff_init_[1] = qdd_;
+    diff_.reset(x0.q, std::span<const Vector>(diff_init_.data(), 2));
+  }
+}
+
+ControlStatus GalickiTsmController::compute(const ControlInput& in,
+                                            Eigen::Ref<Vector> tau) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  const GalickiTsmParams& p = params_;
+  const double h = p.sample_time;
+
+  // ---- q̇, q̈: exact (Theorem 1) or the differentiator (Theorem 2, eq. (25))
+  if (p.source == DerivativeSource::differentiator) {
+    if (!first_) diff_.update(x.q, L_);
+    qd_ = diff_.z(1);
+    qdd_ = diff_.z(2);
+  } else {
+    qd_ = x.qdot;
+    if (!first_) {
+      // model q̈ with the held command, plus the unknown part's mean over the last sample
+      model_acceleration(x.q, x.qdot, v_, a_now_);
+      model_acceleration(q_prev_, qdot_prev_, v_, a_prev_);
+      qdd_ = (x.qdot - qdot_prev_) / h + 0.5 * (a_now_ - a_prev_);
+    }
+    q_prev_ = x.q;
+    qdot_prev_ = x.qdot;
+  }
+  first_ = false;
+
+  // ---- manifold (12) and nominal law (15)
+  e_ = x.q - r.q;
+  ed_ = qd_ - r.qdot;
+  edd_ = qdd_ - r.qddot;
+  const double l1 = std::pow(p.lambda1, 0.6), l0 = std::pow(p.lambda0, 9.0 / 7.0);
+  for (Eigen::Index i = 0; i < e_.size(); ++i)
+    w_[i] = p.lambda2 * rpow(edd_[i], 0.6) +
+            p.lambda2 * l1 * rpow(rpow(ed_[i], 9.0 / 7.0) + l0 * e_[i], 1.0 / 3.0);
+  s_ = edd_ + integral_;
+  for (Eigen::Index i = 0; i < e_.size(); ++i)
+    un_[i] = r.qdddot[i] - w_[i] - p.Lambda * rpow(s_[i], p.beta);  // eq. (15)
+
+  // ---- bounds: F̂, E (5), W (10), α0, α1 (Section 4)
+  model_rate(x.q, qd_, qdd_);
+  const double nqd = qd_.norm(), nqdd = qdd_.norm();
+  tmp2_ = x.q - q0_;
+  const double alpha0 = p.alpha0_const + p.alpha0_position * tmp2_.norm() + p.alpha0_velocity * nqd;
+  const double alpha1 =
+      p.alpha1_const + p.alpha1_velocity * nqd + p.alpha1_acceleration * nqdd;
+  const double E = p.c3 * nqd * nqdd + p.c4 * nqd * nqd * nqd + p.c5 * nqd + alpha1;
+  const double nF = F_.norm();
+  const double W = m_inv_max_ * (nF + E);
+  const double nun = un_.norm();
+
+  // ---- robust term (16): literal unit vector or its implicit discretization
+  const double amp = p.kappa / (1.0 - rho_);
+  gain_ = amp * (rho_ * nun + W);
+  const double ns = s_.norm();
+  const double denom =
+      p.robust_term == RobustTermDiscretization::literal ? ns : std::max(ns, p.gamma * h * gain_);
+  if (denom > 0.0)
+    ur_ = (-gain_ / denom) * s_;
+  else
+    ur_.setZero();
+  ur_norm_ = ur_.norm();
+
+  // ---- dynamic computed torque (17), concatenated with v′ for t − t0 < T′ (26)
+  vdot_ = m_hat_ * (un_ + ur_) + F_;
+  if (in.t - t0_ >= p.switch_time) {
+    v_ += h * vdot_;
+    integral_ += h * w_;
+  }
+
+  // ---- the differentiator's gain for the next step: L = L′ + L″ (Section 3)
+  if (std::isnan(p.lipschitz)) {
+    const double Lp = m_inv_max_ * ((nun * (1.0 + amp) + W) / m_inv_min_ + nF);
+    const double Lpp =
+        m_inv_max_ * (p.c3 * nqd * m_inv_max_ * (v_.norm() + p.c1 * nqd * nqd + p.c2 + alpha0) +
+                      p.c4 * nqd * nqd * nqd + p.c5 * nqd + alpha1);
+    L_ = Lp + Lpp;
+  }
+  tau = v_;
+  return ControlStatus::ok;
+}
+
+void GalickiTsmController::signals(Eigen::Ref<Vector> out) const noexcept {
+  const Eigen::Index n = dof();
+  out.head(n) = s_;
+  out[n] = gain_;
+  out[n + 1] = ur_norm_;
+  out.segment(n + 2, n) = qd_;
+  out.segment(2 * n + 2, n) = qdd_;
+  out[3 * n + 2] = L_;
+}
+
+}  // namespace robosmc
