@@ -1,0 +1,133 @@
+#pragma once
+/// \file
+/// Wang 2020's fast fractional-order terminal sliding mode control with the sliding perturbation
+/// observer (FFOTSMCSPO), and the four controllers of its comparison as presets of the same law.
+///
+/// Per joint j (the index is dropped), with e = x − x_d (eq. (5)) and sig(x)^r = sign(x)|x|^r:
+/// \f[ s = {}_C D^{\alpha} e + \lambda_1\,\mathrm{sig}(e)^{r_1} \qquad (18) \f]
+/// \f[ \bar u = \eta^{-1}\bigl[ D^{2-\beta-\alpha}(-k_1 s - k_2\,\mathrm{sig}(s)^{r_2})
+///     - D^1 D^{-\alpha} D^1(\lambda_1\,\mathrm{sig}(e)^{r_1}) - \hat\Psi + \ddot x_d
+///     - k_3\,\mathrm{sgn}(s) \bigr] \qquad (27) \f]
+/// \f[ \tau = M_o\,\eta\,\bar u + C_o\,\dot x \qquad (14) \f]
+/// with Ψ̂ from one SlidingPerturbationObserver per joint fed ū and the measured position
+/// (and velocity, for its quadratic feed). M_o, C_o are the diagonal identified model (eq. (2)).
+///
+/// Fractional operators (Grünwald–Letnikov, eqs. (32)–(35), at the sample time): the Caputo
+/// D^α e subtracts e(t0) (Property 2); D^{2−β−α} is Riemann–Liouville; D¹D^{−α}D¹ is one operator
+/// of order 2 − α (fractional/composite.hpp) applied to f − f(t0), so a nonzero initial error does
+/// not hit the law as a delta. Memory: the paper's 50-term window, full memory, or the fast
+/// sum-of-exponentials operator. With β = α = 1 every operator is the identity or the backward
+/// difference exactly, so the law is the classic SMC (r1 = r2 = 1) or TSMC with an SPO.
+///
+/// Presets (Table 1): SMCSPO β=1, α=1, r1=r2=1; TSMCSPO 1, 1, 0.9, 0.9; FOSMCSPO 1, 0.7, 1, 1;
+/// FOTSMCSPO 1, 0.7, 0.9, 0.9; FFOTSMCSPO 0.9, 0.7, 0.9, 0.9.
+///
+/// Usage:
+/// \code
+///   auto p = robosmc::FfotsmcSpoParams::preset("FFOTSMCSPO", 1);  // the SISO gains of §4.1
+///   p.m_o = robosmc::Vector::Constant(1, 6.7); p.c_o = robosmc::Vector::Constant(1, 2400.0);
+///   robosmc::FfotsmcSpoController c;
+///   if (auto err = c.configure(p)) { /* err->message */ }
+/// \endcode
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "robosmc/control/controller.hpp"
+#include "robosmc/core/error.hpp"
+#include "robosmc/estimation/sliding_perturbation_observer.hpp"
+#include "robosmc/fractional/grunwald_letnikov.hpp"
+#include "robosmc/fractional/soe_operator.hpp"
+
+namespace robosmc {
+
+/// How the fractional operators keep their history.
+enum class FractionalMemory : std::uint8_t {
+  window,  ///< the last `window_terms` samples (the paper's 50, eq. (35))
+  full,    ///< every sample up to `memory_duration`
+  fast,    ///< full memory by sums of exponentials (SoeOperator) to `fast_tolerance`
+};
+std::string_view to_string(FractionalMemory m) noexcept;
+
+/// The five controllers of Wang 2020, Table 1.
+inline constexpr std::array<std::string_view, 5> kWangPresets = {"SMCSPO", "TSMCSPO", "FOSMCSPO",
+                                                                  "FOTSMCSPO", "FFOTSMCSPO"};
+
+/// Parameters of FfotsmcSpoController; every gain per joint. An empty g1, g2 or epsilon0 means
+/// the stand-in (NOTES.md §1: the paper gives none): ε0 = 1e-3 rad, g1 = 10 η² ε0 (so
+/// g1/ε0 = 10 η² > η²), g2 = 4 η² g1 (critically damped eq. (17)).
+struct FfotsmcSpoParams {
+  Vector beta;     ///< β, order of the reaching law [-], in (0.5, 1]
+  Vector alpha;    ///< α, order of the sliding surface [-], in (0, 1]
+  Vector r1;       ///< terminal exponent of the surface [-], in (0, 1]
+  Vector r2;       ///< exponent of the reaching law [-], in (0, 1]
+  Vector lambda1;  ///< λ1, surface slope [1/s^α], > 0
+  Vector eta;      ///< η of (14) and the SPO [1/s], > 0
+  Vector k1;       ///< [1/s^β], > 0
+  Vector k2;       ///< [rad^{1−r2}/s^{...}], > 0
+  Vector k3;       ///< switching gain [rad/s²], > 0
+  Vector m_o;      ///< M_o, identified inertia [kg·m²], > 0
+  Vector c_o;      ///< C_o, identified damping [N·m·s/rad], >= 0
+  Vector g1;        ///< SPO gain [rad/s], > 0 (empty: stand-in)
+  Vector g2;        ///< SPO gain [rad/s²], > 0 (empty: stand-in)
+  Vector epsilon0;  ///< SPO boundary layer [rad], > 0 (empty: stand-in)
+  SpoMethod spo_method = SpoMethod::exact;
+  SpoFeed spo_feed = SpoFeed::quadratic;
+  int spo_substeps = 1;
+  Vector torque_limit;  ///< |τ| bound the controller clips to and tells its SPO [N·m]; empty: none
+  double sample_time = 1e-3;  ///< h [s], > 0: the fractional operators' and the SPO's step
+  FractionalMemory memory = FractionalMemory::window;
+  std::size_t window_terms = 50;  ///< N of the window [samples]
+  double memory_duration = 40.0;  ///< history the full and fast memories are sized for [s]
+  double fast_tolerance = 1e-6;   ///< relative error of the fast operator [-]
+
+  /// Table 1's β, α, r1, r2 for `name` (one of kWangPresets) with the §4.1 gains λ1 = η = 10,
+  /// k1 = 20, k2 = 0.35, k3 = 0.01, M_o = 1, C_o = 0 on every joint. Throws std::invalid_argument
+  /// for an unknown name.
+  static FfotsmcSpoParams preset(std::string_view name, Eigen::Index dof);
+  /// Sets β, α, r1, r2 of preset `name`, leaving the gains. Returns false for an unknown name.
+  bool apply_preset(std::string_view name);
+
+  /// The observer parameters of joint j (stand-ins filled in).
+  SpoParams observer(Eigen::Index j) const;
+
+  /// Sizes, ranges and the observer's rule g1/ε0 > η² per joint; the message names the field,
+  /// the joint and the rule.
+  MaybeError validate(Eigen::Index dof) const;
+};
+
+class FfotsmcSpoController final : public Controller {
+ public:
+  /// Validates, configures the operators and observers, sizes every buffer. Not real-time safe.
+  MaybeError configure(const FfotsmcSpoParams& params);
+  std::string_view type() const noexcept override { return "ffotsmc_spo"; }
+  const FfotsmcSpoParams& params() const noexcept { return params_; }
+
+  /// Signals: s_j, psi_hat_j (j = 1..n).
+  void signals(Eigen::Ref<Vector> out) const noexcept override;
+  const SlidingPerturbationObserver& observer(Eigen::Index j) const { return spo_[j]; }
+
+ protected:
+  void do_reset(const JointState& x0, double t0) noexcept override;
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+
+ private:
+  /// One fractional operator with the selected memory.
+  struct Operator {
+    GrunwaldLetnikov gl;
+    SoeOperator soe;
+    bool fast = false;
+    MaybeError configure(const GlParams& p, bool use_fast, double tolerance);
+    void reset(double initial) noexcept;
+    double update(double sample) noexcept;
+  };
+  FfotsmcSpoParams params_;
+  std::vector<SlidingPerturbationObserver> spo_;
+  std::vector<Operator> surface_, reaching_, composite_;  // D^α, D^{2−β−α}, D¹D^{−α}D¹
+  Vector s_, psi_hat_, ubar_;
+  bool first_ = true;
+};
+
+}  // namespace robosmc

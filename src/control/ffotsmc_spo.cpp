@@ -1,0 +1,250 @@
+// Wang 2020: FFOTSMC family with the sliding perturbation observer, eqs. (14), (18), (27).
+#include "robosmc/control/ffotsmc_spo.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "robosmc/fractional/composite.hpp"
+
+namespace robosmc {
+namespace {
+
+// sig(x)^r = sign(x)|x|^r, real branch (Wang 2020, after eq. (18))
+inline double sig(double x, double r) noexcept {
+  if (x == 0.0) return 0.0;
+  return std::copysign(std::pow(std::abs(x), r), x);
+}
+inline double sgn(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+struct Preset {
+  std::string_view name;
+  double beta, alpha, r1, r2;
+};
+// Wang 2020, Table 1
+constexpr Preset kPresets[] = {{"SMCSPO", 1.0, 1.0, 1.0, 1.0},
+                               {"TSMCSPO", 1.0, 1.0, 0.9, 0.9},
+                               {"FOSMCSPO", 1.0, 0.7, 1.0, 1.0},
+                               {"FOTSMCSPO", 1.0, 0.7, 0.9, 0.9},
+                               {"FFOTSMCSPO", 0.9, 0.7, 0.9, 0.9}};
+
+}  // namespace
+
+std::string_view to_string(FractionalMemory m) noexcept {
+  switch (m) {
+    case FractionalMemory::window: return "window";
+    case FractionalMemory::full: return "full";
+    case FractionalMemory::fast: return "fast";
+  }
+  return "unknown";
+}
+
+bool FfotsmcSpoParams::apply_preset(std::string_view name) {
+  for (const auto& p : kPresets)
+    if (p.name == name) {
+      const Eigen::Index n = eta.size();
+      beta = Vector::Constant(n, p.beta);
+      alpha = Vector::Constant(n, p.alpha);
+      r1 = Vector::Constant(n, p.r1);
+      r2 = Vector::Constant(n, p.r2);
+      return true;
+    }
+  return false;
+}
+
+FfotsmcSpoParams FfotsmcSpoParams::preset(std::string_view name, Eigen::Index dof) {
+  FfotsmcSpoParams p;
+  // Wang 2020, §4.1: λ1 = η = 10, k1 = 20, k2 = 0.35, k3 = 0.01
+  p.lambda1 = Vector::Constant(dof, 10.0);
+  p.eta = Vector::Constant(dof, 10.0);
+  p.k1 = Vector::Constant(dof, 20.0);
+  p.k2 = Vector::Constant(dof, 0.35);
+  p.k3 = Vector::Constant(dof, 0.01);
+  p.m_o = Vector::Ones(dof);
+  p.c_o = Vector::Zero(dof);
+  if (!p.apply_preset(name)) {
+    std::string known;
+    for (auto k : kWangPresets) known += (known.empty() ? "" : ", ") + std::string(k);
+    throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known +
+                                ")");
+  }
+  return p;
+}
+
+SpoParams FfotsmcSpoParams::observer(Eigen::Index j) const {
+  SpoParams o;
+  o.eta = eta[j];
+  o.epsilon0 = epsilon0.size() ? epsilon0[j] : 1e-3;
+  // stand-ins (NOTES.md §1): g1/ε0 = 10 η², g2/g1 = 4 η²
+  o.g1 = g1.size() ? g1[j] : 10.0 * eta[j] * eta[j] * o.epsilon0;
+  o.g2 = g2.size() ? g2[j] : 4.0 * eta[j] * eta[j] * o.g1;
+  o.sample_time = sample_time;
+  o.method = spo_method;
+  o.feed = spo_feed;
+  o.substeps = spo_substeps;
+  return o;
+}
+
+MaybeError FfotsmcSpoParams::validate(Eigen::Index n) const {
+  if (n <= 0) return Error{"dof = " + std::to_string(n) + " must be > 0"};
+  if (auto err = first_error(
+          require_size("beta", beta, n), require_size("alpha", alpha, n),
+          require_size("r1", r1, n), require_size("r2", r2, n),
+          require_size("lambda1", lambda1, n), require_size("eta", eta, n),
+          require_size("k1", k1, n), require_size("k2", k2, n), require_size("k3", k3, n),
+          require_size("m_o", m_o, n), require_size("c_o", c_o, n),
+          require_in("beta", beta, 0.5, 1.0, true, false),
+          require_in("alpha", alpha, 0.0, 1.0, true, false),
+          require_in("r1", r1, 0.0, 1.0, true, false), require_in("r2", r2, 0.0, 1.0, true, false),
+          require_positive("lambda1", lambda1), require_positive("eta", eta),
+          require_positive("k1", k1), require_positive("k2", k2), require_positive("k3", k3),
+          require_positive("m_o", m_o), require_nonnegative("c_o", c_o),
+          require_positive("sample_time", sample_time)))
+    return err;
+  for (const auto* v : {&g1, &g2, &epsilon0})
+    if (v->size() && v->size() != n)
+      return Error{std::string(v == &g1 ? "g1" : v == &g2 ? "g2" : "epsilon0") + " has " +
+                   std::to_string(v->size()) + " elements, expected " + std::to_string(n) +
+                   " (or none for the stand-in)"};
+  if (torque_limit.size()) {
+    if (auto err = first_error(require_size("torque_limit", torque_limit, n),
+                               require_positive("torque_limit", torque_limit)))
+      return err;
+  }
+  if (memory == FractionalMemory::window && (window_terms < 1 || window_terms > 100000))
+    return Error{"window_terms = " + std::to_string(window_terms) + " must be in [1, 100000]"};
+  if (memory != FractionalMemory::window)
+    if (auto err = require_positive("memory_duration", memory_duration)) return err;
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (auto err = observer(j).validate())
+      return Error{"observer of joint " + std::to_string(j) + ": " + err->message};
+  return std::nullopt;
+}
+
+MaybeError FfotsmcSpoController::Operator::configure(const GlParams& p, bool use_fast,
+                                                     double tolerance) {
+  fast = use_fast;
+  if (!fast) return gl.configure(p);
+  SoeParams s;
+  s.order = p.order;
+  s.sample_time = p.sample_time;
+  s.tolerance = tolerance;
+  s.max_history = static_cast<std::size_t>(std::lround(p.memory.max_duration / p.sample_time)) + 1;
+  s.caputo = p.caputo;
+  return soe.configure(s);
+}
+
+void FfotsmcSpoController::Operator::reset(double initial) noexcept {
+  if (fast)
+    soe.reset(initial);
+  else
+    gl.reset(initial);
+}
+
+double FfotsmcSpoController::Operator::update(double sample) noexcept {
+  return fast ? soe.update(sample) : gl.update(sample);
+}
+
+MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
+  if (auto err = params.validate(params.eta.size())) return err;
+  const Eigen::Index n = params.eta.size();
+  const double h = params.sample_time;
+  const bool fast = params.memory == FractionalMemory::fast;
+  const GlMemory memory = params.memory == FractionalMemory::window
+                              ? GlMemory::window(params.window_terms)
+                              : GlMemory::full(params.memory_duration);
+  std::vector<SlidingPerturbationObserver> spo(static_cast<std::size_t>(n));
+  std::vector<Operator> surface(static_cast<std::size_t>(n)), reaching(surface.size()),
+      composite(surface.size());
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    const std::string where = "joint " + std::to_string(j) + ": ";
+    if (auto err = spo[u].configure(params.observer(j))) return with_context(err, where);
+    GlParams ps;  // Caputo D^α e, eq. (18) with Property 2
+    ps.order = params.alpha[j];
+    ps.sample_time = h;
+    ps.memory = memory;
+    ps.caputo = true;
+    GlParams pr = ps;  // Riemann–Liouville D^{2−β−α}, eq. (27)
+    pr.order = 2.0 - params.beta[j] - params.alpha[j];
+    pr.caputo = false;
+    GlParams pc = composite_gl_params(params.alpha[j], h, memory);  // D¹D^{−α}D¹
+    pc.caputo = true;
+    if (auto err = surface[u].configure(ps, fast, params.fast_tolerance))
+      return with_context(err, where + "D^alpha: ");
+    if (auto err = reaching[u].configure(pr, fast, params.fast_tolerance))
+      return with_context(err, where + "D^(2-beta-alpha): ");
+    if (auto err = composite[u].configure(pc, fast, params.fast_tolerance))
+      return with_context(err, where + "D^1 D^-alpha D^1: ");
+  }
+  params_ = params;
+  spo_ = std::move(spo);
+  surface_ = std::move(surface);
+  reaching_ = std::move(reaching);
+  composite_ = std::move(composite);
+  s_ = Vector::Zero(n);
+  psi_hat_ = Vector::Zero(n);
+  ubar_ = Vector::Zero(n);
+  std::vector<std::string> names;
+  for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
+  for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
+  set_dof(n, std::move(names));
+  first_ = true;
+  return std::nullopt;
+}
+
+void FfotsmcSpoController::do_reset(const JointState& x0, double) noexcept {
+  for (Eigen::Index j = 0; j < dof(); ++j) spo_[static_cast<std::size_t>(j)].reset(x0.q[j], x0.qdot[j], 0.0);
+  s_.setZero();
+  psi_hat_.setZero();
+  ubar_.setZero();
+  first_ = true;  // the operators start at the first sample, which brings e(t0)
+}
+
+void FfotsmcSpoController::signals(Eigen::Ref<Vector> out) const noexcept {
+  const Eigen::Index n = dof();
+  out.head(n) = s_;
+  out.segment(n, n) = psi_hat_;
+}
+
+ControlStatus FfotsmcSpoController::compute(const ControlInput& in,
+                                            Eigen::Ref<Vector> tau) noexcept {
+  const auto& x = in.measured;
+  const auto& r = in.reference;
+  const FfotsmcSpoParams& p = params_;
+  ControlStatus status = ControlStatus::ok;
+  for (Eigen::Index j = 0; j < dof(); ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    const double e = x.q[j] - r.q[j];  // eq. (5)
+    const double f = p.lambda1[j] * sig(e, p.r1[j]);
+    if (first_) {
+      surface_[u].reset(e);
+      reaching_[u].reset(0.0);
+      composite_[u].reset(f);
+    } else {
+      // the observer advances over the last sample with the ū it was given
+      psi_hat_[j] = spo_[u].update(x.q[j], ubar_[j], x.qdot[j]);
+    }
+    // Wang 2020, eq. (18)
+    const double s = surface_[u].update(e) + f;
+    s_[j] = s;
+    // eq. (27)
+    const double reach = reaching_[u].update(-p.k1[j] * s - p.k2[j] * sig(s, p.r2[j]));
+    const double surface_term = composite_[u].update(f);
+    double ubar =
+        (reach - surface_term - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) / p.eta[j];
+    // eq. (14): τ = M_o η ū + C_o ẋ
+    double t = p.m_o[j] * p.eta[j] * ubar + p.c_o[j] * x.qdot[j];
+    if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {
+      t = std::copysign(p.torque_limit[j], t);
+      ubar = (t - p.c_o[j] * x.qdot[j]) / (p.m_o[j] * p.eta[j]);  // what the SPO must be told
+      status = ControlStatus::saturated;
+    }
+    tau[j] = t;
+    ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
+  }
+  first_ = false;
+  return status;
+}
+
+}  // namespace robosmc

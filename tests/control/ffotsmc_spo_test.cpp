@@ -1,0 +1,185 @@
+// Wang 2020's law (27): integer presets equal the classic SMC / TSMC with an SPO, Table 1's
+// presets, validation messages, memory variants, no allocation.
+#include "robosmc/control/ffotsmc_spo.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "support/alloc_counter.hpp"
+#include "support/tolerance.hpp"
+
+namespace robosmc {
+namespace {
+
+using test::near;
+
+double sig(double x, double r) { return x == 0.0 ? 0.0 : std::copysign(std::pow(std::abs(x), r), x); }
+double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+// The classic SMC (r = 1) / TSMC with an SPO, written directly with backward differences:
+// s = ∇e/h + λ sig(e)^r1, ū = [−k1 s − k2 sig(s)^r2 − ∇(λ sig(e)^r1)/h − Ψ̂ + ẍ_d − k3 sgn s]/η,
+// τ = M_o η ū + C_o ẋ (the derivative is 0 at the first sample).
+struct ClassicTsmc {
+  FfotsmcSpoParams p;
+  SlidingPerturbationObserver spo;
+  double e_prev = 0.0, f_prev = 0.0, ubar = 0.0, psi = 0.0;
+  bool first = true;
+  void reset(double q0, double qd0) {
+    EXPECT_FALSE(spo.configure(p.observer(0)));
+    spo.reset(q0, qd0, 0.0);
+    first = true;
+    psi = 0.0;
+  }
+  double update(double q, double qdot, double qd, double qdd) {
+    const double h = p.sample_time, lambda = p.lambda1[0], eta = p.eta[0];
+    const double e = q - qd;
+    const double f = lambda * sig(e, p.r1[0]);
+    if (first) {
+      e_prev = e;
+      f_prev = f;
+    } else {
+      psi = spo.update(q, ubar, qdot);
+    }
+    first = false;
+    const double s = (e - e_prev) / h + f;
+    const double u = (-p.k1[0] * s - p.k2[0] * sig(s, p.r2[0]) - (f - f_prev) / h - psi + qdd -
+                      p.k3[0] * sgn(s)) /
+                     eta;
+    e_prev = e;
+    f_prev = f;
+    ubar = u;
+    return p.m_o[0] * eta * u + p.c_o[0] * qdot;
+  }
+};
+
+// drives both with the same pseudo-random measurements and references; returns the worst |Δτ|
+// relative to |τ|
+double compare_with_classic(const std::string& preset, FractionalMemory memory) {
+  FfotsmcSpoParams p = FfotsmcSpoParams::preset(preset, 1);
+  p.m_o[0] = 6.7;
+  p.c_o[0] = 2400.0;
+  p.memory = memory;
+  p.memory_duration = 1.0;
+  FfotsmcSpoController c;
+  EXPECT_FALSE(c.configure(p));
+  ClassicTsmc ref{p, {}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
+  JointState x(1);
+  x.q[0] = 0.01;
+  Reference r(1);
+  c.reset(x, 0.0);
+  ref.reset(x.q[0], x.qdot[0]);
+  Vector tau(1);
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 1e-3 * k;
+    r.q[0] = 0.02 * std::sin(3.0 * t);
+    r.qddot[0] = -0.18 * std::sin(3.0 * t);
+    x.q[0] = r.q[0] + 0.01 * std::cos(5.0 * t) + noise(rng);
+    x.qdot[0] = 0.1 * std::sin(2.0 * t) + noise(rng);
+    c.update({t, x, r}, tau);
+    const double expected = ref.update(x.q[0], x.qdot[0], r.q[0], r.qddot[0]);
+    worst = std::max(worst, std::abs(tau[0] - expected) / std::max(1.0, std::abs(expected)));
+  }
+  return worst;
+}
+
+TEST(FfotsmcSpo, SmcPresetIsTheClassicSmcWithSpo) {
+  // β = α = 1, r1 = r2 = 1: D^0 is the identity and D^1 the backward difference exactly, with
+  // every memory (the 50-term window, full, fast)
+  for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast})
+    EXPECT_LT(compare_with_classic("SMCSPO", m), 1e-12) << to_string(m);
+}
+
+TEST(FfotsmcSpo, TsmcPresetIsTheClassicTsmcWithSpo) {
+  for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast})
+    EXPECT_LT(compare_with_classic("TSMCSPO", m), 1e-12) << to_string(m);
+}
+
+TEST(FfotsmcSpo, FractionalPresetsDifferFromTheClassicLaw) {
+  // the comparison can fail: a fractional preset is not the classic law
+  EXPECT_GT(compare_with_classic("FFOTSMCSPO", FractionalMemory::window), 1e-3);
+}
+
+TEST(FfotsmcSpo, PresetsFollowTable1) {
+  const auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 2);
+  EXPECT_EQ(p.beta[1], 0.9);
+  EXPECT_EQ(p.alpha[0], 0.7);
+  EXPECT_EQ(p.r1[0], 0.9);
+  EXPECT_EQ(p.r2[1], 0.9);
+  const auto q = FfotsmcSpoParams::preset("FOSMCSPO", 1);
+  EXPECT_EQ(q.beta[0], 1.0);
+  EXPECT_EQ(q.alpha[0], 0.7);
+  EXPECT_EQ(q.r1[0], 1.0);
+  EXPECT_THROW(FfotsmcSpoParams::preset("PID", 1), std::invalid_argument);
+  for (auto name : kWangPresets) EXPECT_FALSE(FfotsmcSpoParams::preset(name, 3).validate(3));
+}
+
+TEST(FfotsmcSpo, ValidationNamesFieldJointAndRule) {
+  auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p.beta[2] = 0.5;
+  auto err = p.validate(3);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->message.find("beta[2]"), std::string::npos) << err->message;
+  EXPECT_NE(err->message.find("(0.5, 1]"), std::string::npos) << err->message;
+  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p.r2[1] = 1.2;
+  ASSERT_TRUE(p.validate(3));
+  EXPECT_NE(p.validate(3)->message.find("r2[1]"), std::string::npos);
+  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p.k3[0] = 0.0;
+  ASSERT_TRUE(p.validate(3));
+  EXPECT_NE(p.validate(3)->message.find("k3[0]"), std::string::npos);
+  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p.g1 = Vector::Constant(3, 0.05);  // g1/ε0 = 50 < η² = 100
+  ASSERT_TRUE(p.validate(3));
+  EXPECT_NE(p.validate(3)->message.find("observer of joint 0: g1/epsilon0 = 50 must be > eta^2"),
+            std::string::npos)
+      << p.validate(3)->message;
+}
+
+TEST(FfotsmcSpo, SaturatesAndTellsTheObserver) {
+  auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 1);
+  p.torque_limit = Vector::Constant(1, 0.5);
+  FfotsmcSpoController c;
+  ASSERT_FALSE(c.configure(p));
+  JointState x(1);
+  x.q[0] = 1.0;  // large error: large command
+  Reference r(1);
+  c.reset(x, 0.0);
+  Vector tau(1);
+  EXPECT_EQ(c.update({0.0, x, r}, tau), ControlStatus::saturated);
+  EXPECT_EQ(std::abs(tau[0]), 0.5);
+}
+
+TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
+#ifdef ROBOSMC_ALLOC_COUNTER
+  for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast}) {
+    auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 7);
+    p.memory = m;
+    p.memory_duration = 0.5;
+    FfotsmcSpoController c;
+    ASSERT_FALSE(c.configure(p));
+    JointState x(7);
+    Reference r(7);
+    Vector tau(7), sig_out(14);
+    test::AllocationScope scope;
+    c.reset(x, 0.0);
+    for (int k = 0; k < 300; ++k) {  // past the 0.5 s memory too
+      x.q.setConstant(0.01 * std::sin(0.1 * k));
+      c.update({1e-3 * k, x, r}, tau);
+      c.signals(sig_out);
+    }
+    EXPECT_EQ(scope.count(), 0u) << to_string(m);
+    EXPECT_TRUE(tau.allFinite());
+  }
+#else
+  GTEST_SKIP() << "allocation counter not available";
+#endif
+}
+
+}  // namespace
+}  // namespace robosmc
