@@ -33,6 +33,7 @@ controllers:
     alpha_star: 0.9
     u_max: [630.0, 2130.0, 10250.0]  # Table I
     t0: 0.1
+  # ISSOSM three times: how ṡ(t0) in c1 of (20) is obtained (Remark 2; NOTES.md §3)
   - name: issosm
     type: issosm
     m: 10.0
@@ -40,4 +41,20 @@ controllers:
     u_max: [630.0, 2130.0, 10250.0]  # Table I
     t0: 0.1
     tf: 2.0
-    sdot_start: differentiator
+    sdot_start: differentiator     # z1(t0) of the differentiator running from t = 0
+  - name: issosm_zero
+    type: issosm
+    m: 10.0
+    alpha_star: 0.9
+    u_max: [630.0, 2130.0, 10250.0]  # Table I
+    t0: 0.1
+    tf: 2.0
+    sdot_start: zero               # z0(t0) = s(t0), z1(t0) = 0
+  - name: issosm_fd
+    type: issosm
+    m: 10.0
+    alpha_star: 0.9
+    u_max: [630.0, 2130.0, 10250.0]  # Table I
+    t0: 0.1
+    tf: 2.0
+    sdot_start: finite_difference  # (s(t0) - s(t0 - h)) / h
