@@ -6,6 +6,9 @@
 #include "robosmc/model/comau_smart3.hpp"
 
 namespace robosmc::app {
+
+int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::ostream& err);
+
 namespace {
 
 // the stand-in COMAU SMART3-S2 (NOTES.md §3); every key overrides one stand-in value
@@ -116,6 +119,10 @@ RegistryPart ferrara2015_registry() {
        [](const YamlNode& node, const ControllerContext& ctx) {
          return suboptimal(node, ctx, SuboptimalVariant::integral);
        }});
+  part.reproductions.push_back(
+      {"ferrara2015",
+       "ISSOSM vs SSOSM vs PD on the COMAU SMART3-S2 stand-in: ||e||_RMS (43) over 10 seeds",
+       reproduce_ferrara2015});
   return part;
 }
 
