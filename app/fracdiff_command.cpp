@@ -1,129 +1,31 @@
 #include "app/fracdiff_command.hpp"
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/csv.hpp"
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "robosmc/fractional/soe_operator.hpp"
 
 namespace robosmc::app {
-namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::optional<double> parse_number(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
-}
-
-struct Row {
-  std::string t_text;
-  double t = 0.0;
-  double value = 0.0;
-};
-
-// splits "a,b" into exactly two fields
-bool split2(std::string_view line, std::string_view& a, std::string_view& b) {
-  const auto comma = line.find(',');
-  if (comma == std::string_view::npos || line.find(',', comma + 1) != std::string_view::npos)
-    return false;
-  a = trim(line.substr(0, comma));
-  b = trim(line.substr(comma + 1));
-  return true;
-}
-
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
-// reads the CSV; on error writes one message and returns false
-bool read_rows(std::istream& in, double step, std::vector<Row>& rows, std::string& message) {
-  std::string line;
-  long line_no = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::string_view text = trim(line);
-    if (text.empty()) continue;
-    std::string_view a, b;
-    if (!split2(text, a, b)) {
-      message = "line " + std::to_string(line_no) + ": expected two comma-separated columns " +
-                "'t,value', got '" + std::string(text) + "'";
-      return false;
-    }
-    if (!header) {
-      if (parse_number(a)) {
-        message = "line " + std::to_string(line_no) +
-                  ": expected a header row (e.g. 't,value') before the numbers";
-        return false;
-      }
-      header = true;
-      continue;
-    }
-    const auto t = parse_number(a);
-    const auto v = parse_number(b);
-    if (!t || !v) {
-      message = "line " + std::to_string(line_no) + ": '" + std::string(!t ? a : b) +
-                "' is not a number (expected 't,value')";
-      return false;
-    }
-    if (!std::isfinite(*t) || !std::isfinite(*v)) {
-      message = "line " + std::to_string(line_no) + ": " + (!std::isfinite(*t) ? "t" : "value") +
-                " must be finite";
-      return false;
-    }
-    if (!rows.empty()) {
-      const double dt = *t - rows.back().t;
-      const double slack = 1e-6 * step +
-                           8.0 * std::numeric_limits<double>::epsilon() *
-                               std::max(std::abs(*t), std::abs(rows.back().t));
-      if (std::abs(dt - step) > slack) {
-        message = "line " + std::to_string(line_no) + ": time step " + number(dt) + " (t = " +
-                  number(rows.back().t) + " to " + number(*t) + ") disagrees with --step " +
-                  number(step) + "; the samples must be uniform";
-        return false;
-      }
-    }
-    rows.push_back({std::string(a), *t, *v});
-  }
-  if (!header) {
-    message = "empty input: expected a header row 't,value' and samples";
-    return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 int run_fracdiff(const FracdiffOptions& options, std::istream& in, std::ostream& out,
                  std::ostream& err) {
   const std::string prefix = "robosmc fracdiff: ";
   if (!(options.step > 0.0) || !std::isfinite(options.step)) {
-    err << prefix << "--step " << number(options.step) << " must be > 0 and finite\n";
+    err << prefix << "--step " << format_number(options.step) << " must be > 0 and finite\n";
     return kExitBadInput;
   }
-  std::vector<Row> rows;
+  std::vector<CsvSample> rows;
   std::string message;
-  if (!read_rows(in, options.step, rows, message)) {
+  double step = options.step;
+  if (!read_samples(in, step, "--step", rows, message)) {
     err << prefix << "input: " << message << '\n';
     return kExitBadInput;
   }
@@ -165,7 +67,7 @@ int run_fracdiff(const FracdiffOptions& options, std::istream& in, std::ostream&
 
   out << "t,value\n";
   char buf[40];
-  for (const Row& row : rows) {
+  for (const CsvSample& row : rows) {
     const double y = fast ? soe.update(row.value) : gl.update(row.value);
     std::snprintf(buf, sizeof buf, "%.17g", y);
     out << row.t_text << ',' << buf << '\n';

@@ -10,7 +10,7 @@ namespace robosmc {
 namespace {
 
 // Levant 2005: recursive gains λ_0 … λ_7
-constexpr std::array<double, kMaxLevantOrder + 1> kRecursive = {1.1, 1.5, 2.0, 3.0,
+constexpr std::array<double, kMaxLevantOrder + 1> kRecursive = {1.1, 1.5, 2.0,  3.0,
                                                                 5.0, 7.0, 10.0, 12.0};
 
 std::string number(double v) {
@@ -20,7 +20,9 @@ std::string number(double v) {
   return os.str();
 }
 
-bool valid_order(int n) { return n >= 1 && n <= kMaxLevantOrder; }
+bool valid_order(int n) {
+  return n >= 1 && n <= kMaxLevantOrder;
+}
 
 }  // namespace
 
@@ -40,12 +42,18 @@ std::vector<double> levant_nonrecursive_from_recursive(std::span<const double> r
 
 std::vector<double> levant_nonrecursive_coefficients(int order) {
   switch (order) {
-    case 1: return {1.1, 1.5};
-    case 2: return {1.1, 2.12, 2.0};
-    case 3: return {1.1, 3.06, 4.16, 3.0};
-    case 4: return {1.1, 4.57, 9.30, 10.03, 5.0};
-    case 5: return {1.1, 6.75, 20.26, 32.24, 23.72, 7.0};
-    default: break;
+    case 1:
+      return {1.1, 1.5};
+    case 2:
+      return {1.1, 2.12, 2.0};
+    case 3:
+      return {1.1, 3.06, 4.16, 3.0};
+    case 4:
+      return {1.1, 4.57, 9.30, 10.03, 5.0};
+    case 5:
+      return {1.1, 6.75, 20.26, 32.24, 23.72, 7.0};
+    default:
+      break;
   }
   if (!valid_order(order)) return {};
   // n = 6, 7: not in NOTES.md's table; the same rule, rounded like the table
@@ -96,8 +104,9 @@ MaybeError LevantDifferentiator::configure(const LevantParams& params) {
   predict_.assign(n + 1, 0.0);
   predict_[0] = 1.0;
   for (std::size_t m = 1; m <= n; ++m)
-    predict_[m] = implicit ? tau_pow_[m] : proper ? predict_[m - 1] * tau / double(m)
-                                         : (m == 1 ? tau : 0.0);
+    predict_[m] = implicit ? tau_pow_[m]
+                  : proper ? predict_[m - 1] * tau / double(m)
+                           : (m == 1 ? tau : 0.0);
   // outputs: t_{ij} = coefficient of ∇^j in (−ln(1 − ∇))^i, truncated at ∇^n (identity if the
   // outputs are the state)
   bdf_.assign((n + 1) * (n + 1), 0.0);
@@ -107,7 +116,7 @@ MaybeError LevantDifferentiator::configure(const LevantParams& params) {
       bdf_[i * (n + 1) + i] = 1.0;
       continue;
     }
-    for (std::size_t j = 0; j < n; ++j)      // row i = row i−1 times Σ_m ∇^m / m
+    for (std::size_t j = 0; j < n; ++j)  // row i = row i−1 times Σ_m ∇^m / m
       for (std::size_t m = 1; j + m <= n; ++m)
         bdf_[i * (n + 1) + j + m] += bdf_[(i - 1) * (n + 1) + j] / double(m);
   }
@@ -304,8 +313,9 @@ void JointDifferentiators::reset(const Vector& q0, std::span<const Vector> deriv
     const auto jj = Eigen::Index(j);
     for (std::size_t i = 0; i < derivatives.size() && i < init.size(); ++i)
       init[i] = derivatives[i].size() == dof() ? derivatives[i][jj] : 0.0;
-    joints_[j].reset(q0.size() == dof() ? q0[jj] : 0.0,
-                     std::span<const double>(init.data(), std::min(derivatives.size(), init.size())));
+    joints_[j].reset(
+        q0.size() == dof() ? q0[jj] : 0.0,
+        std::span<const double>(init.data(), std::min(derivatives.size(), init.size())));
   }
   gather();
 }

@@ -54,10 +54,14 @@ struct Polynomial {
 // the sin t derivatives
 double dsin(int i, double t) {
   switch (i % 4) {
-    case 0: return std::sin(t);
-    case 1: return std::cos(t);
-    case 2: return -std::sin(t);
-    default: return -std::cos(t);
+    case 0:
+      return std::sin(t);
+    case 1:
+      return std::cos(t);
+    case 2:
+      return -std::sin(t);
+    default:
+      return -std::cos(t);
   }
 }
 
@@ -121,8 +125,9 @@ TEST(LevantParams, ValidationMessagesNameValueIndexAndRule) {
   EXPECT_EQ(message(p), "sample_time = 0 must be > 0 and finite");
   p = {};
   p.lambda = {1.1, 2.12};
-  EXPECT_EQ(message(p), "lambda has 2 values, expected order + 1 = 3 (λ_0 … λ_n), or none for "
-                        "the standard table");
+  EXPECT_EQ(message(p),
+            "lambda has 2 values, expected order + 1 = 3 (λ_0 … λ_n), or none for "
+            "the standard table");
   p.lambda = {1.1, 0.0, 2.0};
   EXPECT_EQ(message(p), "lambda[1] = 0 must be > 0 and finite");
   LevantDifferentiator d;
@@ -163,8 +168,7 @@ TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
         double scale = 0.0;  // the size of the terms, for a relative check
         for (int i = 0; i < n; ++i) {
           const auto ui = std::size_t(i);
-          const double corr = -lam[std::size_t(n - i)] *
-                              std::pow(L, double(i + 1) / (n + 1)) *
+          const double corr = -lam[std::size_t(n - i)] * std::pow(L, double(i + 1) / (n + 1)) *
                               std::pow(std::abs(sigma), double(n - i) / (n + 1)) * sign;
           const double residual = x1[ui] - before[ui] - tau * (x1[ui + 1] + corr);
           scale = std::abs(x1[ui]) + std::abs(before[ui]) + tau * std::abs(x1[ui + 1]);
@@ -184,7 +188,8 @@ TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
   }
 }
 
-// ---- exactness on polynomials --------------------------------------------------------------------
+// ---- exactness on polynomials
+// --------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ImplicitIsExactOnPolynomialsOfDegreeUpToN) {
   // after convergence z_i equals f^(i) to round-off. In sliding the state holds the backward
@@ -211,7 +216,8 @@ TEST(LevantDifferentiator, ImplicitIsExactOnPolynomialsOfDegreeUpToN) {
   }
 }
 
-TEST(LevantDifferentiator, ExplicitIsExactOnPolynomialsUpToAChatteringThatVanishesAsTauToTheNPlusOneMinusI) {
+TEST(LevantDifferentiator,
+     ExplicitIsExactOnPolynomialsUpToAChatteringThatVanishesAsTauToTheNPlusOneMinusI) {
   // the explicit form cannot slide: after convergence it chatters in a band around f^(i).
   // On a polynomial of degree n (f^(n+1) = 0) the error dynamics do not depend on f and are
   // homogeneous, so every limit cycle has the size c_i L τ^{n+1−i}; which cycle a run lands on
@@ -235,7 +241,8 @@ TEST(LevantDifferentiator, ExplicitIsExactOnPolynomialsUpToAChatteringThatVanish
     for (int i = 0; i <= n; ++i) {
       const auto ui = std::size_t(i);
       EXPECT_LT(bands[1][ui], bands[0][ui]) << "n = " << n << ", i = " << i;
-      EXPECT_LT(bands[1][ui], 100.0 * L * std::pow(0.01, n + 1 - i)) << "n = " << n << ", i = " << i;
+      EXPECT_LT(bands[1][ui], 100.0 * L * std::pow(0.01, n + 1 - i))
+          << "n = " << n << ", i = " << i;
     }
   }
 }
@@ -258,7 +265,8 @@ TEST(LevantDifferentiator, LiteralImplicitEulerIsBiasedByHalfTauFSecond) {
   }
 }
 
-// ---- accuracy on sin t ---------------------------------------------------------------------------
+// ---- accuracy on sin t
+// ---------------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ErrorOnSinScalesAsTauToTheNPlusOneMinusI) {
   // n = 2, L = 1.1 >= |f'''|; max error over [20, 40] s at τ = 4, 2, 1, 0.5 ms
@@ -318,7 +326,8 @@ TEST(LevantDifferentiator, ErrorWithBoundedNoiseScalesAsEpsToTheNPlusOneMinusIOv
   }
 }
 
-// ---- chattering ----------------------------------------------------------------------------------
+// ---- chattering
+// ----------------------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ImplicitDoesNotChatterExplicitOscillatesWithLTauCubed) {
   // quadratic f, n = 2: after convergence the implicit z_0 is f_k at every sample; the explicit
@@ -356,7 +365,8 @@ TEST(LevantDifferentiator, ImplicitDoesNotChatterExplicitOscillatesWithLTauCubed
   EXPECT_TRUE(near(std::log2(amplitude[0] / amplitude[1]), 3.0, {0.3, 0.0}));
 }
 
-// ---- convergence with the two n = 2 gain sets ------------------------------------------------------
+// ---- convergence with the two n = 2 gain sets
+// ------------------------------------------------------
 
 // the last time in [0, 60] s at which some |z_i − f^(i)| exceeded 1e-2 (τ = 1 ms, f = sin t)
 double convergence_time(std::vector<double> lambda, DifferentiatorDiscretization disc) {
@@ -381,9 +391,10 @@ TEST(LevantDifferentiator, PrintedRecursiveGainsConvergeMoreSlowlyThanTheNonRecu
   for (auto disc : {kImplicit, kExplicit}) {
     const double printed = convergence_time({1.1, 1.5, 2.0}, disc);
     const double standard = convergence_time({1.1, 2.12, 2.0}, disc);
-    std::printf("%s: convergence to 1e-2 from zero: (1.1, 1.5, 2) %.3f s, (1.1, 2.12, 2) %.3f s, "
-                "ratio %.2f\n",
-                disc == kImplicit ? "implicit" : "explicit", printed, standard, printed / standard);
+    std::printf(
+        "%s: convergence to 1e-2 from zero: (1.1, 1.5, 2) %.3f s, (1.1, 2.12, 2) %.3f s, "
+        "ratio %.2f\n",
+        disc == kImplicit ? "implicit" : "explicit", printed, standard, printed / standard);
     EXPECT_LT(printed, 50.0);
     EXPECT_LT(standard, 50.0);
     EXPECT_GT(printed, standard);
@@ -392,7 +403,8 @@ TEST(LevantDifferentiator, PrintedRecursiveGainsConvergeMoreSlowlyThanTheNonRecu
   }
 }
 
-// ---- large and time-varying L ----------------------------------------------------------------------
+// ---- large and time-varying L
+// ----------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ExplicitErrorGrowsWithLWhileImplicitDoesNot) {
   // τ = 1 ms, sin t. With a constant L the explicit form does not diverge (the discrete map is
@@ -415,7 +427,7 @@ TEST(LevantDifferentiator, ExplicitErrorGrowsWithLWhileImplicitDoesNot) {
     EXPECT_TRUE(near(e_exp[k] / e_exp[k - 1], Ls[k] / Ls[k - 1], {0.0, 0.2}));
     EXPECT_TRUE(near(e_imp[k], e_imp[0], {0.0, 1e-6}));
   }
-  EXPECT_GT(e_exp.back(), 1e3);    // useless at L = 1e6
+  EXPECT_GT(e_exp.back(), 1e3);   // useless at L = 1e6
   EXPECT_LT(e_imp.back(), 2e-3);  // the implicit error is the O(τ) of z_2
 }
 
@@ -467,7 +479,8 @@ TEST(LevantDifferentiator, HigherOrdersStayFiniteAndConverge) {
   }
 }
 
-// ---- guards and real-time ------------------------------------------------------------------------
+// ---- guards and real-time
+// ------------------------------------------------------------------------
 
 TEST(LevantDifferentiator, NonFiniteSampleHoldsTheStateAndIsCounted) {
   for (auto disc : {kImplicit, kExplicit}) {
@@ -522,7 +535,8 @@ TEST(LevantDifferentiator, ResetAndUpdateDoNotAllocate) {
       d.reset(0.1, z0);
       joints.reset(q0, init);
       for (int k = 1; k <= 200; ++k) {
-        d.update(std::sin(k * 1e-3) * 100.0, k % 2 ? 1e3 : std::numeric_limits<double>::quiet_NaN());
+        d.update(std::sin(k * 1e-3) * 100.0,
+                 k % 2 ? 1e3 : std::numeric_limits<double>::quiet_NaN());
         q.setConstant(std::cos(k * 1e-3));
         joints.update(q);
       }
@@ -545,7 +559,8 @@ TEST(JointDifferentiators, EachJointIsTheScalarDifferentiator) {
   qdd0 << -22.1, 5.7;  // Galicki 2015: y_1(0) = q̇(0), y_2(0) = q̈(0)
   const std::vector<robosmc::Vector> init = {qd0, qdd0};
   joints.reset(q0, init);
-  for (int j = 0; j < 2; ++j) scalar[std::size_t(j)].reset(q0[j], std::vector<double>{0.0, qdd0[j]});
+  for (int j = 0; j < 2; ++j)
+    scalar[std::size_t(j)].reset(q0[j], std::vector<double>{0.0, qdd0[j]});
   EXPECT_EQ(joints.z(2), qdd0);
   robosmc::Vector q(2);
   for (int k = 1; k <= 500; ++k) {

@@ -90,11 +90,16 @@ enum class DifferentiatorStatus : std::uint8_t {
 
 constexpr std::string_view to_string(DifferentiatorStatus s) noexcept {
   switch (s) {
-    case DifferentiatorStatus::ok: return "ok";
-    case DifferentiatorStatus::lipschitz_invalid: return "lipschitz_invalid";
-    case DifferentiatorStatus::input_not_finite: return "input_not_finite";
-    case DifferentiatorStatus::output_not_finite: return "output_not_finite";
-    case DifferentiatorStatus::not_configured: return "not_configured";
+    case DifferentiatorStatus::ok:
+      return "ok";
+    case DifferentiatorStatus::lipschitz_invalid:
+      return "lipschitz_invalid";
+    case DifferentiatorStatus::input_not_finite:
+      return "input_not_finite";
+    case DifferentiatorStatus::output_not_finite:
+      return "output_not_finite";
+    case DifferentiatorStatus::not_configured:
+      return "not_configured";
   }
   return "unknown";
 }
@@ -104,12 +109,12 @@ inline constexpr int kMaxLevantOrder = 7;
 
 /// Parameters of a LevantDifferentiator.
 struct LevantParams {
-  int order = 2;               ///< n >= 1 (<= 7): estimates f, f', …, f^(n) [-]
-  double lipschitz = 1.0;      ///< L > 0: bound on |f^(n+1)| (constant-gain form) [unit of f / s^(n+1)]
+  int order = 2;           ///< n >= 1 (<= 7): estimates f, f', …, f^(n) [-]
+  double lipschitz = 1.0;  ///< L > 0: bound on |f^(n+1)| (constant-gain form) [unit of f / s^(n+1)]
   std::vector<double> lambda;  ///< non-recursive coefficients λ_0 … λ_n (λ_0: sign term) [-];
                                ///< empty = levant_nonrecursive_coefficients(order)
   DifferentiatorDiscretization discretization = DifferentiatorDiscretization::implicit_euler;
-  double sample_time = 1e-3;   ///< τ [s]
+  double sample_time = 1e-3;          ///< τ [s]
   bool proper_discretization = true;  ///< exact on polynomials of degree <= n (see above);
                                       ///< false = the literal Euler discretization
 
@@ -169,12 +174,11 @@ class LevantDifferentiator {
 
  private:
   double solve(double big_p) noexcept;  // v >= 0 with v^{n+1} + Σ λ_m v^m = P (P > λ_0)
+  void output(std::span<const double> x, std::span<double> z) const noexcept;  // z = T x
 
   LevantParams params_{};
   bool configured_ = false;
   std::vector<double> lambda_;   // λ_0 … λ_n
-  void output(std::span<const double> x, std::span<double> z) const noexcept;  // z = T x
-
   std::vector<double> predict_;  // coefficients of the prediction: predict_[m] multiplies x_{i+m}
   std::vector<double> tau_pow_;  // τ^0 … τ^{n+1}
   std::vector<double> bdf_;      // t_{ij} at i (n+1) + j (implicit, proper): z from x
@@ -205,7 +209,8 @@ class JointDifferentiators {
 
   /// One step with the sample q (size dof()); `lipschitz` as in LevantDifferentiator::update.
   /// A non-finite q[j] holds joint j only. Real-time safe.
-  void update(const Vector& q, double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  void update(const Vector& q,
+              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
 
   /// Estimates of the i-th derivative of every joint, 0 <= i <= order() (zero vector otherwise).
   const Vector& z(int i) const noexcept;
