@@ -6,6 +6,9 @@
 #include "robosmc/model/edda.hpp"
 
 namespace robosmc::app {
+
+int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::ostream& err);
+
 namespace {
 
 // plant `edda`: Galicki 2015, Section 4, with the stand-in θ unless `theta` is given
@@ -98,6 +101,11 @@ RegistryPart galicki2015_registry() {
       {"first_order_smc",
        "textbook discontinuous SMC: s = e' + Lambda e, tau = M(qdd_d - Lambda e') + h - K sign(s)",
        first_order_smc});
+  part.reproductions.push_back(
+      {"galicki2015",
+       "Galicki 2015 experiments 1-3 on EDDA (STAND-IN theta), first-order SMC baseline, "
+       "sample-step sweep, differentiator table, verdicts",
+       reproduce_galicki2015});
   return part;
 }
 

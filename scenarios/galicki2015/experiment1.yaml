@@ -17,7 +17,7 @@ trajectory:
   omega: [1.0, 1.0]
   phase: [1.5707963267948966, 0.0]   # (cos t, sin t)
 sample_time: 1.0e-4   # s: the paper gives none (see docs/galicki2015.md, the step sweep)
-duration: 5.0         # s
+duration: 8.0         # s
 substeps: 4
 torque_disturbances:
   - kind: spring_damper
