@@ -1,0 +1,279 @@
+name: wang2020_panda_7dof
+description: >-
+  Wang 2020 §4.2 on a 7-DOF arm: the five controllers of Table 2 on the Panda plant (MuJoCo),
+  2 ms sampling, 37.5 s (18,750 samples), a pick-and-assemble via-point motion with two homing
+  stages, Panda torque limits, the paper's gains. The controllers use a diagonal identified model.
+  STAND-INS (labelled, see docs/wang2020.md): the robot (the paper's arm's dynamics were never
+  published: Panda inertias), the trajectory (the paper only shows a figure), beta_7 = 0.9 (OCR
+  lost it), SPO eps0 = 1e-3, g1 = 10 eta^2 eps0, g2 = 4 eta^2 g1 (the paper gives none), and the
+  identified model M_o, C_o (below).
+plant:
+  type: mujoco
+  file: ../../robots/panda_arm_torque.xml   # torque limits 87 x4, 12 x3 N m from its actuators
+initial_state:
+  q: [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]
+trajectory:
+  type: via_points
+  # pick-and-assemble with two homing stages (STAND-IN for the paper's Figure 5)
+  times: [0, 3, 5, 7, 9, 13, 16, 20, 22, 24, 26, 31, 37.5]
+  points:
+    - [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]   # 0 s: home
+    - [0.5, 0.3, 0.0, -1.9, 0.0, 2.2, -0.3]   # 3 s: approach above the part
+    - [0.5, 0.45, 0.0, -2.0, 0.0, 2.45, -0.3]   # 5 s: grasp
+    - [0.5, 0.45, 0.0, -2.0, 0.0, 2.45, -0.3]   # 7 s: hold: close the gripper
+    - [0.5, 0.3, 0.0, -1.9, 0.0, 2.2, -0.3]   # 9 s: pick up
+    - [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]   # 13 s: first homing
+    - [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]   # 16 s: hold at home
+    - [-0.4, 0.2, 0.2, -1.7, 0.3, 1.9, 0.5]   # 20 s: above the assembly position
+    - [-0.4, 0.3, 0.2, -1.8, 0.3, 2.1, 0.5]   # 22 s: insert
+    - [-0.4, 0.3, 0.2, -1.8, 0.3, 2.1, 0.5]   # 24 s: hold: release
+    - [-0.4, 0.2, 0.2, -1.7, 0.3, 1.9, 0.5]   # 26 s: retract
+    - [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]   # 31 s: second homing
+    - [0.0, 0.0, 0.0, -1.57079, 0.0, 1.57079, -0.7853]   # 37.5 s: hold at home to the end
+sample_time: 0.002   # s, as the paper (CAN-bus limit)
+duration: 37.5       # s: N = 18,750 samples, eq. (37)
+seed: 1
+controllers:
+  # identified model M_o = diag M(q_home) of the plant (armature included), C_o = its joint
+  # damping 1 N m s/rad; exact SPO with the quadratic feed (the working discretization)
+  - name: FFOTSMCSPO
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+  - name: FOTSMCSPO
+    type: ffotsmc_spo
+    preset: FOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: TSMCSPO
+    type: ffotsmc_spo
+    preset: TSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: FOSMCSPO
+    type: ffotsmc_spo
+    preset: FOSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: SMCSPO
+    type: ffotsmc_spo
+    preset: SMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  # the literal discretization: explicit-Euler SPO, measurement held
+  - name: FFOTSMCSPO_euler
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: explicit_euler
+    spo_feed: hold
+    memory: window
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+  - name: FOTSMCSPO_euler
+    type: ffotsmc_spo
+    preset: FOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: explicit_euler
+    spo_feed: hold
+    memory: window
+  - name: TSMCSPO_euler
+    type: ffotsmc_spo
+    preset: TSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: explicit_euler
+    spo_feed: hold
+    memory: window
+  - name: FOSMCSPO_euler
+    type: ffotsmc_spo
+    preset: FOSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: explicit_euler
+    spo_feed: hold
+    memory: window
+  - name: SMCSPO_euler
+    type: ffotsmc_spo
+    preset: SMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: explicit_euler
+    spo_feed: hold
+    memory: window
+  # FFOTSMCSPO with full and fast (sum-of-exponentials) memory instead of the 50-term window
+  - name: FFOTSMCSPO_full
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: full
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    memory_duration: 37.5
+  - name: FFOTSMCSPO_fast
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
+    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: fast
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    memory_duration: 37.5
+  # the paper's own identified M_o, C_o (Section 2.1) on this plant
+  - name: FFOTSMCSPO_paper_model
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064]
+    c_o: [2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+  - name: FOTSMCSPO_paper_model
+    type: ffotsmc_spo
+    preset: FOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064]
+    c_o: [2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: TSMCSPO_paper_model
+    type: ffotsmc_spo
+    preset: TSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064]
+    c_o: [2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: FOSMCSPO_paper_model
+    type: ffotsmc_spo
+    preset: FOSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064]
+    c_o: [2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: SMCSPO_paper_model
+    type: ffotsmc_spo
+    preset: SMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064]
+    c_o: [2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
