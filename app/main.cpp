@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/differentiate_command.hpp"
 #include "app/fracdiff_command.hpp"
 #include "robosmc/version.hpp"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   robosmc::app::add_run_command(cli, exit_code);
   robosmc::app::add_reproduce_command(cli, exit_code);
   robosmc::app::add_fracdiff_command(cli, exit_code);
+  robosmc::app::add_differentiate_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
