@@ -9,19 +9,12 @@
 namespace robosmc {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 // the real branch x^p = sign(x)|x|^p (Galicki 2015, Section 1)
 inline double rpow(double x, double p) noexcept { return std::copysign(std::pow(std::abs(x), p), x); }
 
 MaybeError require_greater(std::string_view name, double v, double lo, std::string_view why) {
   if (std::isfinite(v) && v > lo) return std::nullopt;
-  return Error{std::string(name) + " = " + num(v) + " must be > " + num(lo) + " (" +
+  return Error{std::string(name) + " = " + format_number(v) + " must be > " + format_number(lo) + " (" +
                std::string(why) + ")"};
 }
 
@@ -51,8 +44,8 @@ MaybeError GalickiTsmParams::validate(Eigen::Index dof) const {
   if (!std::isnan(m_inv_min)) {
     if (auto e = require_positive("m_inv_min", m_inv_min)) return e;
     if (!(m_inv_max >= m_inv_min) || !std::isfinite(m_inv_max))
-      return Error{"m_inv_max = " + num(m_inv_max) + " must be finite and >= m_inv_min = " +
-                   num(m_inv_min)};
+      return Error{"m_inv_max = " + format_number(m_inv_max) + " must be finite and >= m_inv_min = " +
+                   format_number(m_inv_min)};
   }
   if (!std::isnan(lipschitz))
     if (auto e = require_positive("lipschitz", lipschitz)) return e;
@@ -99,7 +92,7 @@ MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
   m_inv_max_ = hi;
   m_hat_ = 2.0 / (lo + hi);         // Galicki 2015, below eq. (9)
   rho_ = (hi - lo) / (hi + lo);     // ρ < 1 whenever λmin > 0
-  if (!(rho_ < 1.0)) return Error{"rho = " + num(rho_) + " must be < 1 (eq. (9))"};
+  if (!(rho_ < 1.0)) return Error{"rho = " + format_number(rho_) + " must be < 1 (eq. (9))"};
 
   if (params.source == DerivativeSource::differentiator) {
     LevantParams lp;

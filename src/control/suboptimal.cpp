@@ -10,13 +10,6 @@
 namespace robosmc {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 double sgn(double v) noexcept { return (v > 0.0) - (v < 0.0); }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -34,18 +27,18 @@ MaybeError check_suboptimal_condition(double alpha_star, double u_max, double f0
                                       double g2, std::string_view label) {
   const std::string l(label);
   if (!(g1 > 0.0) || !(g2 >= g1) || !std::isfinite(g2))
-    return Error{"g1 = " + num(g1) + ", g2 = " + num(g2) + " must satisfy 0 < g1 <= g2 (eq. (3))"};
+    return Error{"g1 = " + format_number(g1) + ", g2 = " + format_number(g2) + " must satisfy 0 < g1 <= g2 (eq. (3))"};
   if (!(f0 >= 0.0) || !std::isfinite(f0))
-    return Error{"perturbation_bound" + l + " = " + num(f0) + " must be >= 0 and finite"};
+    return Error{"perturbation_bound" + l + " = " + format_number(f0) + " must be >= 0 and finite"};
   const double alpha_limit = std::min(1.0, 3.0 * g1 / g2);
   const bool open_top = 3.0 * g1 / g2 <= 1.0;  // (0, 3 G1/G2) is open at its end
   if (!(alpha_star > 0.0) || alpha_star > alpha_limit || (open_top && alpha_star >= alpha_limit))
-    return Error{"alpha_star" + l + " = " + num(alpha_star) + " must be in (0, 1] ∩ (0, 3 g1/g2 = " +
-                 num(3.0 * g1 / g2) + ")"};
+    return Error{"alpha_star" + l + " = " + format_number(alpha_star) + " must be in (0, 1] ∩ (0, 3 g1/g2 = " +
+                 format_number(3.0 * g1 / g2) + ")"};
   const double bound = suboptimal_u_max_bound(alpha_star, f0, g1, g2);
   if (!(u_max > bound) || !std::isfinite(u_max))
-    return Error{"u_max" + l + " = " + num(u_max) + " must be > max(F0/(alpha* g1), 4 F0/(3 g1 - " +
-                 "alpha* g2)) = " + num(bound) + " (eq. (13) with F0 = " + num(f0) + ")"};
+    return Error{"u_max" + l + " = " + format_number(u_max) + " must be > max(F0/(alpha* g1), 4 F0/(3 g1 - " +
+                 "alpha* g2)) = " + format_number(bound) + " (eq. (13) with F0 = " + format_number(f0) + ")"};
   return std::nullopt;
 }
 
@@ -60,7 +53,7 @@ MaybeError check_issosm_condition(double alpha_star, double u_max, double f0, do
 
 MaybeError SuboptimalAlgorithmParams::validate() const {
   if (!(alpha_star > 0.0 && alpha_star <= 1.0))
-    return Error{"alpha_star = " + num(alpha_star) + " must be in (0, 1]"};
+    return Error{"alpha_star = " + format_number(alpha_star) + " must be in (0, 1]"};
   return first_error(require_positive("u_max", u_max), require_nonnegative("dead_band", dead_band));
 }
 
@@ -172,7 +165,7 @@ MaybeError SuboptimalParams::validate(Eigen::Index dof) const {
           require_nonnegative("t0", t0), inner_loop.validate()))
     return err;
   if (!(tf > t0) || !std::isfinite(tf))
-    return Error{"tf = " + num(tf) + " must be > t0 = " + num(t0)};
+    return Error{"tf = " + format_number(tf) + " must be > t0 = " + format_number(t0)};
   if (dead_band.size())
     if (auto err = first_error(require_size("dead_band", dead_band, dof),
                                require_nonnegative("dead_band", dead_band)))

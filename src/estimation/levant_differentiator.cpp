@@ -13,13 +13,6 @@ namespace {
 constexpr std::array<double, kMaxLevantOrder + 1> kRecursive = {1.1, 1.5, 2.0,  3.0,
                                                                 5.0, 7.0, 10.0, 12.0};
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 bool valid_order(int n) {
   return n >= 1 && n <= kMaxLevantOrder;
 }
@@ -76,7 +69,7 @@ MaybeError LevantParams::validate() const {
                    " (λ_0 … λ_n), or none for the standard table"};
     for (std::size_t i = 0; i < lambda.size(); ++i)
       if (!(lambda[i] > 0.0) || !std::isfinite(lambda[i]))
-        return Error{"lambda[" + std::to_string(i) + "] = " + number(lambda[i]) +
+        return Error{"lambda[" + std::to_string(i) + "] = " + format_number(lambda[i]) +
                      " must be > 0 and finite"};
   }
   if (discretization != DifferentiatorDiscretization::implicit_euler &&

@@ -28,12 +28,6 @@ Matrix6 expm(const Matrix6& a) noexcept {
   return sum;
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::string_view to_string(SpoMethod m) noexcept {
@@ -57,7 +51,7 @@ MaybeError SpoParams::validate() const {
     return Error{"substeps = " + std::to_string(substeps) + " must be in [1, 1000]"};
   // the layer's error polynomial is Hurwitz iff g1/ε0 > η² (Routh)
   if (!(g1 / epsilon0 > eta * eta))
-    return Error{"g1/epsilon0 = " + num(g1 / epsilon0) + " must be > eta^2 = " + num(eta * eta) +
+    return Error{"g1/epsilon0 = " + format_number(g1 / epsilon0) + " must be > eta^2 = " + format_number(eta * eta) +
                  " (stability of the SPO inside its boundary layer)"};
   return std::nullopt;
 }

@@ -24,12 +24,11 @@ std::vector<double> gl_weights(double order, std::size_t n) {
 }
 
 MaybeError GlParams::validate() const {
-  using detail::number;
   if (!std::isfinite(order) || std::abs(order) > 10.0)
-    return Error{"order = " + number(order) + " must be finite and in [-10, 10]"};
+    return Error{"order = " + format_number(order) + " must be finite and in [-10, 10]"};
   if (auto e = require_positive("sample_time", sample_time)) return e;
   if (caputo && !(order > 0.0))
-    return Error{"caputo with order = " + number(order) +
+    return Error{"caputo with order = " + format_number(order) +
                  ": the Caputo form needs order > 0 (a fractional integral has none)"};
   if (memory.kind == GlMemory::Kind::terms) {
     if (memory.terms < 1 || memory.terms > kMaxGlSamples)
@@ -37,12 +36,12 @@ MaybeError GlParams::validate() const {
                    std::to_string(kMaxGlSamples) + "]"};
   } else {
     if (!(memory.max_duration > 0.0) || !std::isfinite(memory.max_duration))
-      return Error{"memory.max_duration = " + number(memory.max_duration) +
+      return Error{"memory.max_duration = " + format_number(memory.max_duration) +
                    " must be > 0 and finite (the full memory is sized for it)"};
     const double samples = std::round(memory.max_duration / sample_time) + 1.0;
     if (samples > static_cast<double>(kMaxGlSamples))
-      return Error{"memory.max_duration = " + number(memory.max_duration) + " s at sample_time " +
-                   number(sample_time) + " s needs " + number(samples) + " samples, more than " +
+      return Error{"memory.max_duration = " + format_number(memory.max_duration) + " s at sample_time " +
+                   format_number(sample_time) + " s needs " + format_number(samples) + " samples, more than " +
                    std::to_string(kMaxGlSamples) + "; shorten it or use SoeOperator"};
   }
   return std::nullopt;

@@ -28,11 +28,4 @@ inline double scale_by_step(double sum, double scale, bool divide) noexcept {
   return divide ? sum / scale : sum * scale;
 }
 
-inline std::string number(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 }  // namespace robosmc::detail

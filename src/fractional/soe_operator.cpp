@@ -13,7 +13,6 @@
 namespace robosmc {
 namespace {
 
-using detail::number;
 
 constexpr std::size_t kExhaustive = 4096;  // weights checked one by one up to here
 constexpr double kGridRatio = 1.002;       // then on a geometric grid
@@ -194,10 +193,10 @@ double measure(const std::vector<double>& s, const std::vector<double>& c, const
 MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact_terms,
                                std::size_t max_history, ExponentialSum& out) {
   if (!(order > -1.0 && order < 0.0))
-    return Error{"order = " + number(order) + " must be in (-1, 0) (SoeOperator reduces any order "
+    return Error{"order = " + format_number(order) + " must be in (-1, 0) (SoeOperator reduces any order "
                  "to this range with exact differences or sums)"};
   if (!(tolerance >= 1e-13 && tolerance <= 0.1))
-    return Error{"tolerance = " + number(tolerance) + " must be in [1e-13, 0.1]"};
+    return Error{"tolerance = " + format_number(tolerance) + " must be in [1e-13, 0.1]"};
   if (exact_terms < 1 || exact_terms > kExhaustive)
     return Error{"exact_terms = " + std::to_string(exact_terms) + " must be in [1, 4096]"};
   if (max_history > (std::size_t{1} << 40))
@@ -238,22 +237,22 @@ MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact
     du *= 0.94;
     if (iter % 6 == 5 && n_lump < 16) ++n_lump;
   }
-  return Error{"tolerance = " + number(tolerance) + " could not be met for order " +
-               number(order) + " over " + std::to_string(max_history) + " samples"};
+  return Error{"tolerance = " + format_number(tolerance) + " could not be met for order " +
+               format_number(order) + " over " + std::to_string(max_history) + " samples"};
 }
 
 MaybeError SoeParams::validate() const {
   if (!std::isfinite(order) || std::abs(order) > 10.0)
-    return Error{"order = " + number(order) + " must be finite and in [-10, 10]"};
+    return Error{"order = " + format_number(order) + " must be finite and in [-10, 10]"};
   if (auto e = require_positive("sample_time", sample_time)) return e;
   if (!(tolerance >= 1e-11 && tolerance <= 0.1))
-    return Error{"tolerance = " + number(tolerance) + " must be in [1e-11, 0.1]"};
+    return Error{"tolerance = " + format_number(tolerance) + " must be in [1e-11, 0.1]"};
   if (max_history < 1 || max_history > (std::size_t{1} << 40))
     return Error{"max_history = " + std::to_string(max_history) + " must be in [1, 2^40]"};
   if (exact_terms < 1 || exact_terms > kExhaustive)
     return Error{"exact_terms = " + std::to_string(exact_terms) + " must be in [1, 4096]"};
   if (caputo && !(order > 0.0))
-    return Error{"caputo with order = " + number(order) +
+    return Error{"caputo with order = " + format_number(order) +
                  ": the Caputo form needs order > 0 (a fractional integral has none)"};
   return std::nullopt;
 }

@@ -7,13 +7,6 @@
 namespace robosmc {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 MaybeError optional_per_joint(std::string_view name, const Vector& v, bool positive) {
   if (v.size() == 0) return std::nullopt;
   return first_error(require_size(name, v, 2),
@@ -25,12 +18,12 @@ MaybeError optional_per_joint(std::string_view name, const Vector& v, bool posit
 MaybeError EddaParams::validate() const {
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(theta[i]))
-      return Error{"theta[" + std::to_string(i) + "] = " + num(theta[i]) + " must be finite"};
-  if (!(theta[2] > 0.0)) return Error{"theta[2] = " + num(theta[2]) + " must be > 0 (M22 = θ3)"};
+      return Error{"theta[" + std::to_string(i) + "] = " + format_number(theta[i]) + " must be finite"};
+  if (!(theta[2] > 0.0)) return Error{"theta[2] = " + format_number(theta[2]) + " must be > 0 (M22 = θ3)"};
   // det M = θ1θ3 − θ3² − 0.09 θ4² cos² q2, smallest at cos² q2 = 1
   const double det_min = theta[0] * theta[2] - theta[2] * theta[2] - 0.09 * theta[3] * theta[3];
   if (!(det_min > 0.0))
-    return Error{"theta: θ1θ3 − θ3² − 0.09θ4² = " + num(det_min) +
+    return Error{"theta: θ1θ3 − θ3² − 0.09θ4² = " + format_number(det_min) +
                  " must be > 0 (M would be singular at q2 = 0 or π)"};
   return first_error(require_nonnegative("gravity", gravity),
                      optional_per_joint("viscous_friction", viscous_friction, false),

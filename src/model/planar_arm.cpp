@@ -20,13 +20,6 @@ Vector or_default(const Vector& v, const Vector& fallback) {
 }
 
 // numbers in messages as the core checks print them
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 PlanarArmParams PlanarArmParams::uniform(Eigen::Index n, double length, double mass) {
@@ -45,7 +38,7 @@ MaybeError PlanarArmParams::validate() const {
   auto positive_or_inf = [](std::string_view name, const Vector& v) -> MaybeError {
     for (Eigen::Index i = 0; i < v.size(); ++i)
       if (!(v[i] > 0.0))
-        return Error{std::string(name) + '[' + std::to_string(i) + "] = " + num(v[i]) +
+        return Error{std::string(name) + '[' + std::to_string(i) + "] = " + format_number(v[i]) +
                      " must be > 0 (+inf for no limit)"};
     return std::nullopt;
   };
@@ -60,14 +53,14 @@ MaybeError PlanarArmParams::validate() const {
           optional_vector("torque_limit", torque_limit, n, positive_or_inf)))
     return e;
   if (!gravity_direction.allFinite() || !(gravity_direction.norm() > 0.0))
-    return Error{"gravity_direction = (" + num(gravity_direction.x()) + ", " +
-                 num(gravity_direction.y()) + ") must be finite and non-zero"};
+    return Error{"gravity_direction = (" + format_number(gravity_direction.x()) + ", " +
+                 format_number(gravity_direction.y()) + ") must be finite and non-zero"};
   if (q_min.size() != q_max.size())
     return Error{"q_min and q_max must both be given or both be empty"};
   for (Eigen::Index i = 0; i < q_min.size(); ++i)
     if (!(q_min[i] < q_max[i]))
-      return Error{"q_min[" + std::to_string(i) + "] = " + num(q_min[i]) + " must be < q_max[" +
-                   std::to_string(i) + "] = " + num(q_max[i])};
+      return Error{"q_min[" + std::to_string(i) + "] = " + format_number(q_min[i]) + " must be < q_max[" +
+                   std::to_string(i) + "] = " + format_number(q_max[i])};
   // each link must resist rotation about its own joint, so that M(q) > 0 everywhere
   const Vector lc = or_default(com, 0.5 * lengths);
   const Vector I = or_default(inertia, masses.cwiseProduct(lengths.cwiseAbs2()) / 12.0);
@@ -76,7 +69,7 @@ MaybeError PlanarArmParams::validate() const {
     const double about_joint = I[k] + masses[k] * lc[k] * lc[k] + J[k];
     if (!(about_joint > 0.0))
       return Error{"link " + std::to_string(k) + ": inertia + mass * com^2 + armature = " +
-                   num(about_joint) + " must be > 0 (M would be singular)"};
+                   format_number(about_joint) + " must be > 0 (M would be singular)"};
   }
   return std::nullopt;
 }

@@ -15,13 +15,6 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // monotonicity limit of v/d for the septic Hermite basis (see the header)
 constexpr double kMonotoneRatio = 35.0 / 19.0;
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 void throw_if(const MaybeError& error) {
   if (error) throw std::invalid_argument(error->message);
 }
@@ -65,7 +58,7 @@ Poly horner(const double* c, int n_coeffs, double s) noexcept {
 
 MaybeError require_finite_scalar(std::string_view name, double v) {
   if (std::isfinite(v)) return std::nullopt;
-  return Error{std::string(name) + " = " + number(v) + " must be finite"};
+  return Error{std::string(name) + " = " + format_number(v) + " must be finite"};
 }
 
 MaybeError validate_nonempty(std::string_view name, const Vector& v) {
@@ -177,10 +170,10 @@ MaybeError ViaPointParams::validate() const {
   if (k < 2) return Error{"times has " + std::to_string(k) + " values, expected at least 2"};
   for (std::size_t j = 0; j < times.size(); ++j) {
     if (!std::isfinite(times[j]))
-      return Error{"times[" + std::to_string(j) + "] = " + number(times[j]) + " must be finite"};
+      return Error{"times[" + std::to_string(j) + "] = " + format_number(times[j]) + " must be finite"};
     if (j > 0 && !(times[j] > times[j - 1]))
-      return Error{"times[" + std::to_string(j) + "] = " + number(times[j]) + " must be > times[" +
-                   std::to_string(j - 1) + "] = " + number(times[j - 1]) +
+      return Error{"times[" + std::to_string(j) + "] = " + format_number(times[j]) + " must be > times[" +
+                   std::to_string(j - 1) + "] = " + format_number(times[j - 1]) +
                    " (strictly increasing)"};
   }
   if (points.rows() < 1)
@@ -192,7 +185,7 @@ MaybeError ViaPointParams::validate() const {
     for (Eigen::Index r = 0; r < points.rows(); ++r)
       if (!std::isfinite(points(r, c)))
         return Error{"points(" + std::to_string(r) + ", " + std::to_string(c) +
-                     ") = " + number(points(r, c)) + " must be finite"};
+                     ") = " + format_number(points(r, c)) + " must be finite"};
   if (velocities.size() == 0) return std::nullopt;
   if (velocities.rows() != points.rows() || velocities.cols() != k)
     return Error{"velocities is " + std::to_string(velocities.rows()) + "x" +
@@ -202,7 +195,7 @@ MaybeError ViaPointParams::validate() const {
     for (Eigen::Index r = 0; r < velocities.rows(); ++r)
       if (!std::isfinite(velocities(r, c)))
         return Error{"velocities(" + std::to_string(r) + ", " + std::to_string(c) +
-                     ") = " + number(velocities(r, c)) + " must be finite"};
+                     ") = " + format_number(velocities(r, c)) + " must be finite"};
   return std::nullopt;
 }
 
@@ -283,20 +276,20 @@ MaybeError check_within_limits(const Trajectory& trajectory, const Vector& q_min
     return err;
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(q_min[i] <= q_max[i]))
-      return Error{"q_min[" + std::to_string(i) + "] = " + number(q_min[i]) + " must be <= q_max[" +
-                   std::to_string(i) + "] = " + number(q_max[i])};
+      return Error{"q_min[" + std::to_string(i) + "] = " + format_number(q_min[i]) + " must be <= q_max[" +
+                   std::to_string(i) + "] = " + format_number(q_max[i])};
 
   Reference ref(n);
   auto check_at = [&](double t) -> MaybeError {
     trajectory.evaluate(t, ref);
     for (Eigen::Index i = 0; i < n; ++i) {
       if (std::isfinite(ref.q[i]) && q_min[i] <= ref.q[i] && ref.q[i] <= q_max[i]) continue;
-      const std::string q = "q[" + std::to_string(i) + "] = " + number(ref.q[i]);
-      const std::string at = " at t = " + number(t) + " s";
+      const std::string q = "q[" + std::to_string(i) + "] = " + format_number(ref.q[i]);
+      const std::string at = " at t = " + format_number(t) + " s";
       if (!std::isfinite(ref.q[i])) return Error{q + " is not finite" + at};
       if (ref.q[i] < q_min[i])
-        return Error{q + " < q_min[" + std::to_string(i) + "] = " + number(q_min[i]) + at};
-      return Error{q + " > q_max[" + std::to_string(i) + "] = " + number(q_max[i]) + at};
+        return Error{q + " < q_min[" + std::to_string(i) + "] = " + format_number(q_min[i]) + at};
+      return Error{q + " > q_max[" + std::to_string(i) + "] = " + format_number(q_max[i]) + at};
     }
     return std::nullopt;
   };

@@ -20,6 +20,9 @@ struct Error {
 /// The result of a validation or configuration step: empty on success.
 using MaybeError = std::optional<Error>;
 
+/// A number as error messages print it (12 significant digits, no trailing zeros).
+std::string format_number(double v);
+
 /// Prefixes an error's message with a context such as "controller 'pd': ".
 MaybeError with_context(MaybeError error, std::string_view context);
 
