@@ -189,6 +189,9 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
   set_dof(n, std::move(names));
+  std::vector<std::string> truth;
+  for (Eigen::Index j = 1; j <= n; ++j) truth.push_back("psi_" + std::to_string(j));
+  set_truth_signal_names(std::move(truth));
   first_ = true;
   return std::nullopt;
 }
@@ -205,6 +208,12 @@ void FfotsmcSpoController::signals(Eigen::Ref<Vector> out) const noexcept {
   const Eigen::Index n = dof();
   out.head(n) = s_;
   out.segment(n, n) = psi_hat_;
+}
+
+void FfotsmcSpoController::truth_signals(const JointState& x, const Vector& qddot,
+                                         const Vector& tau, Eigen::Ref<Vector> out) const noexcept {
+  // Wang 2020, eq. (2)/(4): ẍ = M_o⁻¹(τ − C_o ẋ) + Ψ
+  out = qddot - (tau - params_.c_o.cwiseProduct(x.qdot)).cwiseQuotient(params_.m_o);
 }
 
 ControlStatus FfotsmcSpoController::compute(const ControlInput& in,

@@ -57,29 +57,41 @@ void MujocoPlant::reset(const JointState& x0) {
   x_ = x0;
 }
 
+void MujocoPlant::apply(double t, const Vector& tau, const ExternalInput& external) noexcept {
+  mjModel* m = model_->mj_model();
+  mjData* d = data_;
+  torque_.setZero();
+  accel_.setZero();
+  external.evaluate(t, x_, torque_, accel_);
+  torque_ += tau;
+  if (accel_.squaredNorm() != 0.0) {
+    // M(q)·a at the current state: refresh the position-dependent quantities first
+    mj_fwdPosition(m, d);
+    mj_mulM(m, d, m_accel_.data(), accel_.data());
+    torque_ += m_accel_;
+  }
+  for (Eigen::Index i = 0; i < x_.dof(); ++i) d->qfrc_applied[i] = torque_[i];
+}
+
 void MujocoPlant::advance(double t, const Vector& tau, const ExternalInput& external) noexcept {
   mjModel* m = model_->mj_model();
   mjData* d = data_;
   const double h = m->opt.timestep;
-  const Eigen::Index n = x_.dof();
   for (int s = 0; s < substeps_; ++s) {
-    torque_.setZero();
-    accel_.setZero();
-    external.evaluate(t + s * h, x_, torque_, accel_);
-    torque_ += tau;
-    if (accel_.squaredNorm() != 0.0) {
-      // M(q)·a at the current state: refresh the position-dependent quantities first
-      mj_fwdPosition(m, d);
-      mj_mulM(m, d, m_accel_.data(), accel_.data());
-      torque_ += m_accel_;
-    }
-    for (Eigen::Index i = 0; i < n; ++i) d->qfrc_applied[i] = torque_[i];
+    apply(t + s * h, tau, external);
     mj_step(m, d);
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < x_.dof(); ++i) {
       x_.q[i] = d->qpos[i];
       x_.qdot[i] = d->qvel[i];
     }
   }
+}
+
+void MujocoPlant::acceleration(double t, const Vector& tau, const ExternalInput& external,
+                               Eigen::Ref<Vector> qddot) noexcept {
+  apply(t, tau, external);
+  mj_forward(model_->mj_model(), data_);
+  for (Eigen::Index i = 0; i < x_.dof(); ++i) qddot[i] = data_->qacc[i];
 }
 
 }  // namespace robosmc

@@ -154,6 +154,8 @@ RunResult Simulator::run(Controller& controller) {
   for (Eigen::Index i = 1; i <= n; ++i)
     for (const char* c : {"q_", "qd_", "e_", "tau_"}) result.log.columns.push_back(c + std::to_string(i));
   for (const auto& s : signal_names) result.log.columns.push_back(s);
+  const auto& truth_names = controller.truth_signal_names();
+  for (const auto& s : truth_names) result.log.columns.push_back(s);
   if (has_task)
     for (const char* c : {"ee_err_x", "ee_err_y", "ee_err_z"}) result.log.columns.push_back(c);
   const Eigen::Index cols = static_cast<Eigen::Index>(result.log.columns.size());
@@ -175,6 +177,8 @@ RunResult Simulator::run(Controller& controller) {
   std::vector<Vector> actuator_line(params_.actuation_delay + 1, Vector::Zero(n));
   Vector command = Vector::Zero(n), tau = Vector::Zero(n), e = Vector::Zero(n);
   Vector signals = Vector::Zero(static_cast<Eigen::Index>(signal_names.size()));
+  Vector truth = Vector::Zero(static_cast<Eigen::Index>(truth_names.size()));
+  Vector qddot = Vector::Zero(n);
   const Vector& tau_max = plant_->model().torque_limit();
   External external(*this);
 
@@ -225,6 +229,8 @@ RunResult Simulator::run(Controller& controller) {
       controller.signals(signals);
       for (Eigen::Index j = 0; j < signals.size(); ++j) log(k, c++) = signals[j];
     }
+    const Eigen::Index truth_column = c;
+    c += truth.size();
     if (has_task) {
       const Eigen::Vector3d task_error =
           kinematics_->end_effector_position(ref.q) - kinematics_->end_effector_position(x.q);
@@ -236,6 +242,11 @@ RunResult Simulator::run(Controller& controller) {
     // perturbations for this sample, then integrate with τ held
     for (auto& p : torque_perturbations_) p.on_sample(t, rng_);
     for (auto& p : accel_perturbations_) p.on_sample(t, rng_);
+    if (truth.size()) {  // simulation-only signals from the true state and acceleration
+      plant_->acceleration(t, tau, external, qddot);
+      controller.truth_signals(x, qddot, tau, truth);
+      for (Eigen::Index j = 0; j < truth.size(); ++j) log(k, truth_column + j) = truth[j];
+    }
     plant_->advance(t, tau, external);
     // divergence: non-finite or runaway state
     const JointState& next = plant_->state();

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "robosmc/model/siso_axis.hpp"
+#include "robosmc/sim/simulator.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
 
@@ -179,6 +181,55 @@ TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
 #else
   GTEST_SKIP() << "allocation counter not available";
 #endif
+}
+
+}  // namespace
+}  // namespace robosmc
+
+namespace robosmc {
+namespace {
+
+// The simulation-only truth signal psi_1 is the lumped perturbation of eq. (4). On the SISO axis
+// of §4.1 with the exact M_o = m, C_o = c it is d/m = (10/6.7) sin 10t, whatever the law does;
+// and the SPO's estimate tracks it with the rms error NOTES.md quotes for these gains (≈ 0.104).
+TEST(FfotsmcSpo, TruthSignalIsThePerturbationTheObserverEstimates) {
+  FfotsmcSpoParams p = FfotsmcSpoParams::preset("FFOTSMCSPO", 1);
+  p.m_o[0] = 6.7;
+  p.c_o[0] = 2400.0;
+  FfotsmcSpoController c;
+  ASSERT_FALSE(c.configure(p));
+  ASSERT_EQ(c.truth_signal_names(), std::vector<std::string>{"psi_1"});
+  SimulationParams sim;
+  sim.sample_time = 1e-3;
+  sim.duration = 2.0;
+  PerturbationParams d;
+  d.kind = PerturbationKind::sinusoid;
+  d.amplitude = Vector::Constant(1, 10.0);
+  d.frequency = Vector::Constant(1, 10.0);
+  sim.torque_disturbances.push_back(d);
+  ConstantParams hold;
+  hold.q = Vector::Zero(1);
+  Simulator s;
+  ASSERT_FALSE(s.configure(sim, std::make_unique<AnalyticPlant>(std::make_unique<SisoAxis>(SisoAxisParams{})),
+                           std::make_unique<ConstantTrajectory>(hold), JointState(1)));
+  const RunResult r = s.run(c);
+  const auto col = [&r](const std::string& name) {
+    return std::find(r.log.columns.begin(), r.log.columns.end(), name) - r.log.columns.begin();
+  };
+  const Eigen::Index psi = col("psi_1"), psi_hat = col("psi_hat_1");
+  ASSERT_LT(psi, r.log.data.cols());
+  double sum2 = 0.0;
+  Eigen::Index count = 0;
+  for (Eigen::Index k = 0; k < r.log.data.rows(); ++k) {
+    const double t = r.log.data(k, 0);
+    EXPECT_TRUE(near(r.log.data(k, psi), 10.0 / 6.7 * std::sin(10.0 * t), {1e-9}));
+    if (t >= 0.5) {  // after the observer's transient
+      const double err = r.log.data(k, psi_hat) - r.log.data(k, psi);
+      sum2 += err * err;
+      ++count;
+    }
+  }
+  EXPECT_TRUE(near(std::sqrt(sum2 / static_cast<double>(count)), 0.105, {0.0, 0.05}));
 }
 
 }  // namespace

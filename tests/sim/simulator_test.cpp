@@ -411,6 +411,83 @@ TEST(Simulator, MujocoPlantAgreesWithTheAnalyticPlant) {
   EXPECT_LT(analytic_vs_mujoco(true), 1e-5);
 }
 
+/// The index of a named column of a run's log.
+Eigen::Index column(const RunLog& log, const std::string& name) {
+  const auto it = std::find(log.columns.begin(), log.columns.end(), name);
+  EXPECT_NE(it, log.columns.end()) << name;
+  return it - log.columns.begin();
+}
+
+/// Logs the true acceleration as its truth signal.
+class AccelerationProbe final : public Controller {
+ public:
+  void configure(Eigen::Index n) {
+    set_dof(n);
+    std::vector<std::string> names;
+    for (Eigen::Index i = 1; i <= n; ++i) names.push_back("qdd_" + std::to_string(i));
+    set_truth_signal_names(names);
+  }
+  std::string_view type() const noexcept override { return "probe"; }
+  void truth_signals(const JointState&, const Vector& qddot, const Vector&,
+                     Eigen::Ref<Vector> out) const noexcept override {
+    out = qddot;
+  }
+
+ protected:
+  void do_reset(const JointState&, double) noexcept override {}
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+    tau = Vector::Constant(in.measured.dof(), 2.0 * std::cos(3.0 * in.t));
+    return ControlStatus::ok;
+  }
+};
+
+TEST(Simulator, TruthSignalsSeeTheTrueAccelerationOfTheSample) {
+  // rod (J = 1) with τ_k = 2 cos 3t_k held and a held uniform torque noise: q̈_k = τ_k + d_k
+  SimulationParams p;
+  p.sample_time = 1e-2;
+  p.duration = 1.0;
+  PerturbationParams d;
+  d.kind = PerturbationKind::uniform;
+  d.amplitude = Vector::Constant(1, 0.5);
+  p.torque_disturbances.push_back(d);
+  Simulator sim = make(p, rod());
+  AccelerationProbe c;
+  c.configure(1);
+  const RunResult r = sim.run(c);
+  const Eigen::Index qdd_1 = column(r.log, "qdd_1");
+  // the held noise is recovered from the motion: q_{k+1} − q_k − v_k h = ½ q̈_k h²
+  for (Eigen::Index k = 1; k + 1 < r.log.data.rows(); ++k) {
+    const double h = p.sample_time;
+    const double qdd = r.log.data(k, qdd_1);
+    const double v =
+        (r.log.data(k, 1) - r.log.data(k - 1, 1)) / h + 0.5 * r.log.data(k - 1, qdd_1) * h;
+    EXPECT_TRUE(near(r.log.data(k + 1, 1) - r.log.data(k, 1) - v * h, 0.5 * qdd * h * h, {1e-12}));
+    EXPECT_GT(std::abs(qdd - r.log.data(k, 4)), 0.0);  // the noise is in it, not just τ
+  }
+  // MuJoCo's qacc agrees with the analytic plant's on the same arm
+  PlanarArmParams arm;
+  arm.lengths = Eigen::Vector2d(1.0, 0.8);
+  arm.masses = Eigen::Vector2d(2.0, 1.5);
+  SimulationParams q = p;
+  q.torque_disturbances.clear();
+  JointState x0(2);
+  x0.q << -1.0, 0.5;
+  Simulator analytic, mujoco;
+  ASSERT_FALSE(analytic.configure(q, std::make_unique<AnalyticPlant>(std::make_unique<PlanarArm>(arm)),
+                                  hold(2), x0));
+  ASSERT_FALSE(mujoco.configure(
+      q, std::make_unique<MujocoPlant>(MujocoModel::load(ROBOSMC_SOURCE_DIR "/robots/planar2.xml")),
+      hold(2), x0));
+  AccelerationProbe c2;
+  c2.configure(2);
+  const RunResult ra = analytic.run(c2), rm = mujoco.run(c2);
+  for (Eigen::Index k = 0; k < ra.log.data.rows(); ++k)
+    for (const char* name : {"qdd_1", "qdd_2"}) {
+      const Eigen::Index j = column(ra.log, name);
+      EXPECT_TRUE(near(rm.log.data(k, j), ra.log.data(k, j), {1e-6, 1e-6})) << name << " k = " << k;
+    }
+}
+
 TEST(Simulator, TheLoopDoesNotAllocatePerSample) {
 #ifndef ROBOSMC_ALLOC_COUNTER
   GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";

@@ -107,6 +107,10 @@ class FfotsmcSpoController final : public Controller {
 
   /// Signals: s_j, psi_hat_j (j = 1..n).
   void signals(Eigen::Ref<Vector> out) const noexcept override;
+  /// Simulation only: the true lumped perturbation of eq. (4), psi_j = q̈_j − (τ_j − C_o,j q̇_j) / M_o,j,
+  /// what psi_hat_j estimates.
+  void truth_signals(const JointState& x, const Vector& qddot, const Vector& tau,
+                     Eigen::Ref<Vector> out) const noexcept override;
   const SlidingPerturbationObserver& observer(Eigen::Index j) const { return spo_[j]; }
 
  protected:

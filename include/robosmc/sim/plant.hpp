@@ -50,6 +50,10 @@ class Plant {
   virtual const JointState& state() const noexcept = 0;
   /// Integrates from t over one sample with `tau` held. No allocation.
   virtual void advance(double t, const Vector& tau, const ExternalInput& external) noexcept = 0;
+  /// The true acceleration q̈ at time t in the current state under `tau` and the perturbations.
+  /// No allocation.
+  virtual void acceleration(double t, const Vector& tau, const ExternalInput& external,
+                            Eigen::Ref<Vector> qddot) noexcept = 0;
 };
 
 /// RK4 on q̈ = M⁻¹(τ + d − C q̇ − g − friction) + a.
@@ -63,6 +67,10 @@ class AnalyticPlant final : public Plant {
   void reset(const JointState& x0) override;
   const JointState& state() const noexcept override { return x_; }
   void advance(double t, const Vector& tau, const ExternalInput& external) noexcept override;
+  void acceleration(double t, const Vector& tau, const ExternalInput& external,
+                    Eigen::Ref<Vector> qddot) noexcept override {
+    derivative(t, x_, tau, external, qddot);
+  }
 
  private:
   void derivative(double t, const JointState& x, const Vector& tau, const ExternalInput& external,
@@ -91,8 +99,13 @@ class MujocoPlant final : public Plant {
   void reset(const JointState& x0) override;
   const JointState& state() const noexcept override { return x_; }
   void advance(double t, const Vector& tau, const ExternalInput& external) noexcept override;
+  /// mj_forward on the simulated state with the torque applied (qacc); leaves qpos, qvel alone.
+  void acceleration(double t, const Vector& tau, const ExternalInput& external,
+                    Eigen::Ref<Vector> qddot) noexcept override;
 
  private:
+  /// qfrc_applied = τ + d(t, x) + M(q) a(t, x) for the current state.
+  void apply(double t, const Vector& tau, const ExternalInput& external) noexcept;
   std::unique_ptr<MujocoModel> model_;
   double file_timestep_ = 0.0;  // the model file's own timestep [s]
   mjData_* data_ = nullptr;     // the simulated state (the model's own mjData serves queries)
