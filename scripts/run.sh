@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs missing packages, builds robosmc (Release) and runs the default job: every bundled
-# scenario under scenarios/basics (the paper reproductions join here as they land), printing the
+# Installs missing packages, builds robosmc (Release) and runs the default job: `robosmc reproduce
+# all` (the three papers' tables beside ours, with verdicts), then the basics scenarios. Prints the
 # tables and where the outputs went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,10 +13,12 @@ cmake --build "$build" -j"$(nproc)"
 
 robosmc="$build/app/robosmc"
 status=0
+"$robosmc" reproduce all --out out/reproduce || status=1
 for scenario in scenarios/basics/*.yaml; do
   echo
   "$robosmc" run "$scenario" || status=1
 done
 echo
-echo "robosmc: outputs are in $(pwd)/out/ (summary.json and one CSV per controller and scenario)"
+echo "robosmc: reproductions in $(pwd)/out/reproduce/, basics in $(pwd)/out/<scenario>/"
+echo "         (summary.json and one CSV per controller and scenario)"
 exit $status
