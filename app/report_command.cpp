@@ -1,0 +1,212 @@
+#include "app/report_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/commands.hpp"
+#include "app/figures.hpp"
+#include "app/output.hpp"
+#include "robosmc/version.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16 |
+                       static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) out += table[(v >> k) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string number(const nlohmann::json& v, bool fixed = false) {
+  if (!v.is_number()) return "–";
+  std::ostringstream os;
+  if (fixed) {
+    os << std::fixed << std::setprecision(1) << v.get<double>();
+  } else {
+    os << std::scientific << std::setprecision(3) << v.get<double>();
+  }
+  return os.str();
+}
+
+nlohmann::json max_of(const nlohmann::json& a) {
+  nlohmann::json m;
+  for (const auto& v : a)
+    if (v.is_number() && (!m.is_number() || v.get<double>() > m.get<double>())) m = v;
+  return m;
+}
+
+std::string text(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+void summary_table(const nlohmann::json& s, std::ostream& os) {
+  os << "<table class=\"summary\"><thead><tr><th>controller</th><th>status</th>"
+        "<th>‖e‖<sub>RMS</sub> [rad]</th><th>max MAE [rad]</th><th>max |e| [rad]</th>"
+        "<th>max final |e| [rad]</th><th>max chattering [N·m/s]</th><th>energy</th>"
+        "<th>saturated [%]</th></tr></thead><tbody>\n";
+  for (const auto& run : s.value("runs", nlohmann::json::array())) {
+    const auto& m = run.value("metrics", nlohmann::json::object());
+    long saturated = 0;
+    for (const auto& v : run.value("saturated_samples", nlohmann::json::array()))
+      if (v.is_number()) saturated = std::max(saturated, v.get<long>());
+    const double samples = std::max(1.0, run.value("samples", 1.0));
+    os << "<tr><td>" << escape(run.value("controller", "")) << "</td><td>"
+       << escape(run.value("status", "")) << "</td><td>" << number(m.value("rms_norm", nlohmann::json()))
+       << "</td><td>" << number(max_of(m.value("mae", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("max_abs", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("final_abs", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("chattering", nlohmann::json::array()))) << "</td><td>"
+       << number(m.value("control_energy", nlohmann::json())) << "</td><td>"
+       << number(100.0 * static_cast<double>(saturated) / samples, true) << "</td></tr>\n";
+    if (run.contains("message"))
+      os << "<tr class=\"message\"><td colspan=\"9\">" << escape(text(run["message"]))
+         << "</td></tr>\n";
+  }
+  os << "</tbody></table>\n";
+}
+
+void manifest_table(const nlohmann::json& s, std::ostream& os) {
+  os << "<table class=\"manifest\"><tbody>\n";
+  for (const char* key : {"plant", "dof", "sample_time", "duration", "substeps", "integrator"})
+    if (s.contains(key))
+      os << "<tr><th>" << key << (std::string(key) == "sample_time" || std::string(key) == "duration"
+                                      ? " [s]" : "")
+         << "</th><td>" << escape(text(s[key])) << "</td></tr>\n";
+  const nlohmann::json manifest = s.value("manifest", nlohmann::json::object());
+  for (const auto& [key, value] : manifest.items()) {
+    std::string shown = text(value);
+    if (key == "overrides" && value.is_array()) {
+      shown.clear();
+      for (const auto& o : value) shown += (shown.empty() ? "" : ", ") + text(o);
+      if (shown.empty()) shown = "none";
+    }
+    os << "<tr><th>" << escape(key) << "</th><td><code>" << escape(shown) << "</code></td></tr>\n";
+  }
+  os << "</tbody></table>\n";
+}
+
+const char* kStyle = R"(body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1em}
+th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:right}
+th{background:#f2f2f2}
+td:first-child,.manifest td,.manifest th{text-align:left}
+.message td{text-align:left;color:#a00;font-size:90%}
+figure{margin:1em 0}
+figure img{max-width:100%;height:auto;border:1px solid #eee}
+figcaption{font-size:90%;color:#555}
+section{border-top:2px solid #888;margin-top:2em}
+)";
+
+}  // namespace
+
+std::string write_report(const std::string& dir) {
+  const std::vector<std::string> folders = output_folders(dir);
+  if (folders.empty())
+    throw std::invalid_argument(dir + " holds no output folder (no summary.json at or under it)");
+  std::ostringstream os;
+  os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+     << "<title>robosmc report: " << escape(fs::path(dir).filename().string()) << "</title>\n"
+     << "<style>" << kStyle << "</style></head><body>\n"
+     << "<h1>robosmc report</h1>\n<p>Folder <code>" << escape(fs::absolute(dir).string())
+     << "</code>, written by robosmc " << escape(kVersion) << ". " << folders.size()
+     << " output folder" << (folders.size() == 1 ? "" : "s") << ".</p>\n";
+  for (const auto& folder : folders) {
+    nlohmann::json s;
+    try {
+      std::ifstream(fs::path(folder) / "summary.json") >> s;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot read " + folder + "/summary.json: " + e.what());
+    }
+    const std::vector<Figure> figures = write_figures(folder);
+    const std::string relative = fs::relative(folder, dir).string();
+    os << "<section>\n<h2>" << escape(s.value("scenario", relative)) << "</h2>\n<p>Folder <code>"
+       << escape(relative) << "</code></p>\n<h3>Summary</h3>\n";
+    summary_table(s, os);
+    os << "<h3>Scenario and software</h3>\n";
+    manifest_table(s, os);
+    os << "<h3>Figures</h3>\n";
+    for (const auto& f : figures) {
+      os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
+         << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
+         << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
+         << "</code>)</figcaption></figure>\n";
+    }
+    os << "</section>\n";
+  }
+  os << "</body></html>\n";
+  const std::string path = (fs::path(dir) / "report.html").string();
+  write_file_atomic(path, os.str());
+  return path;
+}
+
+int run_report(const std::string& dir, std::ostream& out, std::ostream& err) {
+  if (!gnuplot_available()) {
+    err << "robosmc report: gnuplot not found (Debian: apt-get install gnuplot-nox)\n";
+    return kExitFailure;
+  }
+  try {
+    out << write_report(dir) << '\n';
+  } catch (const std::invalid_argument& e) {
+    err << "robosmc report: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "robosmc report: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+void add_report_command(CLI::App& cli, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto* cmd = cli.add_subcommand("report", "Write DIR/report.html: summary, figures, manifest");
+  cmd->add_option("dir", *dir, "Output folder of run or reproduce")->required();
+  cmd->callback([dir, &exit_code] { exit_code = run_report(*dir, std::cout, std::cerr); });
+}
+
+}  // namespace robosmc::app
