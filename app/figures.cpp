@@ -178,8 +178,8 @@ std::string multiplot(const Plan& p, const std::string& scenario) {
   const double height = kTitleHeight + kPanelHeight * static_cast<double>(p.panels.size());
   std::size_t longest = 0;
   for (const auto& t : p.legend) longest = std::max(longest, t.size());
-  // room on the right for the key: about 8 px per character plus the sample line
-  const double right = 1.0 - (static_cast<double>(longest) * 8.0 + 70.0) / kWidth;
+  // room on the right for the key: about 9 px per character, the sample line and the box
+  const double right = 1.0 - (static_cast<double>(longest) * 9.0 + 110.0) / kWidth;
   std::ostringstream os;
   os << "set multiplot layout " << p.panels.size() << ",1 title "
      << gp_quote(scenario + " — " + p.figure.title) << " noenhanced font ',13'\n";
