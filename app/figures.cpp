@@ -156,13 +156,13 @@ std::vector<Plan> plan(const std::vector<Run>& runs, long max_points) {
     Plan p{{"disturbance estimate against truth: " + r.controller,
             "fig_estimate_" + r.controller + ".png", "fig_estimate_" + r.controller + ".svg"},
            {},
-           {"true ψ", "estimate ψ̂"}};
+           {"ψ_1 estimate"}};
     for (int i = 1; r.column.count("psi_hat_" + std::to_string(i)); ++i) {
       const std::string j = std::to_string(i);
       Panel panel{"ψ_{" + j + "} [rad/s²]", {}};
       if (r.column.count("psi_" + j))
-        panel.lines.push_back(clause(r, "psi_" + j, max_points, 7, "true ψ_" + j));
-      panel.lines.push_back(clause(r, "psi_hat_" + j, max_points, 1, "estimate ψ̂_" + j));
+        panel.lines.push_back(clause(r, "psi_" + j, max_points, 7, "ψ_" + j + " true"));
+      panel.lines.push_back(clause(r, "psi_hat_" + j, max_points, 1, "ψ_" + j + " estimate"));
       p.panels.push_back(std::move(panel));
     }
     plans.push_back(std::move(p));
