@@ -2,9 +2,12 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app/bench_command.hpp"
 #include "app/commands.hpp"
 #include "app/differentiate_command.hpp"
 #include "app/fracdiff_command.hpp"
+#include "app/plot_command.hpp"
+#include "app/report_command.hpp"
 #include "robosmc/version.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +20,9 @@ int main(int argc, char** argv) {
   robosmc::app::add_reproduce_command(cli, exit_code);
   robosmc::app::add_fracdiff_command(cli, exit_code);
   robosmc::app::add_differentiate_command(cli, exit_code);
+  robosmc::app::add_plot_command(cli, exit_code);
+  robosmc::app::add_report_command(cli, exit_code);
+  robosmc::app::add_bench_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,8 @@ ROBOSMC_PACKAGES=(
   libssl-dev           # SHA-256 of scenario files in the manifest
   libgtest-dev         # tests
   libbenchmark-dev     # benchmarks
+  gnuplot-nox          # figures (robosmc plot, robosmc report)
+  chromium             # the report's browser test (headless)
 )
 
 robosmc_missing_packages() {
