@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs missing packages, builds robosmc (Release) and runs the default job: `robosmc reproduce
-# all` (the three papers' tables beside ours, with verdicts), then the basics scenarios. Prints the
-# tables and where the outputs went.
+# all` (the three papers' tables beside ours, with verdicts), then the basics scenarios, then draws
+# the figures and writes the HTML reports. Prints the tables and where the outputs went.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
@@ -19,6 +19,7 @@ for scenario in scenarios/basics/*.yaml; do
   "$robosmc" run "$scenario" || status=1
 done
 echo
+"$robosmc" report out || status=1
 echo "robosmc: reproductions in $(pwd)/out/reproduce/, basics in $(pwd)/out/<scenario>/"
-echo "         (summary.json and one CSV per controller and scenario)"
+echo "         (summary.json, one CSV per controller, figures and the report.html above)"
 exit $status
