@@ -1,0 +1,70 @@
+# robosmc compare: every controller family on the 7-DOF Panda (MuJoCo, robots/panda_arm_torque.xml).
+#
+# Common to every controller (the fairness rules of docs/compare.md):
+#  - reference q_d = offset + A sin(2t - pi/2) = q0 + A (1 - cos 2t), starting at rest on q0;
+#  - h = 1 ms, 4 s; the same seed, so the same noise sequence for everyone;
+#  - sensors: Gaussian noise sigma = 1e-5 rad on q, 1e-3 rad/s on q';
+#  - torque disturbance 2 sin 5t N m on every joint;
+#  - model knowledge: pd (gravity), computed_torque, first_order_smc, galicki_tsm, inner_loop_pd,
+#    ssosm, issosm use the plant's own model (the default nominal model); ffotsmc_spo
+#    knows only a diagonal part: M_o = diag M(q0) =
+#    [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049] kg m^2 and
+#    C_o = its joint damping 1 N m s/rad (armature in M_o) (read off the plant, not identified).
+# Gain rule (a practitioner's, one bandwidth omega = 10 rad/s for every law):
+#  - computed_torque, inner_loop_pd: kp = omega^2, kd = 2 omega (double pole at -omega);
+#  - pd (+ gravity compensation): kp = M_ii(q0) omega^2, kd = 2 M_ii(q0) omega - c_i, the
+#    double pole at -omega of each decoupled joint M_ii s^2 + (c_i + kd) s + kp;
+#  - first_order_smc: Lambda = omega, K = 2 x the disturbance bound (4 N m);
+#  - ffotsmc_spo: lambda1 = eta = omega, k1 = 2 omega, k2 = 0.35, k3 = 0.01 (Wang's Sec. 4.1
+#    gains, which are this rule); SPO stand-ins of ffotsmc_spo.hpp;
+#  - galicki_tsm: Galicki's own gains (lambda0..2, Lambda, kappa, beta: a homogeneous
+#    finite-time law, no linear bandwidth to match) with implicit u_r and exact derivatives;
+#    its bounds c1..c5 are Galicki's EDDA values (defaults), its disturbance bound
+#    alpha0 = 2, alpha1 = 10 (|d| and |d'|);
+#  - ssosm, issosm: surface slope m = omega, alpha* = 0.9, U_max = 630 rad/s^3 (Ferrara's
+#    Table I joint 1) on every joint, t0 = 0.1 s; issosm's transient ends at tf = 1 s with
+#    sdot(t0) = 0 (the differentiator's value is mostly noise, docs/ferrara2015.md).
+name: compare_panda
+description: >-
+  robosmc compare: every controller family on the 7-DOF Panda (MuJoCo), one reference, one
+  noise sequence, one disturbance, gains at omega = 10 rad/s.
+plant:
+  type: mujoco
+  file: ../../robots/panda_arm_torque.xml   # torque limits 87 x4, 12 x3 N m
+initial_state:
+  q: [0, 0, 0, -1.57079, 0, 1.57079, -0.7853]
+trajectory:
+  type: sinusoid
+  offset: [0.15, 0.15, 0.15, -1.42079, 0.15, 1.72079, -0.6353]
+  amplitude: 0.15
+  omega: 2.0
+  phase: -1.5707963267948966
+sample_time: 0.001
+duration: 4.0
+seed: 1
+sensors:
+  position_noise_std: 1.0e-5
+  velocity_noise_std: 1.0e-3
+torque_disturbances:
+  - kind: sinusoid
+    amplitude: 2
+    frequency: 5.0
+controllers:
+  - {name: pd, type: pd, kp: [127.32, 250.83, 123.59, 88.54, 12.71, 13.26, 10.49],
+     kd: [24.464, 49.166, 23.718, 16.708, 1.542, 1.652, 1.098],
+     gravity_compensation: true}
+  - {name: computed_torque, type: computed_torque, kp: 100.0, kd: 20.0}
+  - {name: inner_loop_pd, type: inner_loop_pd, kp: 100.0, kd: 20.0}
+  - {name: first_order_smc, type: first_order_smc, Lambda: 10.0, K: 4}
+  - {name: FFOTSMCSPO, type: ffotsmc_spo, preset: FFOTSMCSPO, lambda1: 10, eta: 10, k1: 20,
+     k2: 0.35, k3: 0.01, m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049],
+     c_o: [1, 1, 1, 1, 1, 1, 1]}
+  - {name: SMCSPO, type: ffotsmc_spo, preset: SMCSPO, lambda1: 10, eta: 10, k1: 20,
+     k2: 0.35, k3: 0.01, m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049],
+     c_o: [1, 1, 1, 1, 1, 1, 1]}
+  - {name: galicki_tsm, type: galicki_tsm, robust_term: implicit, derivatives: exact,
+     alpha0_const: 2, alpha0_position: 0.0, alpha0_velocity: 0.0,
+     alpha1_const: 10, alpha1_velocity: 0.0, alpha1_acceleration: 0.0}
+  - {name: ssosm, type: ssosm, m: 10.0, alpha_star: 0.9, u_max: 630.0, t0: 0.1}
+  - {name: issosm, type: issosm, m: 10.0, alpha_star: 0.9, u_max: 630.0, t0: 0.1, tf: 1.0,
+     sdot_start: zero}
