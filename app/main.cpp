@@ -4,6 +4,7 @@
 
 #include "app/bench_command.hpp"
 #include "app/commands.hpp"
+#include "app/compare_command.hpp"
 #include "app/differentiate_command.hpp"
 #include "app/fracdiff_command.hpp"
 #include "app/plot_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   robosmc::app::add_differentiate_command(cli, exit_code);
   robosmc::app::add_plot_command(cli, exit_code);
   robosmc::app::add_report_command(cli, exit_code);
+  robosmc::app::add_compare_command(cli, exit_code);
   robosmc::app::add_bench_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
