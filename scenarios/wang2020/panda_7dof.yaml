@@ -2,11 +2,11 @@ name: wang2020_panda_7dof
 description: >-
   Wang 2020 §4.2 on a 7-DOF arm: the five controllers of Table 2 on the Panda plant (MuJoCo),
   2 ms sampling, 37.5 s (18,750 samples), a pick-and-assemble via-point motion with two homing
-  stages, Panda torque limits, the paper's gains. The controllers use a diagonal identified model.
+  stages, Panda torque limits, the paper's gains. The controllers use a diagonal model identified by least squares on an excitation run.
   STAND-INS (labelled, see docs/wang2020.md): the robot (the paper's arm's dynamics were never
   published: Panda inertias), the trajectory (the paper only shows a figure), beta_7 = 0.9 (OCR
   lost it), SPO eps0 = 1e-3, g1 = 10 eta^2 eps0, g2 = 4 eta^2 g1 (the paper gives none), and the
-  identified model M_o, C_o (below).
+  excitation of the identification run (panda_identification.yaml).
 plant:
   type: mujoco
   file: ../../robots/panda_arm_torque.xml   # torque limits 87 x4, 12 x3 N m from its actuators
@@ -34,8 +34,10 @@ sample_time: 0.002   # s, as the paper (CAN-bus limit)
 duration: 37.5       # s: N = 18,750 samples, eq. (37)
 seed: 1
 controllers:
-  # identified model M_o = diag M(q_home) of the plant (armature included), C_o = its joint
-  # damping 1 N m s/rad; exact SPO with the quadratic feed (the working discretization)
+  # identified model M_o, C_o: least-squares fit tau_j = M_o,j qdd_j + C_o,j qd_j + b_j on the
+  # excitation run scenarios/wang2020/panda_identification.yaml, qdd by central difference of the
+  # measured qd; produced by `robosmc reproduce wang2020`, section (0) (R^2 = 0.26, 0.82, 0.72,
+  # 0.68, 0.97, 0.94, 1.00). Exact SPO with the quadratic feed (the working discretization)
   - name: FFOTSMCSPO
     type: ffotsmc_spo
     preset: FFOTSMCSPO
@@ -44,8 +46,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: window
@@ -60,8 +62,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: window
@@ -73,8 +75,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: window
@@ -86,8 +88,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: window
@@ -99,8 +101,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: window
@@ -113,8 +115,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: explicit_euler
     spo_feed: hold
     memory: window
@@ -129,8 +131,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: explicit_euler
     spo_feed: hold
     memory: window
@@ -142,8 +144,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: explicit_euler
     spo_feed: hold
     memory: window
@@ -155,8 +157,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: explicit_euler
     spo_feed: hold
     memory: window
@@ -168,8 +170,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: explicit_euler
     spo_feed: hold
     memory: window
@@ -182,8 +184,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: full
@@ -199,8 +201,8 @@ controllers:
     k1: [10, 7, 8, 7.5, 8, 9.5, 10]
     k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
     k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
-    m_o: [1.2732, 2.5083, 1.2359, 0.8854, 0.1271, 0.1326, 0.1049]
-    c_o: [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
     spo_method: exact
     spo_feed: quadratic
     memory: fast
