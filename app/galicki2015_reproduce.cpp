@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/output.hpp"
 #include "app/scenario.hpp"
 
 namespace robosmc::app {
@@ -67,14 +68,29 @@ Row evaluate(const std::string& name, const RunResult& res) {
   return row;
 }
 
+/// Runs a scenario file; with `out_dir`, also writes its summary.json and CSVs there (as
+/// `robosmc run` does), so `robosmc report` can draw the experiment.
 std::vector<Row> run_file(const std::string& file, const std::vector<std::string>& overrides,
-                          const std::vector<std::string>& controllers = {}) {
+                          const std::vector<std::string>& controllers = {},
+                          const std::string& out_dir = "") {
   LoadOptions options;
   options.overrides = overrides;
   options.controllers = controllers;
   Scenario sc = load_scenario(file, options);
   std::vector<Row> rows;
-  for (auto& c : sc.controllers) rows.push_back(evaluate(c.name, sc.simulator.run(*c.controller)));
+  nlohmann::json summary = summary_document(sc);
+  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+  for (auto& c : sc.controllers) {
+    const RunResult result = sc.simulator.run(*c.controller);
+    rows.push_back(evaluate(c.name, result));
+    if (out_dir.empty()) continue;
+    write_file_atomic((std::filesystem::path(out_dir) / (c.name + ".csv")).string(),
+                      to_csv(result.log));
+    summary["runs"].push_back(run_entry(c.name, result, c.name + ".csv"));
+  }
+  if (!out_dir.empty())
+    write_file_atomic((std::filesystem::path(out_dir) / "summary.json").string(),
+                      summary.dump(2) + "\n");
   return rows;
 }
 
@@ -133,7 +149,6 @@ std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
 }  // namespace
 
 int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
-  (void)out_dir;  // the tables go to stdout; `robosmc run` writes the CSVs of each scenario
   const std::string dir = std::string(ROBOSMC_SOURCE_DIR) + "/scenarios/galicki2015/";
   try {
     out << "# Galicki 2015 — finite-time continuous TSM on EDDA\n\n"
@@ -142,7 +157,9 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
            "8 s runs, steady state = the last 2 s. The paper publishes figures only, no numbers.\n\n";
     std::vector<std::vector<Row>> exp(3);
     for (int i = 0; i < 2; ++i) {
-      exp[i] = run_file(dir + "experiment" + std::to_string(i + 1) + ".yaml", {});
+      const std::string name = "experiment" + std::to_string(i + 1);
+      exp[i] = run_file(dir + name + ".yaml", {}, {},
+                        (std::filesystem::path(out_dir) / name).string());
       out << "## Experiment " << i + 1
           << (i == 0 ? ": D = −2(q − q(0)) − 2q̇\n\n" : ": experiment 1 + 5 sign(q̇)\n\n");
       print_rows(out, exp[i]);
@@ -151,8 +168,10 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
     // experiment 3 over seeds
     const int seeds = 5;
     std::vector<std::vector<Row>> noisy;
-    for (int s = 1; s <= seeds; ++s)
-      noisy.push_back(run_file(dir + "experiment3.yaml", {"seed=" + std::to_string(s)}));
+    for (int s = 1; s <= seeds; ++s)  // the first seed's run is also written out
+      noisy.push_back(run_file(dir + "experiment3.yaml", {"seed=" + std::to_string(s)}, {},
+                               s == 1 ? (std::filesystem::path(out_dir) / "experiment3").string()
+                                      : std::string()));
     out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds
         << " seeds (mean ± sd)\n\n| controller | diverged runs | converged at [s] | steady ‖e‖ "
            "max [rad] | steady chattering [N·m/s] |\n|---|---|---|---|---|\n";

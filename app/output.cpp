@@ -72,6 +72,19 @@ nlohmann::json manifest(const Scenario& sc) {
           {"overrides", sc.overrides}};
 }
 
+nlohmann::json summary_document(const Scenario& sc) {
+  const SimulationParams& p = sc.simulator.params();
+  return {{"scenario", sc.name},
+          {"plant", sc.plant_name},
+          {"dof", sc.dof},
+          {"sample_time", p.sample_time},
+          {"duration", p.duration},
+          {"substeps", sc.simulator.substeps()},
+          {"integrator", sc.simulator.plant().integrator()},
+          {"manifest", manifest(sc)},
+          {"runs", nlohmann::json::array()}};
+}
+
 nlohmann::json metrics_json(const Metrics& m) {
   nlohmann::json j = {{"mae", array(m.mae)},
                       {"rms_norm", number(m.rms_norm)},

@@ -20,6 +20,9 @@ std::string to_csv(const RunLog& log);
 /// The manifest: version, commit, scenario sha256, seed, compiler, build type, MuJoCo version.
 nlohmann::json manifest(const Scenario& scenario);
 
+/// summary.json without its runs: scenario, plant, dof, timing, integrator and the manifest.
+nlohmann::json summary_document(const Scenario& scenario);
+
 /// One run's entry of summary.json.
 nlohmann::json run_entry(const std::string& controller, const RunResult& result,
                          const std::string& timeseries_file);

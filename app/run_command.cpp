@@ -74,16 +74,7 @@ int run_scenario(const RunOptions& options, std::ostream& out, std::ostream& err
     return kExitBadInput;
   }
 
-  const SimulationParams& p = sc.simulator.params();
-  nlohmann::json summary = {{"scenario", sc.name},
-                            {"plant", sc.plant_name},
-                            {"dof", sc.dof},
-                            {"sample_time", p.sample_time},
-                            {"duration", p.duration},
-                            {"substeps", sc.simulator.substeps()},
-                            {"integrator", sc.simulator.plant().integrator()},
-                            {"manifest", manifest(sc)},
-                            {"runs", nlohmann::json::array()}};
+  nlohmann::json summary = summary_document(sc);
   try {
     for (auto& [name, controller] : sc.controllers) {
       const RunResult result = sc.simulator.run(*controller);

@@ -99,6 +99,7 @@ class Simulator {
   RunResult run(Controller& controller);
 
   Plant& plant() noexcept { return *plant_; }
+  const Plant& plant() const noexcept { return *plant_; }
   const SimulationParams& params() const noexcept { return params_; }
   int substeps() const noexcept { return substeps_; }
 
