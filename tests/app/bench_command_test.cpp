@@ -11,6 +11,7 @@
 
 #include "app/bench_command.hpp"
 #include "app/commands.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -24,10 +25,8 @@ void expect_positive_finite(const nlohmann::json& entry, const char* key) {
 }
 
 TEST(BenchCommand, QuickRunWritesEveryFigure) {
-  const fs::path file =
-      fs::temp_directory_path() /
-      ("robosmc_bench_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-       ".json");
+  const test::ScratchDir scratch("bench_test");
+  const fs::path file = scratch / "bench.json";
   BenchOptions options;
   options.quick = true;
   options.json_file = file.string();

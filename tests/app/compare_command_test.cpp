@@ -10,6 +10,7 @@
 
 #include "app/compare_command.hpp"
 #include "app/scenario.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -41,8 +42,8 @@ TEST(CompareCommand, EveryPlantFileLoadsWithEveryFamily) {
 }
 
 TEST(CompareCommand, MatrixHasAnEntryPerControllerAndFilesAgree) {
-  const fs::path out = fs::temp_directory_path() / "robosmc_compare_test";
-  fs::remove_all(out);
+  const test::ScratchDir scratch("compare_test");
+  const fs::path& out = scratch.path();
   CompareOptions options;
   options.out_dir = out.string();
   options.plants = {"siso_axis"};
@@ -81,7 +82,8 @@ TEST(CompareCommand, MatrixHasAnEntryPerControllerAndFilesAgree) {
 TEST(CompareCommand, UnknownPlantIsBadInput) {
   CompareOptions options;
   options.plants = {"no_such_plant"};
-  options.out_dir = (fs::temp_directory_path() / "robosmc_compare_bad").string();
+  const test::ScratchDir scratch("compare_bad");
+  options.out_dir = scratch.path().string();
   std::ostringstream sout, serr;
   EXPECT_EQ(run_compare(options, sout, serr), 2);
   EXPECT_NE(serr.str().find("known: comau_smart3"), std::string::npos) << serr.str();

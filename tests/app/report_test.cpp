@@ -12,6 +12,7 @@
 #include "app/figures.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -54,10 +55,6 @@ std::string slurp(const fs::path& p) {
 class Report : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("robosmc_report_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / "run");
     std::ofstream(dir_ / "s.yaml") << kScenario;
     RunOptions o;
@@ -67,8 +64,8 @@ class Report : public ::testing::Test {
     std::ostringstream out, err;
     ASSERT_EQ(run_scenario(o, out, err), 0) << err.str();
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  test::ScratchDir scratch_{"report_test"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(Report, PlansOneFigurePerQuantityAndAnEstimatePerObserver) {

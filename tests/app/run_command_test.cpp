@@ -10,6 +10,7 @@
 #include "app/commands.hpp"
 #include "app/run_command.hpp"
 #include "app/scenario.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -45,15 +46,6 @@ controllers:
 
 class RunCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("robosmc_run_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& text, const std::string& name = "scenario.yaml") {
     const fs::path p = dir_ / name;
     std::ofstream(p) << text;
@@ -88,7 +80,8 @@ class RunCommand : public ::testing::Test {
     EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing may be written on bad input";
   }
 
-  fs::path dir_;
+  test::ScratchDir scratch_{"run_test"};
+  const fs::path& dir_ = scratch_.path();
   std::string out_, err_;
 };
 
