@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "robosmc/control/computed_torque.hpp"
+#include "robosmc/control/ffotsmc_spo.hpp"
 #include "robosmc/control/pd.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 
@@ -85,6 +86,24 @@ void BM_ComputedTorque_Panda(benchmark::State& state) {
   time_updates(state, c);
 }
 BENCHMARK(BM_ComputedTorque_Panda);
+
+/// FFOTSMCSPO with the registry's defaults on 7 joints at h = 2 ms (Wang 2020's 7-DOF case).
+void run_ffotsmc_spo(benchmark::State& state, FractionalMemory memory) {
+  FfotsmcSpoParams p = FfotsmcSpoParams::preset("FFOTSMCSPO", 7);
+  p.sample_time = 2e-3;
+  p.memory = memory;
+  FfotsmcSpoController c;
+  if (auto err = c.configure(p)) state.SkipWithError(err->message.c_str());
+  time_updates(state, c);
+}
+void BM_FfotsmcSpo_Panda_Window(benchmark::State& state) {
+  run_ffotsmc_spo(state, FractionalMemory::window);
+}
+BENCHMARK(BM_FfotsmcSpo_Panda_Window);
+void BM_FfotsmcSpo_Panda_Fast(benchmark::State& state) {
+  run_ffotsmc_spo(state, FractionalMemory::fast);
+}
+BENCHMARK(BM_FfotsmcSpo_Panda_Fast);
 
 }  // namespace
 

@@ -28,6 +28,108 @@ Matrix6 expm(const Matrix6& a) noexcept {
   return sum;
 }
 
+// e^a z for the layer's augmented matrix a = M r (see layer_step) and z = (z0, z1, z2, 1, 0, 0),
+// the first three entries. a is block upper-triangular, [[A, B], [0, N]], with A's zeros of (16)
+// and N the shift of (1, σ, σ²). The same scaling, Taylor terms and squarings as expm() and
+// e z, every sum in the order of Eigen's fixed-size products (over k = 0..5 in turn), with the
+// products by a structural zero left out and those by a structural one kept: bit for bit the
+// same numbers, since adding a ±0 to a sum changes at most the sign of a zero. A non-finite
+// result is recomputed by expm(), where the zeros times inf make NaN.
+Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) noexcept {
+  const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  int squarings = 0;
+  if (norm > 0.25) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.25)));
+  if (squarings > 60) squarings = 60;
+  // a / 2^s as a product by 2^-s: the same number
+  const double scale = std::ldexp(1.0, -squarings);
+  const double a00 = a(0, 0) * scale, a01 = a(0, 1) * scale, a10 = a(1, 0) * scale,
+               a12 = a(1, 2) * scale, a20 = a(2, 0) * scale;
+  const double b10 = a(1, 3) * scale, b01 = a(0, 4) * scale, b11 = a(1, 4) * scale,
+               b21 = a(2, 4) * scale, b02 = a(0, 5) * scale, b12 = a(1, 5) * scale,
+               b22 = a(2, 5) * scale;
+  const double n10 = a(4, 3) * scale, n21 = a(5, 4) * scale;
+  // the Taylor term t and the sum s in blocks: P upper-left, Q upper-right; the lower-right
+  // block of the sum is I + N + N²/2 (N³ = 0), r10, r20, r21 below its unit diagonal
+  const double r10 = n10, r21 = n21, r20 = n21 * n10 * 0.5;
+  // k = 1: t = x
+  double tp[3][3] = {{a00, a01, 0.0}, {a10, 0.0, a12}, {a20, 0.0, 0.0}};
+  double tq[3][3] = {{0.0, b01, b02}, {b10, b11, b12}, {0.0, b21, b22}};
+  double sp[3][3], sq[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      sp[i][j] = (i == j ? 1.0 : 0.0) + tp[i][j];
+      sq[i][j] = tq[i][j];
+    }
+  for (int k = 2; k <= 14; ++k) {
+    double cp[3][3], cq[3][3];
+    for (int i = 0; i < 3; ++i) {
+      cp[i][0] = tp[i][0] * a00 + tp[i][1] * a10 + tp[i][2] * a20;
+      cp[i][1] = tp[i][0] * a01;
+      cp[i][2] = tp[i][1] * a12;
+      cq[i][0] = tp[i][1] * b10 + tq[i][1] * n10;
+      cq[i][1] = tp[i][0] * b01 + tp[i][1] * b11 + tp[i][2] * b21 + tq[i][2] * n21;
+      cq[i][2] = tp[i][0] * b02 + tp[i][1] * b12 + tp[i][2] * b22;
+    }
+    // / k, as a product where k is a power of two (the same number)
+    if ((k & (k - 1)) == 0) {
+      const double inv = 1.0 / static_cast<double>(k);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          tp[i][j] = cp[i][j] * inv;
+          tq[i][j] = cq[i][j] * inv;
+        }
+    } else {
+      const double kd = static_cast<double>(k);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          tp[i][j] = cp[i][j] / kd;
+          tq[i][j] = cq[i][j] / kd;
+        }
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        sp[i][j] += tp[i][j];
+        sq[i][j] += tq[i][j];
+      }
+  }
+  double s10 = r10, s20 = r20, s21 = r21;
+  for (int it = 0; it < squarings; ++it) {
+    double np[3][3], nq[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        np[i][j] = sp[i][0] * sp[0][j] + sp[i][1] * sp[1][j] + sp[i][2] * sp[2][j];
+        nq[i][j] = sp[i][0] * sq[0][j] + sp[i][1] * sq[1][j] + sp[i][2] * sq[2][j];
+      }
+    // Q R with R's unit diagonal (a product by 1 is the number itself)
+    for (int i = 0; i < 3; ++i) {
+      nq[i][0] = nq[i][0] + sq[i][0] + sq[i][1] * s10 + sq[i][2] * s20;
+      nq[i][1] = nq[i][1] + sq[i][1] + sq[i][2] * s21;
+      nq[i][2] = nq[i][2] + sq[i][2];
+    }
+    // R² below the diagonal
+    const double n20 = s20 + s21 * s10 + s20;
+    s10 = s10 + s10;
+    s21 = s21 + s21;
+    s20 = n20;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        sp[i][j] = np[i][j];
+        sq[i][j] = nq[i][j];
+      }
+  }
+  Eigen::Vector3d next;
+  bool finite = std::isfinite(s10) && std::isfinite(s20) && std::isfinite(s21);
+  for (int i = 0; i < 3; ++i) {
+    next[i] = sp[i][0] * z[0] + sp[i][1] * z[1] + sp[i][2] * z[2] + sq[i][0];
+    for (int j = 0; j < 3; ++j)
+      finite = finite && std::isfinite(sp[i][j]) && std::isfinite(sq[i][j]);
+  }
+  if (finite) return next;
+  Eigen::Matrix<double, 6, 1> full;
+  full << z[0], z[1], z[2], 1.0, 0.0, 0.0;
+  return (expm(a) * full).head<3>();
+}
+
 }  // namespace
 
 std::string_view to_string(SpoMethod m) noexcept {
@@ -152,10 +254,8 @@ void SlidingPerturbationObserver::layer_step(double tau0, double r, const Feed& 
   m(2, 5) = c * q;
   m(4, 3) = 1.0;
   m(5, 4) = 2.0;
-  const Matrix6 e = expm(m * r);
-  Eigen::Matrix<double, 6, 1> z;
-  z << x1h_ - x1s, x2h_ / a, psi_ / (a * a), 1.0, 0.0, 0.0;
-  const Eigen::Matrix<double, 6, 1> next = e * z;
+  const Eigen::Vector3d next =
+      layer_exponential(m * r, Eigen::Vector3d(x1h_ - x1s, x2h_ / a, psi_ / (a * a)));
   x1h_ = next[0] + x1s;
   x2h_ = next[1] * a;
   psi_ = next[2] * a * a;

@@ -7,8 +7,11 @@
 
 #include <Eigen/Dense>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <random>
 
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
@@ -213,6 +216,73 @@ TEST(Spo, ExplicitEulerUnstableWherePredicted) {
   p.method = SpoMethod::exact;
   p.feed = SpoFeed::quadratic;
   EXPECT_TRUE(near(rms_error(p, amplitude, omega), predicted, {1e-9, 0.01}));
+}
+
+// The exact method's step inside the layer is e^{M r} z for the augmented 6×6 system (16) with
+// 1, σ, σ²; the observer forms it from 3×3 blocks without the products by structural zeros.
+// Reference: the dense 6×6 Taylor exponential (scaling and squaring, 14 terms) times z, as the
+// observer computed it before. Bit for bit, over random gains, states, inputs and feeds.
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+Matrix6 dense_expm(const Matrix6& a) {
+  const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  int squarings = 0;
+  if (norm > 0.25) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.25)));
+  if (squarings > 60) squarings = 60;
+  const Matrix6 x = a / std::ldexp(1.0, squarings);
+  Matrix6 term = Matrix6::Identity(), sum = Matrix6::Identity();
+  for (int k = 1; k <= 14; ++k) {
+    term = (term * x) / static_cast<double>(k);
+    sum += term;
+  }
+  for (int i = 0; i < squarings; ++i) sum = (sum * sum).eval();
+  return sum;
+}
+
+TEST(Spo, LayerStepEqualsTheDenseExponentialBitForBit) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  int squared = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double eta = 5.0 + 20.0 * (unit(rng) + 1.0);
+    const double h = trial % 2 ? 1e-3 : 2e-3;
+    SpoParams p = stand_in(eta, h, SpoMethod::exact, SpoFeed::quadratic);
+    p.g1 *= 1.0 + 0.5 * (unit(rng) + 1.0);
+    SlidingPerturbationObserver spo;
+    ASSERT_FALSE(spo.configure(p));
+    // reset puts x̂1 on x1: the whole sample is inside the layer
+    const double x1 = unit(rng), x2 = 3.0 * unit(rng), psi = 100.0 * unit(rng);
+    const double ubar = 50.0 * unit(rng), x1_next = x1 + x2 * h + 0.01 * unit(rng) * h;
+    spo.reset(x1, x2, psi);
+    spo.update(x1_next, ubar, x2 + unit(rng));
+    // the reference: the feed x1(σ) = x1 + v σ + q σ² and the scaled state, as in layer_step
+    const double a = p.g1 / p.epsilon0, b = p.g2 / p.epsilon0, c = eta * eta * b / (a * a);
+    const double v = x2, q = (x1_next - x1 - x2 * h) / (h * h);
+    Matrix6 m = Matrix6::Zero();
+    m(0, 0) = -a;
+    m(0, 1) = a;
+    m(0, 4) = a * v;
+    m(0, 5) = a * q;
+    m(1, 0) = -b / a;
+    m(1, 2) = a;
+    m(1, 3) = eta * ubar / a;
+    m(1, 4) = b / a * v;
+    m(1, 5) = b / a * q;
+    m(2, 0) = -c;
+    m(2, 4) = c * v;
+    m(2, 5) = c * q;
+    m(4, 3) = 1.0;
+    m(5, 4) = 2.0;
+    const Matrix6 mr = m * h;
+    if (mr.cwiseAbs().rowwise().sum().maxCoeff() > 0.5) ++squared;
+    Eigen::Matrix<double, 6, 1> z;
+    z << x1 - x1, x2 / a, psi / (a * a), 1.0, 0.0, 0.0;
+    const Eigen::Matrix<double, 6, 1> next = dense_expm(mr) * z;
+    ASSERT_EQ(bits(spo.x1_hat()), bits(next[0] + x1)) << "trial " << trial;
+    ASSERT_EQ(bits(spo.x2_hat()), bits(next[1] * a)) << "trial " << trial;
+    ASSERT_EQ(bits(spo.psi_hat()), bits(next[2] * a * a)) << "trial " << trial;
+  }
+  EXPECT_GT(squared, 1000);  // the squarings were exercised
 }
 
 TEST(Spo, NonFiniteInputHoldsTheEstimate) {
