@@ -7,10 +7,12 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "app/output.hpp"
 #include "app/scenario.hpp"
 #include "robosmc/control/suboptimal.hpp"
 #include "robosmc/model/comau_smart3.hpp"
@@ -80,19 +82,43 @@ std::string scenario_path(const std::string& file) {
   return std::string(ROBOSMC_SOURCE_DIR) + "/scenarios/ferrara2015/" + file;
 }
 
+const std::vector<std::pair<std::string, double>> kTable3 = {
+    {"pd", 0.016}, {"ssosm", 0.0056}, {"issosm", 0.0037}, {"issosm_zero", 0.0037},
+    {"issosm_fd", 0.0037}};
+
 /// Runs every controller of `file` over `seeds` seeds with `overrides`; keyed by controller name.
+/// With `out_dir`, writes the first seed's runs there as an output folder (summary.json, CSVs,
+/// scenario.yaml), each run's entry carrying ‖e‖_RMS over all seeds and Table III's value.
 std::map<std::string, Stats> run_all(const std::string& file, int seeds,
                                      std::vector<std::string> overrides,
-                                     const std::vector<std::string>& only = {}) {
+                                     const std::vector<std::string>& only = {},
+                                     const std::string& out_dir = "") {
   std::map<std::string, Stats> stats;
+  std::optional<OutputFolder> folder;
   for (int seed = 1; seed <= seeds; ++seed) {
     LoadOptions o;
     o.overrides = overrides;
     o.overrides.push_back("seed=" + std::to_string(seed));
     o.controllers = only;
     Scenario sc = load_scenario(scenario_path(file), o);
-    for (auto& c : sc.controllers) stats[c.name].runs.push_back(measure(sc.simulator.run(*c.controller)));
+    if (seed == 1 && !out_dir.empty()) folder.emplace(out_dir, sc);
+    for (auto& c : sc.controllers) {
+      const RunResult result = sc.simulator.run(*c.controller);
+      stats[c.name].runs.push_back(measure(result));
+      if (seed == 1 && folder) folder->add(c.name, result);
+    }
   }
+  if (!folder) return stats;
+  for (auto& run : folder->summary()["runs"]) {
+    const Stats& s = stats.at(run["controller"].get<std::string>());
+    run["over_seeds"] = {{"seeds", s.runs.size()},
+                         {"rms_norm_mean", s.mean(&Sample::rms)},
+                         {"rms_norm_sd", s.sd(&Sample::rms)}};
+    for (const auto& [name, value] : kTable3)
+      if (name == run["controller"])
+        run["paper"] = {{"rms_norm", value}, {"source", "Table III (experiment on the real arm)"}};
+  }
+  folder->finish();
   return stats;
 }
 
@@ -101,10 +127,6 @@ std::string pm(const Stats& s, double Sample::*f, int precision = 4) {
   os << std::setprecision(precision) << s.mean(f) << " ± " << std::setprecision(2) << s.sd(f);
   return os.str();
 }
-
-const std::vector<std::pair<std::string, double>> kTable3 = {
-    {"pd", 0.016}, {"ssosm", 0.0056}, {"issosm", 0.0037}, {"issosm_zero", 0.0037},
-    {"issosm_fd", 0.0037}};
 
 void print_table(const std::string& title, const std::map<std::string, Stats>& stats,
                  std::ostream& out, std::ostream* csv) {
@@ -147,7 +169,7 @@ void print_table(const std::string& title, const std::map<std::string, Stats>& s
 int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
   try {
     std::filesystem::create_directories(out_dir);
-    std::ofstream csv(out_dir + "/ferrara2015_rms.csv");
+    std::ostringstream csv;
     csv << "case,controller,rms_mean,rms_sd,rms_joint1,rms_joint2,rms_joint3,ee_rms_m,"
            "chattering,table3\n";
     out << "Ferrara & Incremona 2015 on the COMAU SMART3-S2 STAND-IN model (NOTES.md §3): t_s = 1 "
@@ -161,7 +183,12 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
         {"comau_table2_held_noise.yaml", "Table II gains, held uniform noise"},
         {"comau_table2_band_limited_noise.yaml", "Table II gains, band-limited noise (10 rad/s)"},
     };
-    for (const auto& [file, title] : cases) print_table(title, run_all(file, kSeeds, {}), out, &csv);
+    for (const auto& [file, title] : cases) {
+      // comau_table1_held_noise.yaml -> <out_dir>/table1_held_noise/
+      const std::string folder = out_dir + "/" + file.substr(6, file.size() - 6 - 5);
+      print_table(title, run_all(file, kSeeds, {}, {}, folder), out, &csv);
+    }
+    write_file_atomic(out_dir + "/ferrara2015_rms.csv", csv.str());
 
     // mechanism 1: no noise at all — the cost of the designed transient
     out << "\nMechanism: noise-free (Table I), RMS of ||e|| by window [0, t0) | [t0, t_f] | "
@@ -210,7 +237,8 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
           << std::setw(4) << 2 * w << "  held " << pm(held.at("pd"), &Sample::rms) << "  band "
           << pm(band.at("pd"), &Sample::rms) << "\n";
     }
-    out << "\ntable: " << out_dir << "/ferrara2015_rms.csv\n";
+    out << "\ntable: " << out_dir << "/ferrara2015_rms.csv; the first seed of each case in "
+        << out_dir << "/table{1,2}_{held,band_limited}_noise/\n";
     return 0;
   } catch (const std::exception& e) {
     err << "robosmc reproduce ferrara2015: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -78,19 +79,14 @@ std::vector<Row> run_file(const std::string& file, const std::vector<std::string
   options.controllers = controllers;
   Scenario sc = load_scenario(file, options);
   std::vector<Row> rows;
-  nlohmann::json summary = summary_document(sc);
-  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+  std::optional<OutputFolder> folder;
+  if (!out_dir.empty()) folder.emplace(out_dir, sc);
   for (auto& c : sc.controllers) {
     const RunResult result = sc.simulator.run(*c.controller);
     rows.push_back(evaluate(c.name, result));
-    if (out_dir.empty()) continue;
-    write_file_atomic((std::filesystem::path(out_dir) / (c.name + ".csv")).string(),
-                      to_csv(result.log));
-    summary["runs"].push_back(run_entry(c.name, result, c.name + ".csv"));
+    if (folder) folder->add(c.name, result);
   }
-  if (!out_dir.empty())
-    write_file_atomic((std::filesystem::path(out_dir) / "summary.json").string(),
-                      summary.dump(2) + "\n");
+  if (folder) folder->finish();
   return rows;
 }
 

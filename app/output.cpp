@@ -72,6 +72,18 @@ nlohmann::json manifest(const Scenario& sc) {
           {"overrides", sc.overrides}};
 }
 
+namespace {
+nlohmann::json figures_json(const std::vector<FigureGroup>& groups) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& g : groups) {
+    nlohmann::json j = {{"name", g.name}, {"title", g.title}, {"controllers", g.controllers}};
+    if (g.zoom_end > g.zoom_begin) j["zoom"] = {g.zoom_begin, g.zoom_end};
+    a.push_back(std::move(j));
+  }
+  return a;
+}
+}  // namespace
+
 nlohmann::json summary_document(const Scenario& sc) {
   const SimulationParams& p = sc.simulator.params();
   return {{"scenario", sc.name},
@@ -82,6 +94,7 @@ nlohmann::json summary_document(const Scenario& sc) {
           {"substeps", sc.simulator.substeps()},
           {"integrator", sc.simulator.plant().integrator()},
           {"manifest", manifest(sc)},
+          {"figures", figures_json(sc.figures)},
           {"runs", nlohmann::json::array()}};
 }
 
@@ -112,6 +125,37 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                                          {"output_not_finite", r.output_not_finite}}}};
   if (!r.message.empty()) j["message"] = r.message;
   return j;
+}
+
+}  // namespace robosmc::app
+
+namespace robosmc::app {
+
+OutputFolder::OutputFolder(std::string dir, const Scenario& sc)
+    : dir_(std::move(dir)), summary_(summary_document(sc)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw std::runtime_error("cannot create the output folder " + dir_ + ": " + ec.message());
+  std::ostringstream os;
+  os << "# copy of " << std::filesystem::absolute(sc.file).string() << " (sha256 " << sc.sha256
+     << ")\n# relative paths in it resolve against that file's folder\n# --set overrides: ";
+  if (sc.overrides.empty()) os << "none";
+  for (std::size_t i = 0; i < sc.overrides.size(); ++i) os << (i ? ", " : "") << sc.overrides[i];
+  os << "\n" << sc.text;
+  scenario_copy_ = os.str();
+}
+
+nlohmann::json& OutputFolder::add(const std::string& controller, const RunResult& result) {
+  const std::string csv = controller + ".csv";
+  write_file_atomic((std::filesystem::path(dir_) / csv).string(), to_csv(result.log));
+  summary_["runs"].push_back(run_entry(controller, result, csv));
+  return summary_["runs"].back();
+}
+
+void OutputFolder::finish() {
+  write_file_atomic((std::filesystem::path(dir_) / "scenario.yaml").string(), scenario_copy_);
+  write_file_atomic((std::filesystem::path(dir_) / "summary.json").string(),
+                    summary_.dump(2) + "\n");
 }
 
 }  // namespace robosmc::app

@@ -30,4 +30,29 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& result,
 /// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
 nlohmann::json metrics_json(const Metrics& metrics);
 
+/// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
+/// `<controller>.csv` per run, `scenario.yaml` (a copy of the scenario file, headed by where it
+/// came from and the --set overrides) and `summary.json`, written last, so a folder with a
+/// summary.json is complete. Every file goes through write_file_atomic.
+class OutputFolder {
+ public:
+  /// Creates `dir` (throws std::runtime_error when it cannot).
+  OutputFolder(std::string dir, const Scenario& scenario);
+
+  /// Writes the run's CSV and adds its entry to the summary; returns that entry, so a caller
+  /// may add to it (e.g. statistics over seeds) before finish().
+  nlohmann::json& add(const std::string& controller, const RunResult& result);
+
+  nlohmann::json& summary() noexcept { return summary_; }
+  const std::string& dir() const noexcept { return dir_; }
+
+  /// Writes scenario.yaml and summary.json.
+  void finish();
+
+ private:
+  std::string dir_;
+  std::string scenario_copy_;
+  nlohmann::json summary_;
+};
+
 }  // namespace robosmc::app

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -67,22 +68,18 @@ int run_scenario(const RunOptions& options, std::ostream& out, std::ostream& err
     return kExitBadInput;
   }
   const std::string dir = options.out_dir.empty() ? "out/" + sc.name : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    err << "robosmc: cannot create the output folder " << dir << ": " << ec.message() << '\n';
+  std::optional<OutputFolder> folder;
+  try {
+    folder.emplace(dir, sc);
+  } catch (const std::exception& e) {
+    err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
-
-  nlohmann::json summary = summary_document(sc);
+  nlohmann::json summary;
   try {
-    for (auto& [name, controller] : sc.controllers) {
-      const RunResult result = sc.simulator.run(*controller);
-      const std::string csv = name + ".csv";
-      write_file_atomic((std::filesystem::path(dir) / csv).string(), to_csv(result.log));
-      summary["runs"].push_back(run_entry(name, result, csv));
-    }
-    write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+    for (auto& [name, controller] : sc.controllers) folder->add(name, sc.simulator.run(*controller));
+    folder->finish();
+    summary = folder->summary();
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitFailure;

@@ -2,6 +2,7 @@
 
 #include <openssl/evp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -71,6 +72,43 @@ SensorParams sensors(const YamlNode& node, Eigen::Index n) {
   return s;
 }
 
+std::vector<FigureGroup> figure_groups(const YamlNode& root, const std::set<std::string>& names,
+                                       double duration) {
+  std::vector<FigureGroup> groups;
+  std::set<std::string> seen;
+  for (const YamlNode& g : root.sequence("figures", false)) {
+    FigureGroup group;
+    group.name = g.string("name");
+    if (group.name.empty() ||
+        group.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      g.fail("name", "'" + group.name + "' must be lower-case letters, digits or '_' (it names files)");
+    if (!seen.insert(group.name).second)
+      g.fail("name", "duplicate figure group name '" + group.name + "'");
+    group.title = g.string("title", group.name);
+    if (g.has("controllers")) {
+      for (const YamlNode& c : g.sequence("controllers")) {
+        if (!c.raw().IsScalar()) g.fail("controllers", "expected a list of controller names");
+        const std::string name = c.raw().as<std::string>();
+        if (!names.count(name)) g.fail("controllers", "no controller named '" + name + "'");
+        group.controllers.push_back(name);
+      }
+    }
+    if (g.has("zoom")) {
+      const Vector z = g.list("zoom");
+      if (z.size() != 2 || !(z[0] >= 0.0 && z[0] < z[1] && std::isfinite(z[1])))
+        g.fail("zoom", "expected [begin, end] in seconds with 0 <= begin < end");
+      // a shorter run (--set duration=...) keeps what it has of the window
+      if (z[0] < duration) {
+        group.zoom_begin = z[0];
+        group.zoom_end = std::min(z[1], duration);
+      }
+    }
+    g.reject_unknown_keys();
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -91,6 +129,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
   sc.file = path;
   const std::string text = read_file(path);
   sc.sha256 = sha256_hex(text);
+  sc.text = text;
   sc.overrides = options.overrides;
 
   YAML::Node tree;
@@ -201,6 +240,7 @@ Scenario load_scenario(const std::string& path, const LoadOptions& options) {
     if (!names.count(wanted))
       throw ScenarioError(path + ": --controller " + wanted + ": no controller of that name");
 
+  sc.figures = figure_groups(root, names, sim.duration);
   root.reject_unknown_keys();
   if (auto err = sc.simulator.configure(sim, std::move(plant), std::move(trajectory), x0))
     root.fail(*err);

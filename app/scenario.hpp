@@ -20,11 +20,21 @@ struct NamedController {
   std::unique_ptr<Controller> controller;
 };
 
+/// A set of controllers drawn together (scenario key `figures:`); see docs/reports.md.
+struct FigureGroup {
+  std::string name;                      ///< [a-z0-9_]; figure files fig_<name>_*.png
+  std::string title;                     ///< shown in the figure titles
+  std::vector<std::string> controllers;  ///< in drawing order; empty = every controller
+  double zoom_begin = 0.0;  ///< [s] magnified error view over [begin, end] when end > begin;
+  double zoom_end = 0.0;    ///< [s] the end is cut to the duration, a window past it dropped
+};
+
 struct Scenario {
   std::string name;
   std::string description;
   std::string file;    ///< path as given
   std::string sha256;  ///< of the file's bytes
+  std::string text;    ///< the file's bytes (copied into output folders)
   std::vector<std::string> overrides;  ///< the --set assignments applied
   std::string plant;   ///< plant type
   std::string plant_name;  ///< the model's name
@@ -32,6 +42,7 @@ struct Scenario {
   bool has_end_effector = false;
   Simulator simulator;
   std::vector<NamedController> controllers;
+  std::vector<FigureGroup> figures;  ///< empty = one figure set of every controller
 };
 
 struct LoadOptions {
