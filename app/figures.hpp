@@ -2,13 +2,19 @@
 /// \file
 /// Figures of an output folder (summary.json + one CSV per controller), drawn by gnuplot.
 ///
-/// One figure per quantity, one panel per joint stacked top to bottom, one line per controller
-/// in each panel (so controllers are compared on the same axes):
-///   - `fig_error.{png,svg}`:  e_i [rad] against t [s], every controller;
-///   - `fig_torque.{png,svg}`: tau_i [N·m] against t [s], every controller;
-///   - `fig_sliding.{png,svg}`: s_i against t [s], the controllers that log s_i;
-///   - `fig_estimate_<controller>.{png,svg}`: psi_hat_i against the true psi_i [rad/s²], one per
-///     controller that logs both (the truth differs from run to run, so no overlay).
+/// The controllers are drawn in groups: summary.json's "figures" (the scenario's `figures:` key:
+/// name, title, controllers, zoom), or one group of every controller. Per group, with files
+/// `fig_<group>_<what>` (`fig_<what>` for the default group):
+///   - `error`: e_i [rad] against t [s], one panel per joint, one line per controller;
+///   - `error_zoom`: the same and the end-effector error over the group's zoom window;
+///   - `error_norm`: ‖e‖ [rad] on a log axis (controllers decades apart stay visible);
+///   - `ee_error`: the end-effector position error [m] (a panel that is 0 throughout is left out);
+///   - `torque`, `sliding`: tau_i [N·m], s_i (controllers that log them);
+///   - `metrics`: bars of ‖e‖_RMS per controller (mean ± sd when the run entry has "over_seeds",
+///     the paper's value beside it when it has "paper") and of the MAE of each joint.
+/// When some runs of a group diverged, every y axis is fitted to the runs that stayed finite and
+/// the figure says which are off scale. Once per controller that logs psi_hat_i and its truth
+/// psi_i: `fig_estimate_<controller>` [rad/s²].
 /// Each line plots every k-th sample, k chosen so a line has at most `max_points` points.
 /// gnuplot runs on a generated script file; no Python.
 
@@ -27,6 +33,7 @@ class FigureError : public std::runtime_error {
 struct FigureOptions {
   std::string gnuplot = "gnuplot";  ///< the program (looked up on PATH)
   long max_points = 5000;           ///< points per line at most [-], >= 2
+  bool keep_current = false;        ///< keep the figures when none is older than its data
 };
 
 /// One figure of a folder; file names are relative to that folder.
@@ -42,6 +49,10 @@ std::vector<std::string> output_folders(const std::string& root);
 
 /// The figures one output folder would get, without drawing them (reads only CSV headers).
 std::vector<Figure> planned_figures(const std::string& dir);
+
+/// The gnuplot script write_figures runs for a folder (its outputs named "." + file + ".tmp"):
+/// for tests and for a user who wants to restyle a figure.
+std::string figure_script(const std::string& dir, const FigureOptions& options = {});
 
 /// Draws the figures of one output folder next to its CSVs and returns them. Throws FigureError.
 std::vector<Figure> write_figures(const std::string& dir, const FigureOptions& options = {});

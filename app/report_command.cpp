@@ -104,6 +104,24 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
        << number(max_of(m.value("chattering", nlohmann::json::array()))) << "</td><td>"
        << number(m.value("control_energy", nlohmann::json())) << "</td><td>"
        << number(100.0 * static_cast<double>(saturated) / samples, true) << "</td></tr>\n";
+    if (run.contains("over_seeds") || run.contains("paper")) {
+      os << "<tr class=\"message\"><td colspan=\"9\">";
+      if (run.contains("over_seeds")) {
+        const auto& o = run["over_seeds"];
+        os << "‖e‖<sub>RMS</sub> over " << o.value("seeds", 0) << " seeds: "
+           << number(o.value("rms_norm_mean", nlohmann::json())) << " ± "
+           << number(o.value("rms_norm_sd", nlohmann::json())) << " rad (the row above and the "
+           << "figures are the first seed). ";
+      }
+      if (run.contains("paper")) {
+        const auto& paper = run["paper"];
+        os << "Paper (" << escape(paper.value("source", std::string())) << "): ";
+        if (paper.contains("rms_norm"))
+          os << "‖e‖<sub>RMS</sub> " << number(paper["rms_norm"]) << " rad. ";
+        if (paper.contains("mae")) os << "per-joint MAE marked × in the metrics figure.";
+      }
+      os << "</td></tr>\n";
+    }
     if (run.contains("message"))
       os << "<tr class=\"message\"><td colspan=\"9\">" << escape(text(run["message"]))
          << "</td></tr>\n";
@@ -137,6 +155,7 @@ th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:right}
 th{background:#f2f2f2}
 td:first-child,.manifest td,.manifest th{text-align:left}
 .message td{text-align:left;color:#a00;font-size:90%}
+pre{background:#f7f7f7;padding:0.5em;overflow-x:auto;font-size:85%}
 figure{margin:1em 0}
 figure img{max-width:100%;height:auto;border:1px solid #eee}
 figcaption{font-size:90%;color:#555}
@@ -163,13 +182,19 @@ std::string write_report(const std::string& dir) {
     } catch (const std::exception& e) {
       throw std::runtime_error("cannot read " + folder + "/summary.json: " + e.what());
     }
-    const std::vector<Figure> figures = write_figures(folder);
+    FigureOptions figure_options;
+    figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
+    const std::vector<Figure> figures = write_figures(folder, figure_options);
     const std::string relative = fs::relative(folder, dir).string();
     os << "<section>\n<h2>" << escape(s.value("scenario", relative)) << "</h2>\n<p>Folder <code>"
        << escape(relative) << "</code></p>\n<h3>Summary</h3>\n";
     summary_table(s, os);
     os << "<h3>Scenario and software</h3>\n";
     manifest_table(s, os);
+    const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
+    if (fs::exists(scenario_copy))
+      os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
+         << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
     os << "<h3>Figures</h3>\n";
     for (const auto& f : figures) {
       os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"

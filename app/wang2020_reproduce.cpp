@@ -68,6 +68,24 @@ bool ordered(const std::vector<double>& v) {
   return true;
 }
 
+// Table 2 as run entries' "paper" (rad, m), so the metrics figure marks it beside our bars
+void annotate_table2(const std::string& out_dir, nlohmann::json& summary) {
+  for (auto& r : summary["runs"]) {
+    const std::string name = r["controller"];
+    for (std::size_t c = 0; c < kOrder.size(); ++c) {
+      if (name != kOrder[c] && name != kOrder[c] + "_euler" && name != kOrder[c] + "_paper_model")
+        continue;
+      nlohmann::json joints = nlohmann::json::array(), task = nlohmann::json::array();
+      for (int row = 0; row < 7; ++row) joints.push_back(kTable2[row][c] * kPi / 180.0);
+      for (int row = 7; row < 10; ++row) task.push_back(kTable2[row][c] * 1e-3);
+      r["paper"] = {{"mae", joints},
+                    {"mae_task", task},
+                    {"source", "Table 2 (experiment on the paper's own 7-DOF arm, not this plant)"}};
+    }
+  }
+  write_file_atomic(out_dir + "/summary.json", summary.dump(2) + "\n");
+}
+
 int run(const std::string& scenario, const std::string& out_dir, std::ostream& err,
         nlohmann::json& summary) {
   RunOptions o;
@@ -326,6 +344,7 @@ int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostre
   siso_section(siso, out);
   out << '\n';
   if (int st = run(dir + "/panda_7dof.yaml", out_dir + "/panda_7dof", err, arm)) return st;
+  annotate_table2(out_dir + "/panda_7dof", arm);
   out << "(b) Table 2, Wang 2020 §4.2, on the Panda plant (MuJoCo), h = 2 ms, 37.5 s, paper's gains\n"
          "    (STAND-INS: robot, trajectory, beta_7 = 0.9, SPO eps0/g1/g2; see docs/wang2020.md)\n";
   table2_section(arm, "", "    identified diagonal model (section (0)), exact SPO:", out);

@@ -58,3 +58,11 @@ controllers:
     t0: 0.1
     tf: 2.0
     sdot_start: finite_difference  # (s(t0) - s(t0 - h)) / h
+figures:   # what is drawn together (docs/reports.md)
+  - name: table3
+    title: "Table III's controllers (ISSOSM with sdot(t0) from the differentiator)"
+    controllers: [pd, ssosm, issosm]
+    zoom: [2.0, 3.0]   # s: after t_f, where ISSOSM should be sliding
+  - name: issosm_start
+    title: "ISSOSM with sdot(t0) from the differentiator, zero, finite difference"
+    controllers: [issosm, issosm_zero, issosm_fd]

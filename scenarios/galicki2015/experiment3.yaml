@@ -48,3 +48,11 @@ controllers:
     derivatives: differentiator
   - name: first_order_smc
     type: first_order_smc
+figures:   # what is drawn together (docs/reports.md); the zoom omits the transient as Figs. 3-4 do
+  - name: literal_vs_implicit
+    title: literal u_r (12) against the implicit u_r, exact derivatives
+    controllers: [tsm_literal_exact, tsm_implicit_exact]
+  - name: implicit
+    title: "Figs. 1-2: implicit u_r with exact derivatives and with the differentiator, first-order SMC"
+    controllers: [tsm_implicit_exact, tsm_implicit_diff, first_order_smc]
+    zoom: [5.0, 8.0]

@@ -279,3 +279,19 @@ controllers:
     spo_method: exact
     spo_feed: quadratic
     memory: window
+figures:   # what is drawn together (docs/reports.md)
+  - name: table2
+    # the paper's Figure 6 leaves SMCSPO out for readability; here it stays in (legend and bars)
+    title: "Figure 6 / Table 2: the five laws, exact SPO, identified model"
+    controllers: [FFOTSMCSPO, FOTSMCSPO, TSMCSPO, FOSMCSPO, SMCSPO]
+    zoom: [20.0, 26.0]   # s: the assembly stage, magnified as Figure 6's right side
+  - name: euler
+    title: the five laws with the literal explicit-Euler SPO
+    controllers: [FFOTSMCSPO_euler, FOTSMCSPO_euler, TSMCSPO_euler, FOSMCSPO_euler, SMCSPO_euler]
+  - name: memory
+    title: "FFOTSMCSPO: 50-term window (35), full memory, fast operator"
+    controllers: [FFOTSMCSPO, FFOTSMCSPO_full, FFOTSMCSPO_fast]
+  - name: paper_model
+    title: the five laws with the paper's M_o, C_o instead of the identified ones
+    controllers: [FFOTSMCSPO_paper_model, FOTSMCSPO_paper_model, TSMCSPO_paper_model,
+                  FOSMCSPO_paper_model, SMCSPO_paper_model]

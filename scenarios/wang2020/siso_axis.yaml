@@ -49,3 +49,11 @@ controllers:
   - {name: FFOTSMCSPO_euler, preset: FFOTSMCSPO, type: ffotsmc_spo, lambda1: 10, eta: 10, k1: 20, k2: 0.35, k3: 0.01, m_o: 6.7, c_o: 2400,
      epsilon0: 1.0e-3, g1: 1.0, g2: 400.0, spo_method: explicit_euler,
      spo_feed: hold}
+figures:   # what is drawn together (docs/reports.md)
+  - name: figure3
+    title: "Figure 3: the five laws, exact SPO"
+    controllers: [SMCSPO, TSMCSPO, FOSMCSPO, FOTSMCSPO, FFOTSMCSPO]
+    zoom: [2.0, 5.0]
+  - name: euler
+    title: the five laws with the literal explicit-Euler SPO
+    controllers: [SMCSPO_euler, TSMCSPO_euler, FOSMCSPO_euler, FOTSMCSPO_euler, FFOTSMCSPO_euler]

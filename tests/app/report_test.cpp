@@ -71,9 +71,11 @@ class Report : public ::testing::Test {
 TEST_F(Report, PlansOneFigurePerQuantityAndAnEstimatePerObserver) {
   std::vector<std::string> pngs;
   for (const auto& f : planned_figures((dir_ / "run").string())) pngs.push_back(f.png);
-  // e and tau for both, s only from ffotsmc, estimate only where psi_hat and psi are both logged
-  EXPECT_EQ(pngs, (std::vector<std::string>{"fig_error.png", "fig_torque.png", "fig_sliding.png",
-                                            "fig_estimate_ffotsmc.png"}));
+  // e, its norm, the end effector, tau and the metric bars for both; s only from ffotsmc; the
+  // estimate only where psi_hat and psi are both logged
+  EXPECT_EQ(pngs, (std::vector<std::string>{"fig_error.png", "fig_error_norm.png",
+                                            "fig_ee_error.png", "fig_torque.png", "fig_sliding.png",
+                                            "fig_metrics.png", "fig_estimate_ffotsmc.png"}));
   EXPECT_EQ(output_folders(dir_.string()), std::vector<std::string>{(dir_ / "run").string()});
 }
 
@@ -88,15 +90,16 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
     EXPECT_NE(slurp(run / f.svg).find("<svg"), std::string::npos) << f.svg;
   }
   const std::string html = slurp(page);
-  // self-contained: four figures as data: URIs, no other src or href
+  // self-contained: seven figures as data: URIs, no other src or href
   const std::regex data_uri("src=\"data:image/png;base64,");
   EXPECT_EQ(std::distance(std::sregex_iterator(html.begin(), html.end(), data_uri),
                           std::sregex_iterator()),
-            4);
+            7);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("href="), std::string::npos);
   EXPECT_NE(html.find("scenario_sha256"), std::string::npos);
   EXPECT_NE(html.find("<td>ffotsmc</td>"), std::string::npos);
+  EXPECT_NE(html.find("name: report_tiny"), std::string::npos);  // the scenario file itself
 
   const char* chromium = "/usr/bin/chromium";
   if (!fs::exists(chromium)) GTEST_SKIP() << "chromium not installed (Debian: chromium)";
@@ -122,7 +125,7 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
   ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir_ / "chromium.log");
   const std::string dom = slurp(dir_ / "dom.html");
   const std::string log = slurp(dir_ / "chromium.log");
-  EXPECT_NE(dom.find("<p id=\"robosmc-check\">figures 4 of 4 errors 0</p>"), std::string::npos)
+  EXPECT_NE(dom.find("<p id=\"robosmc-check\">figures 7 of 7 errors 0</p>"), std::string::npos)
       << dom.substr(dom.find("robosmc-check") == std::string::npos ? 0 : dom.find("robosmc-check"),
                     200);
   EXPECT_EQ(log.find("CONSOLE"), std::string::npos) << log;
