@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -134,6 +135,7 @@ MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOpti
 
   full_m_ = Matrix::Zero(n, n);
   v_ = hp_ = hm_ = Vector::Zero(n);
+  scratch_q_ = Vector::Zero(n);
 }
 
 MujocoModel::~MujocoModel() {
@@ -157,15 +159,31 @@ std::unique_ptr<RobotModel> MujocoModel::clone() const {
   return c;
 }
 
-void MujocoModel::set_position(const Vector& q) {
+void MujocoModel::set_kinematics(const Vector& q) {
+  // the same qpos bit for bit gives the same kinematics: keep them
+  const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(model_->nq);
+  if (kinematics_valid_ && std::memcmp(q.data(), scratch_q_.data(), bytes) == 0) return;
   std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
+  std::copy(q.data(), q.data() + model_->nq, scratch_q_.data());
   mj_kinematics(model_, scratch_);
+  kinematics_valid_ = true;
+  com_valid_ = false;
+}
+
+void MujocoModel::set_position(const Vector& q) {
+  set_kinematics(q);
+  if (com_valid_) return;
   mj_comPos(model_, scratch_);
+  com_valid_ = true;
 }
 
 void MujocoModel::rne(const Vector& qdot, Eigen::Ref<Vector> h) {
+  // q̇ = 0 gives cvel = 0 and cdof_dot = 0 at every q: mj_comVel is needed once, not per query
+  // (its ±0 differ at most in the sign of zeros, which mj_rne only adds to other terms)
+  const bool at_rest = (qdot.array() == 0.0).all();
   std::copy(qdot.data(), qdot.data() + model_->nv, scratch_->qvel);
-  mj_comVel(model_, scratch_);
+  if (!(at_rest && zero_velocity_)) mj_comVel(model_, scratch_);
+  zero_velocity_ = at_rest;
   // flg_acc = 0: h = C(q, q̇) q̇ + g(q), MuJoCo's qfrc_bias
   mj_rne(model_, scratch_, 0, scratch_->qfrc_bias);
   std::copy(scratch_->qfrc_bias, scratch_->qfrc_bias + model_->nv, h.data());
@@ -206,8 +224,7 @@ void MujocoModel::coriolis_matrix(const Vector& q, const Vector& qdot, Eigen::Re
 }
 
 double MujocoModel::potential_energy(const Vector& q) {
-  std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
-  mj_kinematics(model_, scratch_);
+  set_kinematics(q);
   if (model_->opt.disableflags & mjDSBL_GRAVITY) return 0.0;
   // V = −Σ_b m_b g·x_b over the bodies' centres of mass (world origin as reference)
   const mjtNum* gvec = model_->opt.gravity;
@@ -222,8 +239,7 @@ double MujocoModel::potential_energy(const Vector& q) {
 Eigen::Vector3d MujocoModel::end_effector_position(const Vector& q) {
   if (!has_end_effector())
     return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  std::copy(q.data(), q.data() + model_->nq, scratch_->qpos);
-  mj_kinematics(model_, scratch_);
+  set_kinematics(q);
   const mjtNum* x =
       ee_site_ >= 0 ? scratch_->site_xpos + 3 * ee_site_ : scratch_->xpos + 3 * ee_body_;
   return Eigen::Vector3d(x[0], x[1], x[2]);

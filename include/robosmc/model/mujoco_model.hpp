@@ -72,7 +72,8 @@ class MujocoModel final : public RobotModel {
   /// `site_xpos` of the end-effector site (or `xpos` of the body) after mj_kinematics [m].
   Eigen::Vector3d end_effector_position(const Vector& q) override;
 
-  /// The compiled model, for a MuJoCo plant (timestep, integrator, actuators, keyframes).
+  /// The compiled model, for a MuJoCo plant (timestep, integrator, actuators, keyframes). The
+  /// queries keep the kinematics of the last q: change no kinematic or inertial parameter here.
   const mjModel_* mj_model() const noexcept { return model_; }
   mjModel_* mj_model() noexcept { return model_; }
   /// Simulation data owned by this object for a plant to step; the queries never touch it.
@@ -82,6 +83,7 @@ class MujocoModel final : public RobotModel {
  private:
   MujocoModel(mjModel_* model, std::string path, const MujocoModelOptions& options);
   void set_position(const Vector& q);                  // qpos, mj_kinematics, mj_comPos on scratch_
+  void set_kinematics(const Vector& q);                // qpos, mj_kinematics on scratch_
   void rne(const Vector& qdot, Eigen::Ref<Vector> h);  // qvel, mj_comVel, mj_rne on scratch_
 
   mjModel_* model_ = nullptr;
@@ -91,6 +93,11 @@ class MujocoModel final : public RobotModel {
   MujocoModelOptions options_;
   int ee_site_ = -1;
   int ee_body_ = -1;
+  // what scratch_ holds: kinematics (and mj_comPos) at scratch_q_, and whether its velocity
+  // quantities are those of q̇ = 0 (zero at any q), so that a query repeated at the same q (the
+  // mass matrix then the bias of computed torque) or at rest (gravity) skips the recomputation
+  Vector scratch_q_;
+  bool kinematics_valid_ = false, com_valid_ = false, zero_velocity_ = false;
   // workspace
   Matrix full_m_;  // row-major copy from mj_fullM (symmetric, so read as column-major)
   Vector v_, hp_, hm_;
