@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -99,7 +100,7 @@ PlanarArm::PlanarArm(const PlanarArmParams& params) : params_(params), n_(params
   if (params.q_min.size()) set_joint_limits(params.q_min, params.q_max);
   if (params.torque_limit.size()) set_torque_limit(params.torque_limit);
 
-  phi_ = cos_ = sin_ = omega_ = y_ = Vector::Zero(n_);
+  phi_ = cos_ = sin_ = omega_ = y_ = angles_q_ = Vector::Zero(n_);
 }
 
 std::string PlanarArm::name() const {
@@ -111,6 +112,11 @@ std::unique_ptr<RobotModel> PlanarArm::clone() const {
 }
 
 void PlanarArm::angles(const Vector& q) {
+  // the same q bit for bit gives the same angles and sines
+  const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(n_);
+  if (angles_valid_ && std::memcmp(q.data(), angles_q_.data(), bytes) == 0) return;
+  angles_q_ = q;
+  angles_valid_ = true;
   double phi = 0.0;
   for (Eigen::Index a = 0; a < n_; ++a) {
     phi += q[a];

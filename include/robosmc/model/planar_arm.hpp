@@ -98,8 +98,11 @@ class PlanarArm final : public RobotModel {
   Matrix P_;    // P_ab = Σ_{k≥max(a,b)} m_k r_ka r_kb [kg·m²]
   Vector rho_;  // ρ_a = Σ_{k≥a} m_k r_ka [kg·m]
   Eigen::Vector2d ghat_;
-  // workspace
+  // workspace; the angles are those of angles_q_ once angles_valid_ (the mass matrix and the
+  // bias of one forward-dynamics evaluation share them)
   Vector phi_, cos_, sin_, omega_, y_;
+  Vector angles_q_;
+  bool angles_valid_ = false;
 };
 
 }  // namespace robosmc
