@@ -108,6 +108,8 @@ MaybeError Simulator::configure(const SimulationParams& params, std::unique_ptr<
   plant_ = std::move(plant);
   trajectory_ = std::move(trajectory);
   kinematics_ = plant_->model().has_end_effector() ? plant_->model().clone() : nullptr;
+  desired_ee_.resize(kinematics_ ? params.samples() : 0, 3);
+  desired_ee_samples_ = 0;
   x0_ = x0;
   previous_position_ = Vector::Zero(n);
   return std::nullopt;
@@ -232,8 +234,12 @@ RunResult Simulator::run(Controller& controller) {
     const Eigen::Index truth_column = c;
     c += truth.size();
     if (has_task) {
+      if (k == desired_ee_samples_) {
+        desired_ee_.row(k) = kinematics_->end_effector_position(ref.q).transpose();
+        ++desired_ee_samples_;
+      }
       const Eigen::Vector3d task_error =
-          kinematics_->end_effector_position(ref.q) - kinematics_->end_effector_position(x.q);
+          desired_ee_.row(k).transpose() - kinematics_->end_effector_position(x.q);
       for (int j = 0; j < 3; ++j) log(k, c++) = task_error[j];
       metrics.add(t, e, tau, &task_error);
     } else {

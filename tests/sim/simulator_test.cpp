@@ -488,6 +488,46 @@ TEST(Simulator, TruthSignalsSeeTheTrueAccelerationOfTheSample) {
     }
 }
 
+// The task-space error of every sample is p(q_d) − p(q) from the logged q_d and q, bit for bit,
+// in a first run and in a second one that reuses the reference's end-effector positions.
+TEST(Simulator, TaskErrorIsTheKinematicsOfTheLoggedJointsInEveryRun) {
+  const PlanarArmParams arm = PlanarArmParams::uniform(3, 0.5, 2.0);
+  SinusoidParams sp;
+  sp.offset = Vector::Constant(3, 0.2);
+  sp.amplitude = Vector::Constant(3, 0.3);
+  sp.omega = Vector::Constant(3, 2.0);
+  sp.phase = Vector::Zero(3);
+  SimulationParams p;
+  p.sample_time = 1e-3;
+  p.duration = 0.5;
+  Simulator sim;
+  ASSERT_FALSE(sim.configure(p, std::make_unique<AnalyticPlant>(std::make_unique<PlanarArm>(arm)),
+                             std::make_unique<SinusoidTrajectory>(sp), JointState(3)));
+  PdParams g;
+  g.kp = Vector::Constant(3, 200.0);
+  g.kd = Vector::Constant(3, 20.0);
+  PdController pd;
+  ASSERT_FALSE(pd.configure(g));
+  PlanarArm kinematics(arm);
+  for (int run = 0; run < 2; ++run) {
+    const RunResult r = sim.run(pd);
+    ASSERT_EQ(r.log.data.rows(), p.samples());
+    const Eigen::Index ex = r.log.data.cols() - 3;
+    ASSERT_EQ(r.log.columns[static_cast<std::size_t>(ex)], "ee_err_x");
+    for (Eigen::Index k = 0; k < r.log.data.rows(); ++k) {
+      Vector q(3), qd(3);
+      for (Eigen::Index i = 0; i < 3; ++i) {
+        q[i] = r.log.data(k, 1 + 4 * i);
+        qd[i] = r.log.data(k, 2 + 4 * i);
+      }
+      const Eigen::Vector3d expected =
+          kinematics.end_effector_position(qd) - kinematics.end_effector_position(q);
+      for (Eigen::Index j = 0; j < 3; ++j)
+        ASSERT_EQ(r.log.data(k, ex + j), expected[j]) << "run " << run << ", sample " << k;
+    }
+  }
+}
+
 TEST(Simulator, TheLoopDoesNotAllocatePerSample) {
 #ifndef ROBOSMC_ALLOC_COUNTER
   GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";

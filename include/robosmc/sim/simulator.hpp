@@ -111,6 +111,10 @@ class Simulator {
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Trajectory> trajectory_;
   std::unique_ptr<RobotModel> kinematics_;  // separate copy for end-effector positions
+  // end-effector position of the reference per sample (rows), the same in every run: computed
+  // by the first run that reaches a sample, reused by the next ones
+  Matrix desired_ee_;
+  Eigen::Index desired_ee_samples_ = 0;
   std::vector<Perturbation> torque_perturbations_, accel_perturbations_;
   JointState x0_;
   int substeps_ = 1;
