@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -158,8 +159,12 @@ nlohmann::json measure_overhead(bool computed_torque, double duration, int reps)
   if (auto e = closed.configure(file, duration, computed_torque))
     throw std::runtime_error(e->message);
   bare.run(duration);  // warm-up
-  if (closed.run().status != RunStatus::ok) throw std::runtime_error("Panda closed loop failed");
-  std::vector<double> bare_s, closed_s, bare_cpu, closed_cpu;
+  const RunResult first = closed.run();
+  if (first.status != RunStatus::ok) throw std::runtime_error("Panda closed loop failed");
+  // the closed loop's own torques through bare MuJoCo: the same physics, nothing around it
+  const Matrix torques = bench::applied_torques(first);
+  bare.replay(torques);
+  std::vector<double> bare_s, closed_s, bare_cpu, closed_cpu, replay_s, replay_cpu;
   for (int i = 0; i < reps; ++i) {
     Clock::time_point start = Clock::now();
     double cpu = thread_cpu_s();
@@ -168,12 +173,17 @@ nlohmann::json measure_overhead(bool computed_torque, double duration, int reps)
     bare_cpu.push_back(thread_cpu_s() - cpu);
     start = Clock::now();
     cpu = thread_cpu_s();
+    bare.replay(torques);
+    replay_s.push_back(seconds_since(start));
+    replay_cpu.push_back(thread_cpu_s() - cpu);
+    start = Clock::now();
+    cpu = thread_cpu_s();
     const RunResult r = closed.run();
     closed_s.push_back(seconds_since(start));
     closed_cpu.push_back(thread_cpu_s() - cpu);
     if (r.status != RunStatus::ok) throw std::runtime_error("Panda closed loop: " + r.message);
   }
-  const double b = median(bare_s), s = median(closed_s);
+  const double b = median(bare_s), s = median(closed_s), rp = median(replay_s);
   return {{"controller", computed_torque ? "computed_torque (sinusoid)" : "pd (hold)"},
           {"integrator", "MuJoCo RK4, 1 ms, 1 kHz control"},
           {"simulated_s", duration},
@@ -184,40 +194,98 @@ nlohmann::json measure_overhead(bool computed_torque, double duration, int reps)
           {"bare_mujoco_cpu_s", median(bare_cpu)},
           {"robosmc_cpu_s", median(closed_cpu)},
           {"cpu_ratio", median(closed_cpu) / median(bare_cpu)},
+          {"replay_s", rp},
+          {"replay_ratio", s / rp},
+          {"replay_cpu_ratio", median(closed_cpu) / median(replay_cpu)},
+          {"replay_target_met", s / rp < kOverheadTarget},
           {"target_ratio", kOverheadTarget},
           {"target_met", s / b < kOverheadTarget}};
 }
 
-nlohmann::json measure_real_time(const std::string& plant_yaml, double duration, int reps) {
-  const YamlNode plant_node(YAML::Load(plant_yaml), "plant", "bench");
-  const std::string type = plant_node.string("type");
-  auto plant = make_plant(plant_node, "");
-  const Eigen::Index n = plant->dof();
-  bench::PdHoldLoop loop;
-  if (auto e = loop.configure(std::move(plant), JointState(n), Vector::Constant(n, 0.3), duration,
-                              200.0, 20.0))
-    throw std::runtime_error(type + ": " + e->message);
+/// Median wall-clock and CPU seconds of `reps` calls of `run` after one warm-up call.
+template <typename Run>
+std::pair<double, double> time_runs(int reps, Run run) {
   std::vector<double> wall, cpu;
-  for (int i = 0; i < reps + 1; ++i) {  // the first run warms up
+  for (int i = 0; i < reps + 1; ++i) {
     const Clock::time_point start = Clock::now();
     const double cpu_start = thread_cpu_s();
-    const RunResult r = loop.run();
-    if (r.status != RunStatus::ok) throw std::runtime_error(type + ": " + r.message);
+    run();
     if (i == 0) continue;
     wall.push_back(seconds_since(start));
     cpu.push_back(thread_cpu_s() - cpu_start);
   }
-  const double w = median(wall);
-  return {{"plant", type},
-          {"dof", n},
-          {"integrator", "RK4 at 0.1 ms, PD hold at 1 kHz"},
-          {"simulated_s", duration},
-          {"repetitions", reps},
-          {"wall_s", w},
-          {"real_time_factor", duration / w},
-          {"cpu_s", median(cpu)},
-          {"target_real_time_factor", kRealTimeTarget},
-          {"target_met", duration / w > kRealTimeTarget}};
+  return {median(wall), median(cpu)};
+}
+
+/// Largest |q_i| difference [rad] between two runs' logged joint positions.
+double max_q_difference(const RunResult& a, const RunResult& b) {
+  const Eigen::Index n = (a.log.data.cols() - 1) / 4, rows = std::min(a.log.data.rows(), b.log.data.rows());
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < rows; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs(a.log.data(k, 1 + 4 * i) - b.log.data(k, 1 + 4 * i)));
+  return worst;
+}
+
+/// The real-time factor of an analytic plant: the closed loop (PD hold at 1 kHz, metrics and log
+/// included) and the plant alone (Plant::advance, zero torque), each at the plant's default RK4
+/// substeps and at one substep per 1 ms sample, with what one substep costs in accuracy: the
+/// largest joint-position difference of the closed loop from a 100-substep run.
+nlohmann::json measure_real_time(const std::string& plant_yaml, double duration, int reps) {
+  const YamlNode plant_node(YAML::Load(plant_yaml), "plant", "bench");
+  const std::string type = plant_node.string("type");
+  const Eigen::Index n = make_plant(plant_node, "")->dof();
+  const int default_substeps = make_plant(plant_node, "")->default_substeps(1e-3);
+  auto closed_loop = [&](int substeps) {
+    auto loop = std::make_unique<bench::PdHoldLoop>();
+    if (auto e = loop->configure(make_plant(plant_node, ""), JointState(n),
+                                 Vector::Constant(n, 0.3), duration, 200.0, 20.0, substeps))
+      throw std::runtime_error(type + ": " + e->message);
+    return loop;
+  };
+  auto run_ok = [&](bench::PdHoldLoop& loop) {
+    RunResult r = loop.run();
+    if (r.status != RunStatus::ok) throw std::runtime_error(type + ": " + r.message);
+    return r;
+  };
+  nlohmann::json j = {{"plant", type},
+                      {"dof", n},
+                      {"integrator", "RK4, PD hold at 1 kHz"},
+                      {"simulated_s", duration},
+                      {"repetitions", reps}};
+  auto fine_loop = closed_loop(100);
+  const RunResult fine = run_ok(*fine_loop);
+  for (const int substeps : {default_substeps, 1}) {
+    const std::string key = substeps == 1 ? "one_substep" : "default_substeps";
+    auto loop = closed_loop(substeps);
+    const RunResult r = run_ok(*loop);
+    const auto [wall, cpu] = time_runs(reps, [&] { run_ok(*loop); });
+    bench::PlantAloneLoop alone;
+    if (auto e = alone.configure(make_plant(plant_node, ""), JointState(n), substeps))
+      throw std::runtime_error(type + ": " + e->message);
+    double sink = 0.0;
+    const auto [alone_wall, alone_cpu] = time_runs(reps, [&] { sink += alone.run(duration); });
+    (void)alone_cpu;
+    j[key] = {{"substeps", substeps},
+              {"step_ms", 1.0 / substeps},
+              {"wall_s", wall},
+              {"cpu_s", cpu},
+              {"real_time_factor", duration / wall},
+              {"plant_alone_wall_s", alone_wall},
+              {"plant_alone_real_time_factor", duration / alone_wall},
+              {"derivative_evaluations_per_simulated_s", 4000.0 * substeps},
+              {"ns_per_derivative_plant_alone", 1e9 * alone_wall / (duration * 4000.0 * substeps)},
+              {"max_q_error_vs_100_substeps_rad", max_q_difference(r, fine)},
+              {"sink", std::isfinite(sink)}};
+  }
+  // the figure with the target, as before: the closed loop at the default substeps
+  const auto& d = j["default_substeps"];
+  j["wall_s"] = d["wall_s"];
+  j["cpu_s"] = d["cpu_s"];
+  j["real_time_factor"] = d["real_time_factor"];
+  j["target_real_time_factor"] = kRealTimeTarget;
+  j["target_met"] = d["real_time_factor"].get<double>() > kRealTimeTarget;
+  return j;
 }
 
 // ---- table -------------------------------------------------------------------------------------
@@ -243,35 +311,49 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
          "integrator; medians of alternated runs; the target is on wall-clock time; the CPU ratio, "
          "from this thread's CPU time, is less disturbed by other processes)\n";
-  std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %s\n", "closed loop", "sim s",
-                "bare s", "robosmc s", "ratio", "CPU ratio", "target (< 1.2)");
+  out << "  bare s: MuJoCo holding the arm at rest (gravity compensation); replay s: MuJoCo alone "
+         "stepping the closed loop's own torques (the same states, so the same physics cost)\n";
+  std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
+                "closed loop", "sim s", "bare s", "robosmc s", "ratio", "CPU ratio",
+                "target (< 1.2)", "replay s", "ratio", "vs replay");
   out << line;
   for (const auto& o : j["simulation_overhead"]) {
-    std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %s\n",
+    std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
                   o["controller"].get<std::string>().c_str(),
                   fixed(o["simulated_s"].get<double>(), 1).c_str(),
                   fixed(o["bare_mujoco_s"].get<double>(), 4).c_str(),
                   fixed(o["robosmc_s"].get<double>(), 4).c_str(),
                   fixed(o["ratio"].get<double>(), 3).c_str(),
                   fixed(o["cpu_ratio"].get<double>(), 3).c_str(),
-                  verdict(o["target_met"].get<bool>()).c_str());
+                  verdict(o["target_met"].get<bool>()).c_str(),
+                  fixed(o["replay_s"].get<double>(), 4).c_str(),
+                  fixed(o["replay_ratio"].get<double>(), 3).c_str(),
+                  verdict(o["replay_target_met"].get<bool>()).c_str());
     out << line;
   }
-  out << "\nreal-time factor of the analytic plants (simulated s / wall-clock s; RK4 at 0.1 ms, "
-         "PD hold at 1 kHz, metrics and log included)\n";
-  std::snprintf(line, sizeof(line), "  %-16s %5s %7s %9s %9s %12s  %s\n", "plant", "dof", "sim s",
-                "wall s", "CPU s", "real time x", "target (> 10,000x)");
+  out << "\nreal-time factor of the analytic plants (simulated s / wall-clock s): the closed loop "
+         "(PD hold at 1 kHz, metrics and log included; the target is on its default-substep "
+         "figure) and the plant alone (Plant::advance, zero torque), at the default RK4 substeps "
+         "and at one per 1 ms sample; q error: largest |q| difference of the closed loop from "
+         "100 substeps\n";
+  std::snprintf(line, sizeof(line), "  %-14s %4s %8s %12s %12s %11s %12s  %s\n", "plant", "dof",
+                "substeps", "closed loop x", "plant alone x", "ns / deriv.", "q error rad",
+                "target (> 10,000x)");
   out << line;
-  for (const auto& r : j["real_time_factor"]) {
-    std::snprintf(line, sizeof(line), "  %-16s %5d %7s %9s %9s %12s  %s\n",
-                  r["plant"].get<std::string>().c_str(), r["dof"].get<int>(),
-                  fixed(r["simulated_s"].get<double>(), 1).c_str(),
-                  fixed(r["wall_s"].get<double>(), 4).c_str(),
-                  fixed(r["cpu_s"].get<double>(), 4).c_str(),
-                  fixed(r["real_time_factor"].get<double>(), 0).c_str(),
-                  verdict(r["target_met"].get<bool>()).c_str());
-    out << line;
-  }
+  for (const auto& r : j["real_time_factor"])
+    for (const char* key : {"default_substeps", "one_substep"}) {
+      const auto& v = r[key];
+      const bool main = std::string(key) == "default_substeps";
+      std::snprintf(line, sizeof(line), "  %-14s %4d %8d %13s %13s %11s %12.1e  %s\n",
+                    main ? r["plant"].get<std::string>().c_str() : "",
+                    r["dof"].get<int>(), v["substeps"].get<int>(),
+                    fixed(v["real_time_factor"].get<double>(), 0).c_str(),
+                    fixed(v["plant_alone_real_time_factor"].get<double>(), 0).c_str(),
+                    fixed(v["ns_per_derivative_plant_alone"].get<double>(), 1).c_str(),
+                    v["max_q_error_vs_100_substeps_rad"].get<double>(),
+                    main ? verdict(r["target_met"].get<bool>()).c_str() : "-");
+      out << line;
+    }
   out << "\ntargets: " << j["targets_met"].get<int>() << " of " << j["targets"].get<int>() << " met"
       << (j["quick"].get<bool>() ? " (--quick: short run, rough figures)" : "") << '\n';
 }

@@ -7,11 +7,14 @@
 ///   the model's own integrator and step), the reference for the simulation overhead;
 /// - PandaClosedLoop: the same length through robosmc's Simulator, computed torque (or PD hold)
 ///   at 1 kHz on a MuJoCo plant with the same integrator and step, metrics and log included;
-/// - PdHoldLoop: a PD hold on any plant, for the real-time factor of the analytic plants.
+/// - PdHoldLoop: a PD hold on any plant, for the real-time factor of the analytic plants;
+/// - PlantAloneLoop: Plant::advance alone, the integrator's own share of that figure.
 /// The overhead ratio is PandaClosedLoop time / BareMujocoLoop time for the same duration.
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -58,6 +61,20 @@ class BareMujocoLoop {
     const long steps = static_cast<long>(duration / model_->opt.timestep + 0.5);
     for (long k = 0; k < steps; ++k) {
       for (int i = 0; i < model_->nv; ++i) data_->qfrc_applied[i] = data_->qfrc_bias[i];
+      mj_step(model_, data_);
+    }
+  }
+
+  /// The same start, then `tau` (rows: samples, columns: joints) applied as qfrc_applied, one
+  /// mj_step per row: a closed loop's torques replayed, so MuJoCo does exactly the closed loop's
+  /// physics (the same states bit for bit) without robosmc around it.
+  void replay(const Matrix& tau) {
+    mj_resetData(model_, data_);
+    const Vector q = panda_home();
+    for (int i = 0; i < model_->nq && i < q.size(); ++i) data_->qpos[i] = q[i];
+    mj_forward(model_, data_);
+    for (Eigen::Index k = 0; k < tau.rows(); ++k) {
+      for (int i = 0; i < model_->nv; ++i) data_->qfrc_applied[i] = tau(k, i);
       mj_step(model_, data_);
     }
   }
@@ -123,15 +140,25 @@ class PandaClosedLoop {
   std::unique_ptr<Controller> controller_;
 };
 
-/// A PD hold of `q_hold` from rest at `x0` on any plant, 1 ms sampling, the plant's default
-/// substeps (RK4 at 0.1 ms for an analytic plant).
+/// The torque each sample of a PandaClosedLoop run applied (rows: samples), for
+/// BareMujocoLoop::replay.
+inline Matrix applied_torques(const RunResult& r) {
+  const Eigen::Index n = (r.log.data.cols() - 1) / 4;
+  Matrix tau(r.log.data.rows(), std::min<Eigen::Index>(n, 7));
+  for (Eigen::Index i = 0; i < tau.cols(); ++i) tau.col(i) = r.log.data.col(4 + 4 * i);
+  return tau;
+}
+
+/// A PD hold of `q_hold` from rest at `x0` on any plant, 1 ms sampling, `substeps` integrator
+/// steps per sample (0: the plant's default, RK4 at 0.1 ms for an analytic plant).
 class PdHoldLoop {
  public:
   MaybeError configure(std::unique_ptr<Plant> plant, const JointState& x0, const Vector& q_hold,
-                       double duration, double kp, double kd) {
+                       double duration, double kp, double kd, int substeps = 0) {
     SimulationParams p;
     p.sample_time = 1e-3;
     p.duration = duration;
+    p.substeps = substeps;
     ConstantParams hold;
     hold.q = q_hold;
     if (auto err = simulator_.configure(p, std::move(plant),
@@ -148,6 +175,35 @@ class PdHoldLoop {
  private:
   Simulator simulator_;
   PdController controller_;
+};
+
+/// The plant alone: Plant::advance over `duration` at 1 ms samples with `substeps` steps each,
+/// zero torque and no perturbation, from `x0`; nothing else (no controller, log or metrics).
+class PlantAloneLoop {
+ public:
+  MaybeError configure(std::unique_ptr<Plant> plant, const JointState& x0, int substeps) {
+    plant_ = std::move(plant);
+    x0_ = x0;
+    tau_ = Vector::Zero(plant_->dof());
+    return plant_->set_timing(1e-3, substeps);
+  }
+  /// Returns the final q[0], to keep the loop observable.
+  double run(double duration) {
+    plant_->reset(x0_);
+    const long samples = std::lround(duration / 1e-3);
+    for (long k = 0; k < samples; ++k) plant_->advance(1e-3 * static_cast<double>(k), tau_, none_);
+    return plant_->state().q[0];
+  }
+
+ private:
+  struct NoInput final : ExternalInput {
+    void evaluate(double, const JointState&, Eigen::Ref<Vector>,
+                  Eigen::Ref<Vector>) const noexcept override {}
+  };
+  std::unique_ptr<Plant> plant_;
+  JointState x0_;
+  Vector tau_;
+  NoInput none_;
 };
 
 }  // namespace robosmc::bench
