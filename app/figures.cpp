@@ -552,20 +552,42 @@ std::vector<Plan> plan(const std::vector<Run>& runs, const std::vector<Group>& g
     for (Plan& p : group_plans(g, tables)) plans.push_back(std::move(p));
     if (auto m = metric_plan(g, index++)) plans.push_back(std::move(*m));
   }
+  // estimates a controller logs as <base>_hat_i beside the truth <base>_i the simulator logs
+  struct Estimated {
+    const char* base;
+    const char* symbol;  // enhanced text
+    const char* unit;
+    const char* what;
+  };
+  static const Estimated kEstimated[] = {
+      {"psi", "ψ", "rad/s²", "perturbation (observer)"},
+      {"qdot", "q̇", "rad/s", "velocity (differentiator)"},
+      {"qddot", "q̈", "rad/s²", "acceleration (differentiator)"},
+      {"sdot", "ṡ", "rad/s²", "sliding-variable rate (differentiator)"}};
   for (const auto& r : runs) {
-    if (!logs(r, "psi_hat_1") || !logs(r, "psi_1")) continue;
-    Plan p = make_plan({"disturbance estimate against truth: " + r.controller,
+    std::vector<Panel> panels;
+    std::string what;
+    for (const auto& q : kEstimated) {
+      const std::string base = q.base;
+      if (!logs(r, base + "_hat_1") || !logs(r, base + "_1")) continue;
+      what += (what.empty() ? "" : ", ") + std::string(q.what);
+      for (int i = 1; logs(r, base + "_hat_" + std::to_string(i)); ++i) {
+        const std::string j = std::to_string(i);
+        Panel panel = make_panel(std::string(q.symbol) + "_{" + j + "} [" + q.unit + "]");
+        // the truth drawn over the estimate, so a noisy estimate does not hide it
+        panel.series.push_back({&r, {base + "_hat_" + j}, "estimate", 1});
+        panel.series.push_back({&r, {base + "_" + j}, "true", 7});
+        panels.push_back(std::move(panel));
+      }
+    }
+    if (panels.empty()) continue;
+    Plan p = make_plan({"estimates against the truth: " + r.controller + " (" + what + ")",
                         "fig_estimate_" + r.controller + ".png",
                         "fig_estimate_" + r.controller + ".svg"},
-                       {"ψ_1 estimate"});
-    p.heading = p.figure.title;
-    for (int i = 1; logs(r, "psi_hat_" + std::to_string(i)); ++i) {
-      const std::string j = std::to_string(i);
-      Panel panel = make_panel("ψ_{" + j + "} [rad/s²]");
-      if (logs(r, "psi_" + j)) panel.series.push_back({&r, {"psi_" + j}, "ψ_" + j + " true", 7});
-      panel.series.push_back({&r, {"psi_hat_" + j}, "ψ_" + j + " estimate", 1});
-      p.panels.push_back(std::move(panel));
-    }
+                       {"estimate"});
+    p.heading = "estimates against the truth: " + r.controller;
+    p.subtitle = what;
+    p.panels = std::move(panels);
     plans.push_back(std::move(p));
   }
   return plans;

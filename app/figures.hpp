@@ -13,8 +13,8 @@
 ///   - `metrics`: bars of ‖e‖_RMS per controller (mean ± sd when the run entry has "over_seeds",
 ///     the paper's value beside it when it has "paper") and of the MAE of each joint.
 /// When some runs of a group diverged, every y axis is fitted to the runs that stayed finite and
-/// the figure says which are off scale. Once per controller that logs psi_hat_i and its truth
-/// psi_i: `fig_estimate_<controller>` [rad/s²].
+/// the figure says which are off scale. Once per controller that logs an estimate <x>_hat_i
+/// beside its truth <x>_i (x = psi, qdot, qddot, sdot): `fig_estimate_<controller>`.
 /// Each line plots every k-th sample, k chosen so a line has at most `max_points` points.
 /// gnuplot runs on a generated script file; no Python.
 

@@ -121,6 +121,10 @@ MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
   for (Eigen::Index i = 1; i <= n; ++i) names.push_back("qddot_hat_" + std::to_string(i));
   names.push_back("L");
   set_dof(n, std::move(names));
+  std::vector<std::string> truth;
+  for (Eigen::Index i = 1; i <= n; ++i) truth.push_back("qdot_" + std::to_string(i));
+  for (Eigen::Index i = 1; i <= n; ++i) truth.push_back("qddot_" + std::to_string(i));
+  set_truth_signal_names(std::move(truth));
   return std::nullopt;
 }
 
@@ -257,6 +261,13 @@ ControlStatus GalickiTsmController::compute(const ControlInput& in,
   }
   tau = v_;
   return ControlStatus::ok;
+}
+
+void GalickiTsmController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,
+                                         Eigen::Ref<Vector> out) const noexcept {
+  const Eigen::Index n = dof();
+  out.head(n) = x.qdot;
+  out.segment(n, n) = qddot;
 }
 
 void GalickiTsmController::signals(Eigen::Ref<Vector> out) const noexcept {

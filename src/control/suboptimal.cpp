@@ -216,11 +216,14 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
     if (auto err = differentiator_[size_t(i)].configure(d))
       return with_context(err, "differentiator " + std::to_string(i));
   }
-  s_ = s_prev_ = xi1_ = sdot_hat_ = u_ = s_t0_ = sdot_t0_ = Vector::Zero(n);
+  s_ = s_prev_ = xi1_ = sdot_hat_ = u_ = s_t0_ = sdot_t0_ = ref_qdot_ = ref_qddot_ = Vector::Zero(n);
   margin_ = Vector::Constant(n, kNaN);
   std::vector<std::string> names;
   for (const char* base : {"s_", "xi1_", "xi_max_", "sdot_hat_", "u_"})
     for (Eigen::Index i = 0; i < n; ++i) names.push_back(base + std::to_string(i + 1));
+  std::vector<std::string> truth;
+  for (Eigen::Index i = 0; i < n; ++i) truth.push_back("sdot_" + std::to_string(i + 1));
+  set_truth_signal_names(std::move(truth));
   return configure_inner_loop(params.inner_loop, std::move(model), std::move(names));
 }
 
@@ -269,6 +272,8 @@ ControlStatus SuboptimalController::acceleration(const ControlInput& in,
   const auto& r = in.reference;
   // s = m e + ė, e = q_d − q (36)
   s_ = params_.m.cwiseProduct(r.q - x.q) + (r.qdot - x.qdot);
+  ref_qdot_ = r.qdot;
+  ref_qddot_ = r.qddot;
   for (size_t i = 0; i < differentiator_.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     if (first_sample_) differentiator_[i].reset(s_[k]);
@@ -293,6 +298,11 @@ ControlStatus SuboptimalController::acceleration(const ControlInput& in,
   s_prev_ = s_;
   u = u_;
   return ControlStatus::ok;
+}
+
+void SuboptimalController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,
+                                        Eigen::Ref<Vector> out) const noexcept {
+  out = params_.m.cwiseProduct(ref_qdot_ - x.qdot) + (ref_qddot_ - qddot);  // ṡ of (36)
 }
 
 void SuboptimalController::signals(Eigen::Ref<Vector> out) const noexcept {

@@ -5,7 +5,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -221,6 +223,67 @@ TEST_F(Figures, AReportKeepsFiguresNewerThanTheirDataAndRedrawsStaleOnes) {
   fs::last_write_time(run_dir / "fig_error.png", redrawn + hour);
   write_figures(run_dir.string());
   EXPECT_NE(fs::last_write_time(run_dir / "fig_error.png"), redrawn + hour);
+}
+
+// the CSV's columns by name, rows from t > t_from
+std::map<std::string, std::vector<double>> columns_after(const fs::path& csv, double t_from) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string c; std::getline(row, c, ',');) v.push_back(std::stod(c));
+    if (v[0] <= t_from) continue;
+    for (std::size_t k = 0; k < names.size(); ++k) out[names[k]].push_back(v[k]);
+  }
+  return out;
+}
+
+double rms(const std::vector<double>& a, const std::vector<double>& b, std::size_t lag = 0) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k + lag < a.size(); ++k) sum += (a[k + lag] - b[k]) * (a[k + lag] - b[k]);
+  return std::sqrt(sum / static_cast<double>(a.size() - lag));
+}
+
+TEST_F(Figures, DifferentiatorEstimatesAreLoggedBesideTheTruth) {
+  std::ofstream(dir_ / "est.yaml") << R"(name: estimates
+description: differentiator estimates against the truth, noise-free
+plant: {type: planar_arm, lengths: [1.0, 0.8], masses: [2.0, 1.5], torque_limit: [500, 500]}
+initial_state: {q: [0.0, 0.0]}
+trajectory: {type: sinusoid, amplitude: [0.3, 0.2], omega: [2.0, 3.0]}
+sample_time: 0.001
+duration: 2.0
+controllers:
+  - {name: ssosm, type: ssosm}
+  - {name: galicki_diff, type: galicki_tsm, derivatives: differentiator}
+)";
+  RunOptions o;
+  o.scenario = (dir_ / "est.yaml").string();
+  o.out_dir = (dir_ / "est").string();
+  o.quiet = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_scenario(o, out, err), 0) << err.str();
+  const auto ss = columns_after(dir_ / "est" / "ssosm.csv", 1.0);
+  const auto zero = std::vector<double>(ss.at("sdot_1").size(), 0.0);
+  // the truth is ṡ just after the sample's command; under SSOSM's switching ṡ jumps every sample
+  // and the differentiator, which has seen s only up to this sample, is one sample behind it
+  EXPECT_LT(rms(ss.at("sdot_hat_1"), ss.at("sdot_1"), 1), 0.05 * rms(ss.at("sdot_1"), zero));
+  EXPECT_GT(rms(ss.at("sdot_hat_1"), ss.at("sdot_1"), 0), 0.5 * rms(ss.at("sdot_1"), zero));
+  // Galicki's second-order differentiator: q̇ within 1e-3 of its size once converged
+  const auto g = columns_after(dir_ / "est" / "galicki_diff.csv", 1.0);
+  const auto g_zero = std::vector<double>(g.at("qdot_1").size(), 0.0);
+  for (const char* j : {"1", "2"})
+    EXPECT_LT(rms(g.at(std::string("qdot_hat_") + j), g.at(std::string("qdot_") + j)),
+              1e-3 * rms(g.at(std::string("qdot_") + j), g_zero))
+        << j;
+  const std::vector<std::string> names = pngs((dir_ / "est").string());
+  for (const char* f : {"fig_estimate_ssosm.png", "fig_estimate_galicki_diff.png"})
+    EXPECT_NE(std::find(names.begin(), names.end(), f), names.end()) << f;
 }
 
 }  // namespace

@@ -138,6 +138,9 @@ class GalickiTsmController final : public Controller {
 
   /// s_i, the robust gain K, ‖u_r‖, the estimates q̇_i, q̈_i and L.
   void signals(Eigen::Ref<Vector> out) const noexcept override;
+  /// Simulation only: the true q̇_i and q̈_i, against qdot_hat_i and qddot_hat_i.
+  void truth_signals(const JointState& x, const Vector& qddot, const Vector& tau,
+                     Eigen::Ref<Vector> out) const noexcept override;
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;

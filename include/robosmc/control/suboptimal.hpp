@@ -178,6 +178,10 @@ class SuboptimalController final : public InnerLoopController {
 
   /// s_i, xi1_i (Σ for ISSOSM), xi_max_i, sdot_hat_i (z1), u_i for every joint.
   void signals(Eigen::Ref<Vector> out) const noexcept override;
+  /// Simulation only: the true ṡ_i = m_i(q̇_d − q̇)_i + (q̈_d − q̈)_i, against the differentiator's
+  /// sdot_hat_i.
+  void truth_signals(const JointState& x, const Vector& qddot, const Vector& tau,
+                     Eigen::Ref<Vector> out) const noexcept override;
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
@@ -193,6 +197,7 @@ class SuboptimalController final : public InnerLoopController {
   std::vector<LevantDifferentiator> differentiator_;
   std::vector<TransientFunction> phi_;
   Vector lipschitz_, s_, s_prev_, xi1_, sdot_hat_, u_, margin_, s_t0_, sdot_t0_;
+  Vector ref_qdot_, ref_qddot_;  // the last sample's reference, for truth_signals
   bool first_sample_ = true, started_ = false;
 };
 
