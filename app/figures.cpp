@@ -253,8 +253,11 @@ std::string clause(const Series& s, long max_points, double share) {
 }
 
 // the range of the finite runs' values over the panel's time window
+// on a log axis the lower bound is the 0.5 % quantile of the positive values, so a run that
+// starts on the reference (‖e‖ = 1e-16 at t = 0) does not spend ten decades on its first samples
 Range data_range(const Panel& panel, Tables& tables, bool finite_runs_only) {
   Range range;
+  std::vector<double> positive;
   for (const Series& s : panel.series) {
     if (finite_runs_only && !s.run->ok) continue;
     const auto& table = tables.of(*s.run);
@@ -267,8 +270,15 @@ Range data_range(const Panel& panel, Tables& tables, bool finite_runs_only) {
         v += s.columns.size() == 1 ? x : x * x;
       }
       v = s.columns.size() == 1 ? v : std::sqrt(v);
-      if (!panel.log_y || v > 0.0) range.add(v);
+      if (!panel.log_y) range.add(v);
+      else if (v > 0.0 && std::isfinite(v)) positive.push_back(v);
     }
+  }
+  if (panel.log_y && !positive.empty()) {
+    const auto low = positive.begin() + static_cast<std::ptrdiff_t>(positive.size() / 200);
+    std::nth_element(positive.begin(), low, positive.end());
+    range.add(*low);
+    range.add(*std::max_element(positive.begin(), positive.end()));
   }
   if (range.empty()) return range;
   if (panel.log_y) {
@@ -323,7 +333,7 @@ void fit_axes(Plan& p, const Group& g, Tables& tables) {
   }
   const bool clip = any_ok && !diverged.empty();
   for (Panel& panel : p.panels)
-    if (panel.bars.empty() && (clip || panel.x_end > panel.x_begin))
+    if (panel.bars.empty() && (clip || panel.x_end > panel.x_begin || panel.log_y))
       panel.y = data_range(panel, tables, clip);
   if (clip)
     p.note = "y axes fitted to the runs that stayed finite; off scale: " + joined(diverged);

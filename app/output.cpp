@@ -87,6 +87,7 @@ nlohmann::json figures_json(const std::vector<FigureGroup>& groups) {
 nlohmann::json summary_document(const Scenario& sc) {
   const SimulationParams& p = sc.simulator.params();
   return {{"scenario", sc.name},
+          {"description", sc.description},
           {"plant", sc.plant_name},
           {"dof", sc.dof},
           {"sample_time", p.sample_time},

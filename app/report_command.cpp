@@ -129,6 +129,28 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
   os << "</tbody></table>\n";
 }
 
+// `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
+void compare_matrix(const nlohmann::json& c, std::ostream& os) {
+  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>" << escape(c.value("what", ""))
+     << ". ‖e‖<sub>RMS</sub> and MAE (largest over joints) in rad, chattering (largest over joints) "
+        "in N·m/s, max |τ| in N·m, the share of samples at the torque limit (largest over "
+        "joints).</p>\n<table class=\"summary\"><thead><tr><th>plant</th><th>controller</th>"
+        "<th>status</th><th>‖e‖<sub>RMS</sub></th><th>MAE</th><th>chattering</th><th>max |τ|</th>"
+        "<th>saturated [%]</th></tr></thead><tbody>\n";
+  for (const auto& r : c.value("matrix", nlohmann::json::array())) {
+    const nlohmann::json share = r.value("saturated_share", nlohmann::json());
+    os << "<tr><td>" << escape(r.value("plant", "")) << "</td><td>"
+       << escape(r.value("controller", "")) << "</td><td>" << escape(r.value("status", ""))
+       << "</td><td>" << number(r.value("rms_norm", nlohmann::json())) << "</td><td>"
+       << number(r.value("mae_max", nlohmann::json())) << "</td><td>"
+       << number(r.value("chattering_max", nlohmann::json())) << "</td><td>"
+       << number(r.value("max_abs_tau", nlohmann::json())) << "</td><td>"
+       << (share.is_number() ? number(100.0 * share.get<double>(), true) : "–") << "</td></tr>\n";
+  }
+  os << "</tbody></table>\n<p>Each plant's section below holds its scenario file, which states "
+        "the gain rule and what every controller knows of the plant.</p>\n</section>\n";
+}
+
 void manifest_table(const nlohmann::json& s, std::ostream& os) {
   os << "<table class=\"manifest\"><tbody>\n";
   for (const char* key : {"plant", "dof", "sample_time", "duration", "substeps", "integrator"})
@@ -175,6 +197,15 @@ std::string write_report(const std::string& dir) {
      << "<h1>robosmc report</h1>\n<p>Folder <code>" << escape(fs::absolute(dir).string())
      << "</code>, written by robosmc " << escape(kVersion) << ". " << folders.size()
      << " output folder" << (folders.size() == 1 ? "" : "s") << ".</p>\n";
+  if (fs::exists(fs::path(dir) / "compare.json")) {
+    nlohmann::json c;
+    try {
+      std::ifstream(fs::path(dir) / "compare.json") >> c;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot read " + dir + "/compare.json: " + e.what());
+    }
+    compare_matrix(c, os);
+  }
   for (const auto& folder : folders) {
     nlohmann::json s;
     try {
@@ -187,7 +218,10 @@ std::string write_report(const std::string& dir) {
     const std::vector<Figure> figures = write_figures(folder, figure_options);
     const std::string relative = fs::relative(folder, dir).string();
     os << "<section>\n<h2>" << escape(s.value("scenario", relative)) << "</h2>\n<p>Folder <code>"
-       << escape(relative) << "</code></p>\n<h3>Summary</h3>\n";
+       << escape(relative) << "</code></p>\n";
+    if (!s.value("description", std::string()).empty())
+      os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+    os << "<h3>Summary</h3>\n";
     summary_table(s, os);
     os << "<h3>Scenario and software</h3>\n";
     manifest_table(s, os);

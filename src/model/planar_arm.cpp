@@ -104,7 +104,7 @@ PlanarArm::PlanarArm(const PlanarArmParams& params) : params_(params), n_(params
 }
 
 std::string PlanarArm::name() const {
-  return "planar_arm(" + std::to_string(n_) + ")";
+  return params_.model_name.empty() ? "planar_arm(" + std::to_string(n_) + ")" : params_.model_name;
 }
 
 std::unique_ptr<RobotModel> PlanarArm::clone() const {

@@ -16,6 +16,12 @@ using test::near;
 
 const Vector kLengths{{0.59, 0.66, 0.095}};
 
+TEST(ComauSmart3, NamesItselfInOutputs) {
+  // summary.json's "plant" and the compare matrix say which arm this is, not "planar_arm(3)"
+  EXPECT_EQ(PlanarArm(comau_smart3_params()).name(), "comau_smart3");
+  EXPECT_EQ(PlanarArm(PlanarArmParams::uniform(3)).name(), "planar_arm(3)");
+}
+
 TEST(ComauSmart3, KinematicsAtKnownPoses) {
   // q = 0: the arm stands upright along +y
   EXPECT_TRUE(near(comau_smart3_pose(kLengths, Vector::Zero(3)),

@@ -54,6 +54,7 @@ struct PlanarArmParams {
   Vector q_min = Vector();             ///< lower joint limits [rad]; default −inf
   Vector q_max = Vector();             ///< upper joint limits [rad]; default +inf
   Vector torque_limit = Vector();      ///< |τ_i| bound [N·m], +inf allowed; default +inf
+  std::string model_name;              ///< what name() says; default "planar_arm(n)"
 
   /// n uniform rods of the same length [m] and mass [kg].
   static PlanarArmParams uniform(Eigen::Index n, double length = 1.0, double mass = 1.0);
@@ -71,7 +72,7 @@ class PlanarArm final : public RobotModel {
   /// Validates and precomputes P and ρ. Throws std::invalid_argument with validate()'s message.
   explicit PlanarArm(const PlanarArmParams& params);
 
-  std::string name() const override;  ///< "planar_arm(n)"
+  std::string name() const override;  ///< params.model_name, or "planar_arm(n)"
   std::unique_ptr<RobotModel> clone() const override;
   const PlanarArmParams& params() const noexcept { return params_; }
 
