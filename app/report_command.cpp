@@ -130,8 +130,9 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
 }
 
 // `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
-void compare_matrix(const nlohmann::json& c, std::ostream& os) {
-  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>" << escape(c.value("what", ""))
+void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ostream& os) {
+  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape(folder)
+     << "</code>. " << escape(c.value("what", ""))
      << ". ‖e‖<sub>RMS</sub> and MAE (largest over joints) in rad, chattering (largest over joints) "
         "in N·m/s, max |τ| in N·m, the share of samples at the torque limit (largest over "
         "joints).</p>\n<table class=\"summary\"><thead><tr><th>plant</th><th>controller</th>"
@@ -197,14 +198,21 @@ std::string write_report(const std::string& dir) {
      << "<h1>robosmc report</h1>\n<p>Folder <code>" << escape(fs::absolute(dir).string())
      << "</code>, written by robosmc " << escape(kVersion) << ". " << folders.size()
      << " output folder" << (folders.size() == 1 ? "" : "s") << ".</p>\n";
-  if (fs::exists(fs::path(dir) / "compare.json")) {
+  // robosmc compare's matrix, in this folder or one below it (out/compare under out)
+  std::vector<fs::path> matrices;
+  if (fs::exists(fs::path(dir) / "compare.json")) matrices.push_back(fs::path(dir) / "compare.json");
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_directory() && fs::exists(entry.path() / "compare.json"))
+      matrices.push_back(entry.path() / "compare.json");
+  std::sort(matrices.begin(), matrices.end());
+  for (const auto& file : matrices) {
     nlohmann::json c;
     try {
-      std::ifstream(fs::path(dir) / "compare.json") >> c;
+      std::ifstream(file) >> c;
     } catch (const std::exception& e) {
-      throw std::runtime_error("cannot read " + dir + "/compare.json: " + e.what());
+      throw std::runtime_error("cannot read " + file.string() + ": " + e.what());
     }
-    compare_matrix(c, os);
+    compare_matrix(c, fs::relative(file.parent_path(), dir).string(), os);
   }
   for (const auto& folder : folders) {
     nlohmann::json s;

@@ -79,6 +79,21 @@ TEST_F(Report, PlansOneFigurePerQuantityAndAnEstimatePerObserver) {
   EXPECT_EQ(output_folders(dir_.string()), std::vector<std::string>{(dir_ / "run").string()});
 }
 
+TEST_F(Report, ShowsACompareMatrixFoundAtOrOneBelowTheFolder) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
+  fs::create_directories(dir_ / "compare");
+  std::ofstream(dir_ / "compare" / "compare.json") << R"({"what": "the same reference for all",
+    "matrix": [{"plant": "edda", "controller": "pd", "status": "ok", "rms_norm": 0.0373,
+                "mae_max": 0.0284, "chattering_max": 44.3, "max_abs_tau": 45.2,
+                "saturated_share": 0.25}]})";
+  const std::string html = slurp(write_report(dir_.string()));
+  EXPECT_NE(html.find("Controller × plant matrix"), std::string::npos);
+  EXPECT_NE(html.find("<code>compare</code>. the same reference for all"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>edda</td><td>pd</td><td>ok</td><td>3.730e-02</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>25.0</td>"), std::string::npos);  // saturated share in percent
+}
+
 TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
   const fs::path run = dir_ / "run";
