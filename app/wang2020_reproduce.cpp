@@ -1,6 +1,7 @@
 // `robosmc reproduce wang2020`: the SISO comparison of §4.1 and Table 2 of §4.2, with the paper's
 // numbers beside ours, verdicts, the memory comparison and the chattering / saturation table.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -328,6 +329,124 @@ void identification_section(const Identification& id, std::ostream& out) {
       << " N m s/rad, the MJCF joint damping)\n";
 }
 
+// ---- (e) sensitivity: the same runs under perturbations far below anything physical -----------
+
+constexpr int kPerturbations = 5;       // K perturbed runs beside the unperturbed one
+constexpr double kDelta = 1e-12;        // [rad] run k starts at q(0) + k δ on every joint
+constexpr int kMetrics = 11;            // the ten Table 2 rows and rms_norm
+using MetricRow = std::array<double, kMetrics>;
+
+MetricRow metric_row(const nlohmann::json& run) {
+  MetricRow v{};
+  for (int row = 0; row < 10; ++row) v[static_cast<std::size_t>(row)] = table_value(run, row);
+  v[10] = num(run["metrics"]["rms_norm"]);
+  return v;
+}
+
+// per controller name: run 0 unperturbed (the table's own run), runs 1..K perturbed
+using Ensemble = std::map<std::string, std::vector<MetricRow>>;
+
+int perturbed_runs(const std::string& scenario, const nlohmann::json& arm,
+                   const std::vector<std::string>& names, std::ostream& err, Ensemble& ens) {
+  for (const auto& name : names) {
+    const auto* r = find_run(arm, name);
+    if (!r) {
+      err << "sensitivity: no run " << name << '\n';
+      return kExitFailure;
+    }
+    ens[name] = {metric_row(*r)};
+  }
+  const YamlNode root(YAML::LoadFile(scenario), "", scenario);
+  const Vector q0 = root.child("initial_state").vector("q", 7);
+  for (int k = 1; k <= kPerturbations; ++k) {
+    std::string q = "initial_state.q=[";
+    for (Eigen::Index j = 0; j < q0.size(); ++j)
+      q += (j ? ", " : "") + fmt("%.17g", q0[j] + kDelta * k);
+    LoadOptions o;
+    o.overrides = {q + "]"};
+    o.controllers = names;
+    Scenario sc;
+    try {
+      sc = load_scenario(scenario, o);
+    } catch (const ScenarioError& e) {
+      err << e.what() << '\n';
+      return kExitBadInput;
+    }
+    for (auto& c : sc.controllers) {
+      const RunResult result = sc.simulator.run(*c.controller);
+      ens[c.name].push_back(metric_row({{"metrics", metrics_json(result.metrics)}}));
+    }
+  }
+  return kExitOk;
+}
+
+void sensitivity_section(const Ensemble& ens, const std::string& suffix, const std::string& title,
+                         std::ostream& out, std::ostream& csv) {
+  const std::size_t runs = ens.at(kOrder[0] + suffix).size();
+  out << title << '\n';
+  out << "      row      ";
+  for (const auto& c : kOrder) out << c << std::string(26 - c.size(), ' ');
+  out << "ordering holds\n";
+  std::vector<int> rows_held(runs, 0);
+  for (int row = 0; row < kMetrics; ++row) {
+    const auto i = static_cast<std::size_t>(row);
+    const std::string label = row < 10 ? kRowNames[row] : "rms_norm";
+    out << "      " << label << std::string(9 - label.size(), ' ');
+    for (const auto& c : kOrder) {
+      double lo = INFINITY, hi = -INFINITY, sum = 0.0;
+      for (const auto& v : ens.at(c + suffix)) {
+        lo = std::min(lo, v[i]);
+        hi = std::max(hi, v[i]);
+        sum += v[i];
+      }
+      const std::string range = fmt("%.4g", lo) + ".." + fmt("%.4g", hi);
+      out << range << std::string(range.size() < 21 ? 21 - range.size() : 1, ' ')
+          << fmt("%3.0f%%", 100.0 * (hi - lo) / (sum / static_cast<double>(runs))) << ' ';
+    }
+    if (row < 10) {
+      int held = 0;
+      for (std::size_t k = 0; k < runs; ++k) {
+        std::vector<double> v;
+        for (const auto& c : kOrder) v.push_back(ens.at(c + suffix)[k][i]);
+        const bool ok = ordered(v);
+        held += ok;
+        rows_held[k] += ok;
+      }
+      out << held << " of " << runs << " runs";
+    }
+    out << '\n';
+  }
+  const auto [fewest, most] = std::minmax_element(rows_held.begin(), rows_held.end());
+  out << "      ordering claim holds on " << *fewest << ".." << *most << " of 10 rows over the "
+      << runs << " runs\n";
+  for (const auto& c : kOrder)
+    for (std::size_t k = 0; k < runs; ++k) {
+      csv << c + suffix << ',' << k;
+      for (double v : ens.at(c + suffix)[k]) csv << ',' << fmt("%.17g", v);
+      csv << '\n';
+    }
+}
+
+int sensitivity(const std::string& scenario, const nlohmann::json& arm, const std::string& out_dir,
+                std::ostream& out, std::ostream& err) {
+  std::vector<std::string> names;
+  for (const std::string suffix : {"", "_paper_model"})
+    for (const auto& c : kOrder) names.push_back(c + suffix);
+  Ensemble ens;
+  if (int st = perturbed_runs(scenario, arm, names, err, ens)) return st;
+  out << "(e) sensitivity of Table 2: the same runs with q(0) offset by k * " << fmt("%g", kDelta)
+      << " rad on every joint, k = 1.." << kPerturbations << ";\n"
+         "    min..max of each MAE [deg / mm] (rms_norm [rad]) over the unperturbed and the "
+      << kPerturbations << " perturbed runs, and (max - min) / mean\n";
+  std::ostringstream csv;
+  csv << "controller,k,mae_deg_1,mae_deg_2,mae_deg_3,mae_deg_4,mae_deg_5,mae_deg_6,mae_deg_7,"
+         "mae_mm_x,mae_mm_y,mae_mm_z,rms_norm_rad\n";
+  sensitivity_section(ens, "", "    identified diagonal model, exact SPO:", out, csv);
+  sensitivity_section(ens, "_paper_model", "    the paper's M_o, C_o, exact SPO:", out, csv);
+  write_file_atomic(out_dir + "/panda_7dof_sensitivity.csv", csv.str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostream& err) {
@@ -354,6 +473,8 @@ int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostre
   memory_section(arm, out);
   out << '\n';
   chatter_section(arm, out);
+  out << '\n';
+  if (int st = sensitivity(dir + "/panda_7dof.yaml", arm, out_dir, out, err)) return st;
   out << "outputs in " << out_dir << "/\n";
   return kExitOk;
 }
