@@ -28,6 +28,52 @@ Matrix6 expm(const Matrix6& a) noexcept {
   return sum;
 }
 
+// configure()'s arithmetic: quadruple precision where the compiler has it (113-bit significand),
+// so Φ and γ are their exact values rounded once to double
+#if defined(__SIZEOF_FLOAT128__)
+__extension__ typedef __float128 Precise;
+#else
+typedef long double Precise;
+#endif
+struct Precise6 {
+  Precise v[6][6] = {};
+};
+
+Precise6 product(const Precise6& x, const Precise6& y) {
+  Precise6 p;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k) p.v[i][j] += x.v[i][k] * y.v[k][j];
+  return p;
+}
+
+// e^A as expm() but in Precise with 24 Taylor terms (remainder below 0.25^25/25! ≈ 6e-41)
+Precise6 precise_expm(Precise6 a) {
+  double norm = 0.0;
+  for (const auto& row : a.v) {
+    double sum = 0.0;
+    for (Precise x : row) sum += std::abs(static_cast<double>(x));
+    norm = std::max(norm, sum);
+  }
+  int squarings = 0;  // a non-finite norm leaves the result non-finite (configure() reports it)
+  if (norm > 0.25 && std::isfinite(norm))
+    squarings = std::min(60, static_cast<int>(std::ceil(std::log2(norm / 0.25))));
+  for (auto& row : a.v)
+    for (Precise& x : row) x /= static_cast<Precise>(std::ldexp(1.0, squarings));
+  Precise6 term, sum;
+  for (int i = 0; i < 6; ++i) term.v[i][i] = sum.v[i][i] = 1;
+  for (int k = 1; k <= 24; ++k) {
+    term = product(term, a);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        term.v[i][j] /= k;
+        sum.v[i][j] += term.v[i][j];
+      }
+  }
+  for (int i = 0; i < squarings; ++i) sum = product(sum, sum);
+  return sum;
+}
+
 // e^a z for the layer's augmented matrix a = M r (see layer_step) and z = (z0, z1, z2, 1, 0, 0),
 // the first three entries. a is block upper-triangular, [[A, B], [0, N]], with A's zeros of (16)
 // and N the shift of (1, σ, σ²). The same scaling, Taylor terms and squarings as expm() and
@@ -192,8 +238,54 @@ MaybeError SlidingPerturbationObserver::configure(const SpoParams& params) {
   configured_ = false;
   if (auto err = params.validate()) return err;
   params_ = params;
+  step_ = params.sample_time / params.substeps;
+  if (params.method == SpoMethod::exact)
+    if (auto err = configure_layer_step()) return err;
   configured_ = true;
   reset(0.0);
+  return std::nullopt;
+}
+
+MaybeError SlidingPerturbationObserver::configure_layer_step() {
+  const SpoParams& params = params_;
+  // the whole-(sub)step layer map (see layer_step): Φ and γ_q, γ_v from the exponential of the
+  // augmented system driven by σ² alone, γ_u from the one driven by the constant alone; the
+  // system is layer_step's entry for entry (the same double a, b/a, c)
+  const double a = params.g1 / params.epsilon0, b = params.g2 / params.epsilon0;
+  const double c = params.eta * params.eta * b / (a * a);
+  const Precise r = step_;
+  Precise6 driven_q, driven_u;
+  for (Precise6* m : {&driven_q, &driven_u}) {
+    m->v[0][0] = -a * r;
+    m->v[0][1] = a * r;
+    m->v[1][0] = -(b / a) * r;
+    m->v[1][2] = a * r;
+    m->v[2][0] = -c * r;
+    m->v[4][3] = r;
+    m->v[5][4] = 2 * r;
+  }
+  // columns 3, 4, 5 multiply 1, σ, σ²: e^{N σ} (1, 0, 0) = (1, σ, σ²), so with the input b σ² in
+  // column 5 the upper-right block is [∫e^{A(r−s)} b s² ds, 2∫e^{A(r−s)} b s ds, ∫e^{A(r−s)} b ds]
+  driven_q.v[0][5] = a * r;
+  driven_q.v[1][5] = (b / a) * r;
+  driven_q.v[2][5] = c * r;
+  driven_u.v[1][3] = static_cast<Precise>(params.eta) / a * r;
+  const Precise6 eq = precise_expm(driven_q), eu = precise_expm(driven_u);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) phi_[i][j] = static_cast<double>(eq.v[i][j]);
+    gamma_q_[i] = static_cast<double>(eq.v[i][3]);
+    gamma_v_[i] = static_cast<double>(eq.v[i][4] / 2);
+    gamma_u_[i] = static_cast<double>(eu.v[i][3]);
+  }
+  bool finite = true;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) finite = finite && std::isfinite(phi_[i][j]);
+    finite = finite && std::isfinite(gamma_u_[i]) && std::isfinite(gamma_v_[i]) &&
+             std::isfinite(gamma_q_[i]);
+  }
+  if (!finite)
+    return Error{"the layer step's exponential is not finite for g1/epsilon0 = " +
+                 format_number(a) + " and h/substeps = " + format_number(step_)};
   return std::nullopt;
 }
 
@@ -239,6 +331,17 @@ void SlidingPerturbationObserver::layer_step(double tau0, double r, const Feed& 
   // x1(τ0 + σ) = x1s + v σ + q σ²
   const double x1s = f.x1a + tau0 * (f.slope + tau0 * f.curvature);
   const double v = f.slope + 2.0 * f.curvature * tau0, q = f.curvature;
+  const double z[3] = {x1h_ - x1s, x2h_ / a, psi_ / (a * a)};
+  if (r == step_) {  // a whole (sub)step: update() passes exactly h/m
+    double next[3];
+    for (int i = 0; i < 3; ++i)
+      next[i] = phi_[i][0] * z[0] + phi_[i][1] * z[1] + phi_[i][2] * z[2] + gamma_u_[i] * ubar +
+                gamma_v_[i] * v + gamma_q_[i] * q;
+    x1h_ = next[0] + x1s;
+    x2h_ = next[1] * a;
+    psi_ = next[2] * a * a;
+    return;
+  }
   Matrix6 m = Matrix6::Zero();
   m(0, 0) = -a;
   m(0, 1) = a;
@@ -254,8 +357,7 @@ void SlidingPerturbationObserver::layer_step(double tau0, double r, const Feed& 
   m(2, 5) = c * q;
   m(4, 3) = 1.0;
   m(5, 4) = 2.0;
-  const Eigen::Vector3d next =
-      layer_exponential(m * r, Eigen::Vector3d(x1h_ - x1s, x2h_ / a, psi_ / (a * a)));
+  const Eigen::Vector3d next = layer_exponential(m * r, Eigen::Vector3d(z[0], z[1], z[2]));
   x1h_ = next[0] + x1s;
   x2h_ = next[1] * a;
   psi_ = next[2] * a * a;

@@ -218,10 +218,11 @@ TEST(Spo, ExplicitEulerUnstableWherePredicted) {
   EXPECT_TRUE(near(rms_error(p, amplitude, omega), predicted, {1e-9, 0.01}));
 }
 
-// The exact method's step inside the layer is e^{M r} z for the augmented 6×6 system (16) with
-// 1, σ, σ²; the observer forms it from 3×3 blocks without the products by structural zeros.
-// Reference: the dense 6×6 Taylor exponential (scaling and squaring, 14 terms) times z, as the
-// observer computed it before. Bit for bit, over random gains, states, inputs and feeds.
+// The exact method inside the layer: e^{M r} z for the augmented 6×6 system (16) with 1, σ, σ²
+// (state scaled to (x̂1 − x1(τ0), x̂2/a, Ψ̂/a²), a = g1/ε0). Reference: the dense 6×6 Taylor
+// exponential (scaling and squaring), in double with 14 terms as the observer computes a step
+// that enters the layer part way, in quadruple precision with 24 terms (remainder < 0.25^25/25!)
+// for the whole-sample step, which the observer takes from Φ and γ computed once in configure().
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 Matrix6 dense_expm(const Matrix6& a) {
   const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
@@ -238,12 +239,105 @@ Matrix6 dense_expm(const Matrix6& a) {
   return sum;
 }
 
-TEST(Spo, LayerStepEqualsTheDenseExponentialBitForBit) {
+#if defined(__SIZEOF_FLOAT128__)
+__extension__ typedef __float128 Quad;
+constexpr bool kHaveQuad = true;
+#else
+typedef long double Quad;
+constexpr bool kHaveQuad = false;
+#endif
+struct Quad6 {
+  Quad v[6][6] = {};
+};
+Quad6 product(const Quad6& x, const Quad6& y) {
+  Quad6 p;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k) p.v[i][j] += x.v[i][k] * y.v[k][j];
+  return p;
+}
+Quad6 quad_expm(Quad6 a) {
+  double norm = 0.0;
+  for (const auto& row : a.v) {
+    double sum = 0.0;
+    for (Quad x : row) sum += std::abs(static_cast<double>(x));
+    norm = std::max(norm, sum);
+  }
+  const int squarings = norm > 0.25 ? static_cast<int>(std::ceil(std::log2(norm / 0.25))) : 0;
+  for (auto& row : a.v)
+    for (Quad& x : row) x /= static_cast<Quad>(std::ldexp(1.0, squarings));
+  Quad6 term, sum;
+  for (int i = 0; i < 6; ++i) term.v[i][i] = sum.v[i][i] = 1;
+  for (int k = 1; k <= 24; ++k) {
+    term = product(term, a);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) sum.v[i][j] += (term.v[i][j] /= k);
+  }
+  for (int i = 0; i < squarings; ++i) sum = product(sum, sum);
+  return sum;
+}
+Quad quad_abs(Quad x) { return x < 0 ? -x : x; }
+
+// the augmented layer matrix of layer_step for feed slope v, curvature q and input ū, times r
+// (in double: as layer_step rounds it; in Quad: exactly, from the observer's double a, b/a, c)
+Matrix6 layer_matrix(const SpoParams& p, double v, double q, double ubar, double r) {
+  const double a = p.g1 / p.epsilon0, b = p.g2 / p.epsilon0, c = p.eta * p.eta * b / (a * a);
+  Matrix6 m = Matrix6::Zero();
+  m(0, 0) = -a;
+  m(0, 1) = a;
+  m(0, 4) = a * v;
+  m(0, 5) = a * q;
+  m(1, 0) = -b / a;
+  m(1, 2) = a;
+  m(1, 3) = p.eta * ubar / a;
+  m(1, 4) = b / a * v;
+  m(1, 5) = b / a * q;
+  m(2, 0) = -c;
+  m(2, 4) = c * v;
+  m(2, 5) = c * q;
+  m(4, 3) = 1.0;
+  m(5, 4) = 2.0;
+  return m * r;
+}
+Quad6 quad_layer_matrix(const SpoParams& p, double v, double q, double ubar, double r) {
+  const double a = p.g1 / p.epsilon0, b = p.g2 / p.epsilon0, c = p.eta * p.eta * b / (a * a);
+  const Quad qa = a, qba = b / a, qc = c, qr = r;
+  Quad6 m;
+  m.v[0][0] = -qa * qr;
+  m.v[0][1] = qa * qr;
+  m.v[0][4] = qa * v * qr;
+  m.v[0][5] = qa * q * qr;
+  m.v[1][0] = -qba * qr;
+  m.v[1][2] = qa * qr;
+  m.v[1][3] = Quad(p.eta) * ubar / qa * qr;
+  m.v[1][4] = qba * v * qr;
+  m.v[1][5] = qba * q * qr;
+  m.v[2][0] = -qc * qr;
+  m.v[2][4] = qc * v * qr;
+  m.v[2][5] = qc * q * qr;
+  m.v[4][3] = qr;
+  m.v[5][4] = 2 * qr;
+  return m;
+}
+
+// The bound, with u = 2^-53 the unit roundoff of double. configure() rounds each entry of Φ, γ
+// once from quadruple precision (error <= u relative; the quad computation's own error, 2^-113
+// per operation grown by at most 2^s · 6 in s <= 12 squarings, is below 1e-29 relative), and
+// update() forms next_i = Σ_j c_ij d_j over six terms (Φ_ij z_j, γ_u ū, γ_v v, γ_q q): six
+// products and a recursive sum, |error| <= γ_6 Σ|c d| (γ_n = n u/(1 − n u), Higham, Accuracy and
+// Stability of Numerical Algorithms, §3.1), whatever the order or fused multiply-adds. With the
+// rounding of c: <= (u + γ_6)(1 + u) S_i < 7.01 u S_i, S_i = Σ_j |c_ij d_j|; 7.02 u S_i with the
+// reference's own error. Unscaling: x̂1 = next_0 + x1 (one rounding), x̂2 = next_1 a (one),
+// Ψ̂ = (next_2 a) a (two): k u |value|, k = 1, 1, 2.01, and the error of next_i times 1, a, a².
+// (The dense double exponential of each step's own matrix, the method before, is off by up to
+// 2,300 times this bound on these trials: its input columns a v r, up to ~100, add squarings.)
+TEST(Spo, WholeSampleLayerStepEqualsTheExponentialToRounding) {
+  if (!kHaveQuad) GTEST_SKIP() << "no __float128: the reference would not be exact enough";
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  int squared = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
+  constexpr double u = 0x1p-53;
+  double worst = 0.0;  // largest |error| / bound (measured: 0.90)
+  for (int trial = 0; trial < 500; ++trial) {
     const double eta = 5.0 + 20.0 * (unit(rng) + 1.0);
     const double h = trial % 2 ? 1e-3 : 2e-3;
     SpoParams p = stand_in(eta, h, SpoMethod::exact, SpoFeed::quadratic);
@@ -255,34 +349,96 @@ TEST(Spo, LayerStepEqualsTheDenseExponentialBitForBit) {
     const double ubar = 50.0 * unit(rng), x1_next = x1 + x2 * h + 0.01 * unit(rng) * h;
     spo.reset(x1, x2, psi);
     spo.update(x1_next, ubar, x2 + unit(rng));
-    // the reference: the feed x1(σ) = x1 + v σ + q σ² and the scaled state, as in layer_step
-    const double a = p.g1 / p.epsilon0, b = p.g2 / p.epsilon0, c = eta * eta * b / (a * a);
+    // the observer's own doubles: feed v, q and the scaled state z = (0, x2/a, psi/a²)
+    const double a = p.g1 / p.epsilon0;
     const double v = x2, q = (x1_next - x1 - x2 * h) / (h * h);
-    Matrix6 m = Matrix6::Zero();
-    m(0, 0) = -a;
-    m(0, 1) = a;
-    m(0, 4) = a * v;
-    m(0, 5) = a * q;
-    m(1, 0) = -b / a;
-    m(1, 2) = a;
-    m(1, 3) = eta * ubar / a;
-    m(1, 4) = b / a * v;
-    m(1, 5) = b / a * q;
-    m(2, 0) = -c;
-    m(2, 4) = c * v;
-    m(2, 5) = c * q;
-    m(4, 3) = 1.0;
-    m(5, 4) = 2.0;
-    const Matrix6 mr = m * h;
-    if (mr.cwiseAbs().rowwise().sum().maxCoeff() > 0.5) ++squared;
+    const double z1 = x2 / a, z2 = psi / (a * a);
+    const Quad6 e = quad_expm(quad_layer_matrix(p, v, q, ubar, h));
+    // S_i: the six terms one by one (Φ from any exponential, each γ from its input alone)
+    const Quad6 eu = quad_expm(quad_layer_matrix(p, 0.0, 0.0, ubar, h));
+    const Quad6 ev = quad_expm(quad_layer_matrix(p, v, 0.0, 0.0, h));
+    const Quad6 eq = quad_expm(quad_layer_matrix(p, 0.0, q, 0.0, h));
+    const Quad scale[3] = {1, a, Quad(a) * a}, roundings[3] = {1, 1, 2.01};
+    const double got[3] = {spo.x1_hat(), spo.x2_hat(), spo.psi_hat()};
+    for (int i = 0; i < 3; ++i) {
+      const Quad next = e.v[i][1] * z1 + e.v[i][2] * z2 + e.v[i][3];
+      const Quad size = quad_abs(eu.v[i][1] * z1) + quad_abs(eu.v[i][2] * z2) +
+                        quad_abs(eu.v[i][3]) + quad_abs(ev.v[i][3]) + quad_abs(eq.v[i][3]);
+      const Quad ref = i == 0 ? next + x1 : next * scale[i];
+      const Quad bound = 7.02 * u * size * scale[i] + roundings[i] * u * quad_abs(ref);
+      const Quad error = quad_abs(Quad(got[i]) - ref);
+      ASSERT_LE(static_cast<double>(error / bound), 1.0) << "trial " << trial << " component " << i;
+      worst = std::max(worst, static_cast<double>(error / bound));
+    }
+  }
+  EXPECT_GT(worst, 0.0);  // the comparison saw rounding, so it was not of identical numbers
+}
+
+// A sample that starts outside the layer and enters it part way: the closed-form cubic up to the
+// entry instant (scan and bisection as the observer), then the layer over the rest of the sample
+// from its 3×3 blocks, bit for bit the dense double exponential (products by structural zeros
+// left out, sums in the order of Eigen's fixed-size products).
+TEST(Spo, LayerEntryPartWayEqualsTheDenseExponentialBitForBit) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  int entered = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double eta = 5.0 + 20.0 * (unit(rng) + 1.0);
+    const double h = trial % 2 ? 1e-3 : 2e-3;
+    SpoParams p = stand_in(eta, h, SpoMethod::exact, SpoFeed::quadratic);
+    p.g1 *= 1.0 + 0.5 * (unit(rng) + 1.0);
+    const double g1 = p.g1, g2 = p.g2, eps = p.epsilon0;
+    SlidingPerturbationObserver spo;
+    ASSERT_FALSE(spo.configure(p));
+    // sample 1: a jump of several ε0 in the measurement leaves x̂1 outside the layer
+    const double x1 = unit(rng), x2 = 3.0 * unit(rng);
+    const double x1a = x1 + 8.0 * eps * unit(rng), vlast = x2 + unit(rng);
+    spo.reset(x1, x2, 100.0 * unit(rng));
+    spo.update(x1a, 50.0 * unit(rng), vlast);
+    if (std::abs(spo.x1_error()) < eps) continue;
+    // sample 2, replayed here as the observer computes it
+    const double ubar = 50.0 * unit(rng), x1_next = x1a + vlast * h + 0.01 * unit(rng) * h;
+    double x1h = spo.x1_hat(), x2h = spo.x2_hat(), psi = spo.psi_hat();
+    const double slope = vlast, curv = (x1_next - x1a - vlast * h) / (h * h), r = h;
+    const double e0 = x1h - x1a;
+    const double s = e0 > 0.0 ? 1.0 : -1.0;
+    const double acc = eta * ubar + psi - g2 * s;
+    const double c1 = x2h - g1 * s - slope, c2 = acc / 2.0 - curv;
+    const double c3 = -eta * eta * g2 * s / 6.0;
+    auto inside = [&](double t) { return s * (e0 + t * (c1 + t * (c2 + t * c3))) <= eps; };
+    double enter = r;
+    bool enters = false;
+    for (int i = 1; i <= 32 && !enters; ++i) {
+      const double t = r * i / 32;
+      if (inside(t)) {
+        double lo = r * (i - 1) / 32, hi = t;
+        for (int it = 0; it < 60; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (inside(mid) ? hi : lo) = mid;
+        }
+        enter = hi;
+        enters = true;
+      }
+    }
+    spo.update(x1_next, ubar, vlast);
+    if (!enters || !(r - enter > 0.0)) continue;
+    ++entered;
+    const double t = enter;
+    x1h += (x2h - g1 * s) * t + acc * t * t / 2.0 - eta * eta * g2 * s * t * t * t / 6.0;
+    x2h += acc * t - eta * eta * g2 * s * t * t / 2.0;
+    psi += -eta * eta * g2 * s * t;
+    const double x1s = x1a + t * (slope + t * curv), v = slope + 2.0 * curv * t;
+    const double a = g1 / eps;
     Eigen::Matrix<double, 6, 1> z;
-    z << x1 - x1, x2 / a, psi / (a * a), 1.0, 0.0, 0.0;
-    const Eigen::Matrix<double, 6, 1> next = dense_expm(mr) * z;
-    ASSERT_EQ(bits(spo.x1_hat()), bits(next[0] + x1)) << "trial " << trial;
+    z << x1h - x1s, x2h / a, psi / (a * a), 1.0, 0.0, 0.0;
+    const Eigen::Matrix<double, 6, 1> next =
+        dense_expm(layer_matrix(p, v, curv, ubar, r - t)) * z;
+    ASSERT_EQ(bits(spo.x1_hat()), bits(next[0] + x1s)) << "trial " << trial;
     ASSERT_EQ(bits(spo.x2_hat()), bits(next[1] * a)) << "trial " << trial;
     ASSERT_EQ(bits(spo.psi_hat()), bits(next[2] * a * a)) << "trial " << trial;
   }
-  EXPECT_GT(squared, 1000);  // the squarings were exercised
+  EXPECT_GT(entered, 100);  // the path was exercised (330 of the 2000 trials)
 }
 
 TEST(Spo, NonFiniteInputHoldsTheEstimate) {

@@ -32,7 +32,16 @@
 /// - `exact`: the observer's ODE solved exactly over the sample for the chosen feed of x1 between
 ///   samples: inside the layer by the matrix exponential of the linear system (augmented with the
 ///   input's constant and ramp), outside it by the closed-form cubic in time, switching at the
-///   instant x̃1 enters the layer (located by bisection). Stable for any h.
+///   instant x̃1 enters the layer (located by bisection). Stable for any h. A (sub)step spent
+///   wholly inside the layer is linear in the scaled state z and the inputs ū, v, q (the feed
+///   x1(τ0 + σ) = x1(τ0) + v σ + q σ²):
+///   \f[ z(r) = \Phi z + \gamma_u \bar u + \gamma_v v + \gamma_q q,\quad \Phi = e^{A r},\quad
+///       \gamma_\bullet = \int_0^r e^{A(r-s)} b_\bullet\, p_\bullet(s)\, ds, \f]
+///   (p = 1, s, s²), so configure() computes Φ and the γ's once, for r = h/m, from the augmented
+///   exponential in quadruple precision (long double where the compiler has no __float128) and
+///   rounds them to double; update() then costs one 3×6 product per step.
+///   A step that enters the layer part way through (r < h/m) uses the augmented exponential of
+///   that r.
 /// - feed: `hold` keeps x1(t_{k−1}) over the sample (what a loop that propagates after computing the
 ///   command has); `linear` interpolates between x1(t_{k−1}) and x1(t_k); `quadratic` is the
 ///   parabola through x1(t_{k−1}) with the measured velocity ẋ1(t_{k−1}) and through x1(t_k) —
@@ -138,6 +147,12 @@ class SlidingPerturbationObserver {
   // exact solution over [tau0, tau0 + r] of the sample
   void exact_step(double tau0, double r, const Feed& feed, double ubar) noexcept;
   void layer_step(double tau0, double r, const Feed& feed, double ubar) noexcept;
+
+  // the layer step over a whole (sub)step r = h/m: z(r) = Φ z + γ_u ū + γ_v v + γ_q q
+  MaybeError configure_layer_step();
+  double phi_[3][3] = {};
+  double gamma_u_[3] = {}, gamma_v_[3] = {}, gamma_q_[3] = {};
+  double step_ = 0.0;  // h/m [s]
 
   SpoParams params_{};
   bool configured_ = false;
