@@ -53,12 +53,7 @@ controllers:
     type: zero_torque
 )";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using test::read_file;
 
 class Figures : public ::testing::Test {
  protected:
@@ -123,19 +118,20 @@ TEST_F(Figures, WithoutGroupsEveryControllerIsDrawnTogether) {
 }
 
 TEST_F(Figures, BadGroupsAreRejectedWithTheKeyAndTheReason) {
-  std::string err;
-  EXPECT_EQ(run("figures:\n  - name: a\n    controllers: [pd, nobody]\n", &err), 2);
-  EXPECT_NE(err.find("no controller named 'nobody'"), std::string::npos) << err;
-  EXPECT_EQ(run("figures:\n  - name: a\n    zoom: [1.0, 0.5]\n", &err), 2);
-  EXPECT_NE(err.find("zoom"), std::string::npos) << err;
-  EXPECT_EQ(run("figures:\n  - name: a\n    zoom: [-1.0, 0.5]\n", &err), 2);
-  EXPECT_NE(err.find("0 <= begin < end"), std::string::npos) << err;
-  EXPECT_EQ(run("figures:\n  - name: Bad-Name\n", &err), 2);
-  EXPECT_NE(err.find("lower-case"), std::string::npos) << err;
-  EXPECT_EQ(run("figures:\n  - name: a\n  - name: a\n", &err), 2);
-  EXPECT_NE(err.find("duplicate figure group"), std::string::npos) << err;
-  EXPECT_EQ(run("figures:\n  - name: a\n    colour: red\n", &err), 2);
-  EXPECT_NE(err.find("colour"), std::string::npos) << err;
+  // the figures: key, and what the one-line message must say
+  const std::pair<const char*, const char*> cases[] = {
+      {"  - name: a\n    controllers: [pd, nobody]\n", "figures[0].controllers"},
+      {"  - name: a\n    controllers: [pd, nobody]\n", "no controller named 'nobody'"},
+      {"  - name: a\n    zoom: [1.0, 0.5]\n", "0 <= begin < end"},
+      {"  - name: a\n    zoom: [-1.0, 0.5]\n", "0 <= begin < end"},
+      {"  - name: Bad-Name\n", "lower-case"},
+      {"  - name: a\n  - name: a\n", "duplicate figure group"},
+      {"  - name: a\n    colour: red\n", "colour"}};
+  for (const auto& [yaml, expected] : cases) {
+    std::string err;
+    EXPECT_EQ(run(std::string("figures:\n") + yaml, &err), 2) << yaml;
+    EXPECT_NE(err.find(expected), std::string::npos) << yaml << " -> " << err;
+  }
 }
 
 // the y range of every time-series panel, in script order
@@ -190,7 +186,7 @@ TEST_F(Figures, TheMetricBarsCarryTheSeedStatisticsAndThePapersValue) {
 
 TEST_F(Figures, TheOutputFolderKeepsACopyOfTheScenarioAndWhereItCameFrom) {
   ASSERT_EQ(run(""), 0);
-  const std::string copy = slurp(dir_ / "run" / "scenario.yaml");
+  const std::string copy = read_file(dir_ / "run" / "scenario.yaml");
   EXPECT_NE(copy.find("# copy of " + fs::absolute(dir_ / "s.yaml").string()), std::string::npos);
   EXPECT_NE(copy.find("# --set overrides: none"), std::string::npos);
   EXPECT_NE(copy.find(kScenario), std::string::npos);

@@ -45,12 +45,7 @@ controllers:
     type: ffotsmc_spo
 )";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using test::read_file;
 
 class Report : public ::testing::Test {
  protected:
@@ -86,7 +81,7 @@ TEST_F(Report, ShowsACompareMatrixFoundAtOrOneBelowTheFolder) {
     "matrix": [{"plant": "edda", "controller": "pd", "status": "ok", "rms_norm": 0.0373,
                 "mae_max": 0.0284, "chattering_max": 44.3, "max_abs_tau": 45.2,
                 "saturated_share": 0.25}]})";
-  const std::string html = slurp(write_report(dir_.string()));
+  const std::string html = read_file(write_report(dir_.string()));
   EXPECT_NE(html.find("Controller × plant matrix"), std::string::npos);
   EXPECT_NE(html.find("<code>compare</code>. the same reference for all"), std::string::npos);
   EXPECT_NE(html.find("<tr><td>edda</td><td>pd</td><td>ok</td><td>3.730e-02</td>"),
@@ -99,12 +94,12 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
   const fs::path run = dir_ / "run";
   const std::string page = write_report(run.string());
   for (const auto& f : planned_figures(run.string())) {
-    const std::string png = slurp(run / f.png);
+    const std::string png = read_file(run / f.png);
     ASSERT_GT(png.size(), 8u) << f.png;
     EXPECT_EQ(png.substr(1, 3), "PNG") << f.png;
-    EXPECT_NE(slurp(run / f.svg).find("<svg"), std::string::npos) << f.svg;
+    EXPECT_NE(read_file(run / f.svg).find("<svg"), std::string::npos) << f.svg;
   }
-  const std::string html = slurp(page);
+  const std::string html = read_file(page);
   // self-contained: seven figures as data: URIs, no other src or href
   const std::regex data_uri("src=\"data:image/png;base64,");
   EXPECT_EQ(std::distance(std::sregex_iterator(html.begin(), html.end(), data_uri),
@@ -137,9 +132,9 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
       " --enable-logging=stderr --v=0 --virtual-time-budget=10000 --user-data-dir='" +
       (dir_ / "profile").string() + "' --dump-dom 'file://" + (dir_ / "probe.html").string() +
       "' >'" + (dir_ / "dom.html").string() + "' 2>'" + (dir_ / "chromium.log").string() + "'";
-  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(dir_ / "chromium.log");
-  const std::string dom = slurp(dir_ / "dom.html");
-  const std::string log = slurp(dir_ / "chromium.log");
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(dir_ / "chromium.log");
+  const std::string dom = read_file(dir_ / "dom.html");
+  const std::string log = read_file(dir_ / "chromium.log");
   EXPECT_NE(dom.find("<p id=\"robosmc-check\">figures 7 of 7 errors 0</p>"), std::string::npos)
       << dom.substr(dom.find("robosmc-check") == std::string::npos ? 0 : dom.find("robosmc-check"),
                     200);

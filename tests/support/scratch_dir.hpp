@@ -2,11 +2,14 @@
 /// \file
 /// A fresh folder for one test: under the system's temp folder, named after the process and the
 /// running test (so parallel ctest processes never share it), removed when the object goes.
+/// And read_file(), to read back what a test wrote.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace robosmc::test {
@@ -34,5 +37,13 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
 
 }  // namespace robosmc::test
