@@ -425,8 +425,10 @@ double metric(const Run& r, const std::string& key, int joint = -1) {
   const nlohmann::json m = r.entry.is_object() ? r.entry.value("metrics", nlohmann::json::object())
                                                : nlohmann::json::object();
   if (!m.contains(key)) return NAN;
-  const nlohmann::json& v = joint < 0 ? m[key] : m[key][static_cast<std::size_t>(joint)];
-  return v.is_number() ? v.get<double>() : NAN;
+  const nlohmann::json& a = m[key];
+  if (joint < 0) return a.is_number() ? a.get<double>() : NAN;
+  const auto i = static_cast<std::size_t>(joint);
+  return a.is_array() && i < a.size() && a[i].is_number() ? a[i].get<double>() : NAN;
 }
 
 double paper_value(const Run& r, const std::string& key, std::size_t i) {

@@ -134,6 +134,31 @@ TEST_F(Figures, BadGroupsAreRejectedWithTheKeyAndTheReason) {
   }
 }
 
+// the CSV's columns by name, rows from t > t_from
+std::map<std::string, std::vector<double>> columns_after(const fs::path& csv, double t_from) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string c; std::getline(row, c, ',');) v.push_back(std::stod(c));
+    if (v[0] <= t_from) continue;
+    for (std::size_t k = 0; k < names.size(); ++k) out[names[k]].push_back(v[k]);
+  }
+  return out;
+}
+
+double rms(const std::vector<double>& a, const std::vector<double>& b, std::size_t lag = 0) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k + lag < a.size(); ++k) sum += (a[k + lag] - b[k]) * (a[k + lag] - b[k]);
+  return std::sqrt(sum / static_cast<double>(a.size() - lag));
+}
+
 // the y range of every time-series panel, in script order
 std::vector<std::pair<double, double>> y_ranges(const std::string& script) {
   std::vector<std::pair<double, double>> ranges;
@@ -150,21 +175,24 @@ TEST_F(Figures, AxesAreFittedToTheRunsThatStayedFinite) {
   std::ifstream(dir_ / "run" / "summary.json") >> summary;
   ASSERT_EQ(summary["runs"][0]["status"], "ok");
   ASSERT_EQ(summary["runs"][2]["status"], "diverged");
-  double pd_max = 0.0, zero_max = 0.0;
+  double pd_max = 0.0;
   for (const auto& v : summary["runs"][0]["metrics"]["max_abs"]) pd_max = std::max(pd_max, v.get<double>());
-  // the falling arm's error reached the runaway bound (its metrics are null once it diverged)
-  zero_max = 0.5;
+  // the falling arm's error per joint up to its divergence (its metrics are null)
+  const auto zero = columns_after(dir_ / "run" / "zero.csv", -1.0);
 
   const std::string script = figure_script((dir_ / "run").string());
   EXPECT_NE(script.find("off scale: zero"), std::string::npos);
   EXPECT_NE(script.find("zero (diverged)"), std::string::npos);
   const auto ranges = y_ranges(script);
-  ASSERT_FALSE(ranges.empty());
-  // the joint error panels come first: both bounds within PD's error plus the 5 % margin
+  ASSERT_GE(ranges.size(), 2u);
+  // the joint error panels come first: both bounds within PD's error plus the 5 % margin, and
+  // well inside what the diverged run reached on that joint
   for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_LE(std::max(std::abs(ranges[k].first), std::abs(ranges[k].second)), 1.1 * pd_max + 1e-9)
-        << k;
-    EXPECT_LT(ranges[k].second, zero_max);
+    const double extent = std::max(std::abs(ranges[k].first), std::abs(ranges[k].second));
+    EXPECT_LE(extent, 1.1 * pd_max + 1e-9) << k;
+    double zero_max = 0.0;
+    for (double e : zero.at("e_" + std::to_string(k + 1))) zero_max = std::max(zero_max, std::abs(e));
+    EXPECT_LT(2.0 * extent, zero_max) << k;
   }
 }
 
@@ -219,31 +247,6 @@ TEST_F(Figures, AReportKeepsFiguresNewerThanTheirDataAndRedrawsStaleOnes) {
   fs::last_write_time(run_dir / "fig_error.png", redrawn + hour);
   write_figures(run_dir.string());
   EXPECT_NE(fs::last_write_time(run_dir / "fig_error.png"), redrawn + hour);
-}
-
-// the CSV's columns by name, rows from t > t_from
-std::map<std::string, std::vector<double>> columns_after(const fs::path& csv, double t_from) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
-  std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> v;
-    for (std::string c; std::getline(row, c, ',');) v.push_back(std::stod(c));
-    if (v[0] <= t_from) continue;
-    for (std::size_t k = 0; k < names.size(); ++k) out[names[k]].push_back(v[k]);
-  }
-  return out;
-}
-
-double rms(const std::vector<double>& a, const std::vector<double>& b, std::size_t lag = 0) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k + lag < a.size(); ++k) sum += (a[k + lag] - b[k]) * (a[k + lag] - b[k]);
-  return std::sqrt(sum / static_cast<double>(a.size() - lag));
 }
 
 TEST_F(Figures, DifferentiatorEstimatesAreLoggedBesideTheTruth) {

@@ -320,6 +320,36 @@ Quad6 quad_layer_matrix(const SpoParams& p, double v, double q, double ubar, dou
   return m;
 }
 
+// The reference exponential itself against closed forms (so the reference is not only the same
+// Taylor-and-squaring idea as the code it checks): a Jordan block λ I + N with N² = 0,
+// e^A = e^λ (I + N), and a rotation generator, e^A = [[cos θ, −sin θ], [sin θ, cos θ]], with
+// norms that need squarings (λ = −40, θ = 30). std::exp/cos/sin are correct to an ulp or so.
+TEST(Spo, QuadReferenceExponentialMatchesClosedForms) {
+  if (!kHaveQuad) GTEST_SKIP() << "no __float128";
+  Quad6 jordan, rotation;
+  const double lambda = -40.0, theta = 30.0;
+  for (int i = 0; i < 6; ++i) jordan.v[i][i] = lambda;
+  jordan.v[0][1] = jordan.v[2][3] = 1;
+  rotation.v[0][1] = -theta;
+  rotation.v[1][0] = theta;
+  const Quad6 ej = quad_expm(jordan), er = quad_expm(rotation);
+  const double el = std::exp(lambda);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LE(std::abs(static_cast<double>(ej.v[i][i]) - el), 4e-16 * el) << i;
+    for (int j = 0; j < 6; ++j) {
+      if (j != i && !((i == 0 && j == 1) || (i == 2 && j == 3))) {
+        EXPECT_EQ(static_cast<double>(ej.v[i][j]), 0.0) << i << ',' << j;
+      }
+    }
+  }
+  EXPECT_LE(std::abs(static_cast<double>(ej.v[0][1]) - el), 4e-16 * el);
+  const double c = std::cos(theta), sn = std::sin(theta);
+  EXPECT_LE(std::abs(static_cast<double>(er.v[0][0]) - c), 2e-15);
+  EXPECT_LE(std::abs(static_cast<double>(er.v[0][1]) + sn), 2e-15);
+  EXPECT_LE(std::abs(static_cast<double>(er.v[1][0]) - sn), 2e-15);
+  for (int i = 2; i < 6; ++i) EXPECT_EQ(static_cast<double>(er.v[i][i]), 1.0) << i;
+}
+
 // The bound, with u = 2^-53 the unit roundoff of double. configure() rounds each entry of Φ, γ
 // once from quadruple precision (error <= u relative; the quad computation's own error, 2^-113
 // per operation grown by at most 2^s · 6 in s <= 12 squarings, is below 1e-29 relative), and
