@@ -19,6 +19,13 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# every #include in the one allowed direction (library layers, app rooms): checked before building
+execute_process(COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                        ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake RESULT_VARIABLE layers_rc)
+if(NOT layers_rc EQUAL 0)
+  message(FATAL_ERROR "robosmc: fix the includes above (the rule: README.md, app/README.md)")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
 

@@ -3,29 +3,57 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
-# The app layer (scenario files, commands, output files) as a library, so tests can call it.
-add_library(robosmc_app STATIC)
-target_include_directories(robosmc_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(robosmc_app PUBLIC robosmc::robosmc yaml-cpp CLI11::CLI11
-                      nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto mujoco::mujoco
-                      robosmc_warnings)
-target_compile_definitions(robosmc_app PRIVATE ROBOSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           ROBOSMC_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/robosmc")
-file(GLOB ROBOSMC_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM ROBOSMC_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-target_sources(robosmc_app PRIVATE ${ROBOSMC_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp)
-target_compile_definitions(robosmc_app PRIVATE ROBOSMC_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# The robosmc tool in rooms, each a static library that links only the rooms it may use
+# (app/README.md): cli -> {papers, bench} -> {report -> output -> scenario} -> the library.
+# cmake/check_layers.cmake enforces the same direction on every #include.
+function(robosmc_app_room name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/cli/main\\.cpp$")
+  add_library(robosmc_app_${name} STATIC ${sources})
+  target_link_libraries(robosmc_app_${name} PRIVATE robosmc_warnings)
+endfunction()
 
+robosmc_app_room(scenario)
+target_include_directories(robosmc_app_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosmc_app_scenario PUBLIC robosmc::robosmc yaml-cpp
+                      PRIVATE OpenSSL::Crypto mujoco::mujoco)
+# bundled data: the install's data folder relative to the executable, then the source tree
+file(RELATIVE_PATH bin_to_data ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
+target_compile_definitions(robosmc_app_scenario PRIVATE ROBOSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ROBOSMC_BIN_TO_DATA_DIR="${bin_to_data}")
+
+robosmc_app_room(output)
+target_link_libraries(robosmc_app_output PUBLIC robosmc_app_scenario nlohmann_json::nlohmann_json
+                      PRIVATE mujoco::mujoco)
+target_sources(robosmc_app_output PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp)
+target_compile_definitions(robosmc_app_output PRIVATE ROBOSMC_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 # the commit in every run's manifest, refreshed at each build
 add_custom_target(robosmc_git_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp -P ${PROJECT_SOURCE_DIR}/cmake/git_info.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp
   COMMENT "Reading the git commit")
-add_dependencies(robosmc_app robosmc_git_info)
+add_dependencies(robosmc_app_output robosmc_git_info)
 
-add_executable(robosmc_cli main.cpp)
+robosmc_app_room(report)
+target_link_libraries(robosmc_app_report PUBLIC robosmc_app_output)
+
+robosmc_app_room(papers)
+target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_report robosmc_app_output
+                      robosmc_app_scenario)
+
+robosmc_app_room(bench)
+target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco)
+
+robosmc_app_room(cli)
+target_link_libraries(robosmc_app_cli PUBLIC robosmc_app_papers robosmc_app_bench CLI11::CLI11)
+
+# every room, for the tests
+add_library(robosmc_app INTERFACE)
+target_link_libraries(robosmc_app INTERFACE robosmc_app_cli)
+
+add_executable(robosmc_cli cli/main.cpp)
 set_target_properties(robosmc_cli PROPERTIES OUTPUT_NAME robosmc)
-target_link_libraries(robosmc_cli PRIVATE robosmc_app robosmc_warnings)
+target_link_libraries(robosmc_cli PRIVATE robosmc_app_cli robosmc_warnings)
 install(TARGETS robosmc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosmc/scenarios)

@@ -8,4 +8,5 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE robosmc::robosmc mujoco::mujoco benchmark::benchmark
                         robosmc_warnings)
   target_compile_definitions(${name} PRIVATE ROBOSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # app/bench/sim_loops.hpp
 endforeach()

@@ -1,13 +1,13 @@
 // Simulation overhead: a closed-loop Panda run (computed torque, 1 kHz control, MuJoCo RK4 at
 // 1 ms) against a bare MuJoCo stepping loop of the same length and integrator. The ratio of the two
 // times is robosmc's simulation overhead (controller included). Also the real-time factor of an
-// analytic plant. The loops are bench/sim_loops.hpp's, shared with `robosmc bench`.
+// analytic plant. The loops are app/bench/sim_loops.hpp's, shared with `robosmc bench`.
 //
 //   build/…/bench/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include "robosmc/model/planar_arm.hpp"
-#include "sim_loops.hpp"
+#include "app/bench/sim_loops.hpp"
 
 namespace {
 

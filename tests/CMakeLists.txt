@@ -41,6 +41,14 @@ add_test(NAME packaging.find_package
                  ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging.find_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
+# The include direction of the library layers and the app rooms, and a tree that breaks it.
+add_test(NAME layers.include_direction
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+add_test(NAME layers.wrong_include_fails
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers_bad;-P;${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake"
+                 -DSTATUS=1 "-DREGEX=app/scenario/uses_cli.cpp \\(scenario\\) includes app/cli/.*src/core/uses_sim.cpp \\(core\\) includes robosmc/sim/"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+
 # The command-line tool itself: exit statuses and messages of the contract.
 function(robosmc_cli_test name status regex)
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:robosmc_cli>;${ARGN}"

@@ -4,7 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "app/registry.hpp"
+#include "app/papers/catalog.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
@@ -80,10 +80,10 @@ TEST(ControllerAllocation, NoRegisteredControllerAllocatesAfterConfigure) {
 #ifndef ROBOSMC_ALLOC_COUNTER
   GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
 #endif
-  ASSERT_FALSE(app::controller_types().empty());
+  ASSERT_FALSE(app::registry().controllers().empty());
   for (const auto& plant : plants()) {
     const Eigen::Index n = plant.model()->dof();
-    for (const auto& type : app::controller_types()) {
+    for (const auto& type : app::registry().controllers()) {
       SCOPED_TRACE(std::string(plant.name) + ": " + type.type);
       // the type's defaults, with gravity compensation on where the controller has it
       YAML::Node node;
@@ -91,7 +91,7 @@ TEST(ControllerAllocation, NoRegisteredControllerAllocatesAfterConfigure) {
       if (type.type == "pd") node["gravity_compensation"] = true;
       app::ControllerContext ctx{n, 1e-3, plant.model};
       std::unique_ptr<Controller> c;
-      ASSERT_NO_THROW(c = app::make_controller(app::YamlNode(node, "", "test"), ctx));
+      ASSERT_NO_THROW(c = app::registry().make_controller(app::YamlNode(node, "", "test"), ctx));
       ASSERT_TRUE(c && c->configured());
       EXPECT_EQ(allocations_in_loop(*c, n, 200), 0u);
     }

@@ -3,7 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/scenario.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/scenario/scenario.hpp"
 #include "robosmc/model/edda.hpp"
 #include "support/tolerance.hpp"
 
@@ -57,7 +58,7 @@ TEST(FirstOrderSmc, ReachesTheSurfaceAndChatters) {
   app::LoadOptions options;
   options.overrides = {"duration=3.0"};
   options.controllers = {"first_order_smc"};
-  app::Scenario sc = app::load_scenario(file, options);
+  app::Scenario sc = app::load_scenario(file, app::registry(), options);
   const RunResult res = sc.simulator.run(*sc.controllers[0].controller);
   ASSERT_EQ(res.status, RunStatus::ok);
   const auto& cols = res.log.columns;

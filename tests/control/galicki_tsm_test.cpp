@@ -6,7 +6,8 @@
 
 #include <cmath>
 
-#include "app/scenario.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/scenario/scenario.hpp"
 #include "robosmc/model/edda.hpp"
 #include "support/tolerance.hpp"
 
@@ -148,7 +149,7 @@ TEST(GalickiTsm, ExperimentOneClosedLoop) {
       std::string(ROBOSMC_SOURCE_DIR) + "/scenarios/galicki2015/experiment1.yaml";
   app::LoadOptions options;
   options.controllers = {"tsm_implicit_exact", "tsm_literal_exact"};
-  app::Scenario sc = app::load_scenario(file, options);
+  app::Scenario sc = app::load_scenario(file, app::registry(), options);
   ASSERT_EQ(sc.controllers.size(), 2u);
   const RunResult implicit = sc.simulator.run(*sc.controllers[1].controller);
   ASSERT_EQ(implicit.status, RunStatus::ok);

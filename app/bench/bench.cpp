@@ -1,0 +1,417 @@
+#include "app/bench/bench.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <ctime>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/bench/sim_loops.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/scenario/bundled_data.hpp"
+#include "app/scenario/exit_status.hpp"
+
+namespace robosmc::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kUpdateTargetUs = 2.0;      // median update() on 7 DOF [µs]
+constexpr double kOverheadTarget = 1.2;      // robosmc / bare MuJoCo [-]
+constexpr double kRealTimeTarget = 10000.0;  // simulated s per wall-clock s [-]
+
+std::string panda_file() { return bundled_path("robots/panda_arm_torque.xml"); }
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// This thread's CPU time [s]: on a loaded machine, what the loop itself cost.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+std::string fixed(double value, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, value);
+  return buf;
+}
+
+std::string verdict(bool met) {
+  return met ? "met" : "NOT met";
+}
+
+// ---- update() ----------------------------------------------------------------------------------
+
+/// One controller on one plant: the registry's defaults plus `keys`.
+struct UpdateCase {
+  std::string type;
+  std::string variant;  ///< what `keys` change, for the table
+  std::string plant;    ///< a label
+  std::string plant_yaml;
+  double sample_time;  ///< [s], the paper's
+  std::string keys;    ///< extra YAML keys of the controller node, "" = none
+};
+
+std::vector<UpdateCase> update_cases() {
+  const std::string panda = "{type: mujoco, file: '" + panda_file() + "'}";
+  return {
+      {"ffotsmc_spo", "defaults", "siso_axis", "{type: siso_axis}", 1e-3, ""},
+      {"ffotsmc_spo", "memory: window (50 terms, the default)", "panda (7)", panda, 2e-3,
+       "{memory: window, window_terms: 50}"},
+      {"ffotsmc_spo", "memory: fast (SOE)", "panda (7)", panda, 2e-3, "{memory: fast}"},
+      {"galicki_tsm", "defaults", "edda (2)", "{type: edda}", 1e-4, ""},
+      {"first_order_smc", "defaults", "edda (2)", "{type: edda}", 1e-4, ""},
+      {"inner_loop_pd", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
+      {"ssosm", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
+      {"issosm", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
+      {"pd", "gravity_compensation: true", "panda (7)", panda, 1e-3,
+       "{gravity_compensation: true}"},
+      {"computed_torque", "defaults", "panda (7)", panda, 1e-3, ""},
+  };
+}
+
+/// update() times [µs] of `calls` calls after `warmup` untimed ones, along a sinusoidal
+/// reference about `q0` with a small tracking error (so every branch of a law is exercised).
+std::vector<double> time_updates(Controller& c, const Vector& q0, double h, int warmup, int calls) {
+  const Eigen::Index n = q0.size();
+  JointState x(n);
+  Reference r(n);
+  Vector tau(n);
+  x.q = q0;
+  c.reset(x, 0.0);
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(calls));
+  for (int k = 0; k < warmup + calls; ++k) {
+    const double t = h * (k + 1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double phase = t + 0.5 * static_cast<double>(i);
+      r.q[i] = q0[i] + 0.2 * std::sin(phase);
+      r.qdot[i] = 0.2 * std::cos(phase);
+      r.qddot[i] = -0.2 * std::sin(phase);
+      r.qdddot[i] = -0.2 * std::cos(phase);
+      x.q[i] = r.q[i] + 0.01 * std::sin(3.0 * t);
+      x.qdot[i] = r.qdot[i] + 0.03 * std::cos(3.0 * t);
+    }
+    const Clock::time_point start = Clock::now();
+    c.update({t, x, r}, tau);
+    const Clock::time_point stop = Clock::now();
+    if (k >= warmup)
+      times.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+  }
+  return times;
+}
+
+nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
+  const YamlNode plant_node(YAML::Load(u.plant_yaml), "plant", "bench");
+  const PlantType& plant = registry().plant_type(plant_node);
+  auto model = plant.model(plant_node, "");
+  const Eigen::Index n = model->dof();
+  YAML::Node node = u.keys.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(u.keys);
+  node["type"] = u.type;
+  ControllerContext ctx{n, u.sample_time, [&] { return plant.model(plant_node, ""); }};
+  auto c = registry().make_controller(YamlNode(node, "controller", "bench"), ctx);
+  const Vector q0 = n == 7 ? bench::panda_home() : Vector(Vector::Zero(n));
+  const std::vector<double> times = time_updates(*c, q0, u.sample_time, warmup, calls);
+  nlohmann::json j = {{"controller", u.type},
+                      {"variant", u.variant},
+                      {"plant", u.plant},
+                      {"dof", n},
+                      {"sample_time_s", u.sample_time},
+                      {"calls", calls},
+                      {"median_us", median(times)},
+                      {"max_us", *std::max_element(times.begin(), times.end())}};
+  if (n == 7) {
+    j["target_median_us"] = kUpdateTargetUs;
+    j["target_met"] = j["median_us"].get<double>() < kUpdateTargetUs;
+  }
+  return j;
+}
+
+// ---- simulation --------------------------------------------------------------------------------
+
+/// Wall-clock seconds of the bare loop and the closed loop, alternated `reps` times (medians).
+nlohmann::json measure_overhead(bool computed_torque, double duration, int reps) {
+  const std::string file = panda_file();
+  bench::BareMujocoLoop bare(file);
+  bench::PandaClosedLoop closed;
+  if (auto e = closed.configure(file, duration, computed_torque))
+    throw std::runtime_error(e->message);
+  bare.run(duration);  // warm-up
+  const RunResult first = closed.run();
+  if (first.status != RunStatus::ok) throw std::runtime_error("Panda closed loop failed");
+  // the closed loop's own torques through bare MuJoCo: the same physics, nothing around it
+  const Matrix torques = bench::applied_torques(first);
+  bare.replay(torques);
+  std::vector<double> bare_s, closed_s, bare_cpu, closed_cpu, replay_s, replay_cpu;
+  for (int i = 0; i < reps; ++i) {
+    Clock::time_point start = Clock::now();
+    double cpu = thread_cpu_s();
+    bare.run(duration);
+    bare_s.push_back(seconds_since(start));
+    bare_cpu.push_back(thread_cpu_s() - cpu);
+    start = Clock::now();
+    cpu = thread_cpu_s();
+    bare.replay(torques);
+    replay_s.push_back(seconds_since(start));
+    replay_cpu.push_back(thread_cpu_s() - cpu);
+    start = Clock::now();
+    cpu = thread_cpu_s();
+    const RunResult r = closed.run();
+    closed_s.push_back(seconds_since(start));
+    closed_cpu.push_back(thread_cpu_s() - cpu);
+    if (r.status != RunStatus::ok) throw std::runtime_error("Panda closed loop: " + r.message);
+  }
+  const double b = median(bare_s), s = median(closed_s), rp = median(replay_s);
+  return {{"controller", computed_torque ? "computed_torque (sinusoid)" : "pd (hold)"},
+          {"integrator", "MuJoCo RK4, 1 ms, 1 kHz control"},
+          {"simulated_s", duration},
+          {"repetitions", reps},
+          {"bare_mujoco_s", b},
+          {"robosmc_s", s},
+          {"ratio", s / b},
+          {"bare_mujoco_cpu_s", median(bare_cpu)},
+          {"robosmc_cpu_s", median(closed_cpu)},
+          {"cpu_ratio", median(closed_cpu) / median(bare_cpu)},
+          {"replay_s", rp},
+          {"replay_ratio", s / rp},
+          {"replay_cpu_ratio", median(closed_cpu) / median(replay_cpu)},
+          {"replay_target_met", s / rp < kOverheadTarget},
+          {"target_ratio", kOverheadTarget},
+          {"target_met", s / b < kOverheadTarget}};
+}
+
+/// Median wall-clock and CPU seconds of `reps` calls of `run` after one warm-up call.
+template <typename Run>
+std::pair<double, double> time_runs(int reps, Run run) {
+  std::vector<double> wall, cpu;
+  for (int i = 0; i < reps + 1; ++i) {
+    const Clock::time_point start = Clock::now();
+    const double cpu_start = thread_cpu_s();
+    run();
+    if (i == 0) continue;
+    wall.push_back(seconds_since(start));
+    cpu.push_back(thread_cpu_s() - cpu_start);
+  }
+  return {median(wall), median(cpu)};
+}
+
+/// Largest |q_i| difference [rad] between two runs' logged joint positions.
+double max_q_difference(const RunResult& a, const RunResult& b) {
+  const Eigen::Index n = (a.log.data.cols() - 1) / 4, rows = std::min(a.log.data.rows(), b.log.data.rows());
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < rows; ++k)
+    for (Eigen::Index i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs(a.log.data(k, 1 + 4 * i) - b.log.data(k, 1 + 4 * i)));
+  return worst;
+}
+
+/// The real-time factor of an analytic plant: the closed loop (PD hold at 1 kHz, metrics and log
+/// included) and the plant alone (Plant::advance, zero torque), each at the plant's default RK4
+/// substeps and at one substep per 1 ms sample, with what one substep costs in accuracy: the
+/// largest joint-position difference of the closed loop from a 100-substep run.
+nlohmann::json measure_real_time(const std::string& plant_yaml, double duration, int reps) {
+  const YamlNode plant_node(YAML::Load(plant_yaml), "plant", "bench");
+  const std::string type = plant_node.string("type");
+  const Eigen::Index n = registry().make_plant(plant_node, "")->dof();
+  const int default_substeps = registry().make_plant(plant_node, "")->default_substeps(1e-3);
+  auto closed_loop = [&](int substeps) {
+    auto loop = std::make_unique<bench::PdHoldLoop>();
+    if (auto e = loop->configure(registry().make_plant(plant_node, ""), JointState(n),
+                                 Vector::Constant(n, 0.3), duration, 200.0, 20.0, substeps))
+      throw std::runtime_error(type + ": " + e->message);
+    return loop;
+  };
+  auto run_ok = [&](bench::PdHoldLoop& loop) {
+    RunResult r = loop.run();
+    if (r.status != RunStatus::ok) throw std::runtime_error(type + ": " + r.message);
+    return r;
+  };
+  nlohmann::json j = {{"plant", type},
+                      {"dof", n},
+                      {"integrator", "RK4, PD hold at 1 kHz"},
+                      {"simulated_s", duration},
+                      {"repetitions", reps}};
+  auto fine_loop = closed_loop(100);
+  const RunResult fine = run_ok(*fine_loop);
+  for (const int substeps : {default_substeps, 1}) {
+    const std::string key = substeps == 1 ? "one_substep" : "default_substeps";
+    auto loop = closed_loop(substeps);
+    const RunResult r = run_ok(*loop);
+    const auto [wall, cpu] = time_runs(reps, [&] { run_ok(*loop); });
+    bench::PlantAloneLoop alone;
+    if (auto e = alone.configure(registry().make_plant(plant_node, ""), JointState(n), substeps))
+      throw std::runtime_error(type + ": " + e->message);
+    double sink = 0.0;
+    const auto [alone_wall, alone_cpu] = time_runs(reps, [&] { sink += alone.run(duration); });
+    (void)alone_cpu;
+    j[key] = {{"substeps", substeps},
+              {"step_ms", 1.0 / substeps},
+              {"wall_s", wall},
+              {"cpu_s", cpu},
+              {"real_time_factor", duration / wall},
+              {"plant_alone_wall_s", alone_wall},
+              {"plant_alone_real_time_factor", duration / alone_wall},
+              {"derivative_evaluations_per_simulated_s", 4000.0 * substeps},
+              {"ns_per_derivative_plant_alone", 1e9 * alone_wall / (duration * 4000.0 * substeps)},
+              {"max_q_error_vs_100_substeps_rad", max_q_difference(r, fine)},
+              {"sink", std::isfinite(sink)}};
+  }
+  // the figure with the target, as before: the closed loop at the default substeps
+  const auto& d = j["default_substeps"];
+  j["wall_s"] = d["wall_s"];
+  j["cpu_s"] = d["cpu_s"];
+  j["real_time_factor"] = d["real_time_factor"];
+  j["target_real_time_factor"] = kRealTimeTarget;
+  j["target_met"] = d["real_time_factor"].get<double>() > kRealTimeTarget;
+  return j;
+}
+
+// ---- table -------------------------------------------------------------------------------------
+
+void print_table(const nlohmann::json& j, std::ostream& out) {
+  char line[256];
+  out << "update() time, each call timed alone (steady_clock), " << j["update_calls"].get<int>()
+      << " calls after " << j["update_warmup"].get<int>()
+      << " warm-up; max includes preemption on a shared machine\n";
+  std::snprintf(line, sizeof(line), "  %-16s %-40s %-17s %10s %10s  %s\n", "controller", "variant",
+                "plant", "median us", "max us", "target (7 DOF: median < 2 us)");
+  out << line;
+  for (const auto& u : j["update"]) {
+    const std::string target =
+        u.contains("target_met") ? verdict(u["target_met"].get<bool>()) : "-";
+    std::snprintf(line, sizeof(line), "  %-16s %-40s %-17s %10s %10s  %s\n",
+                  u["controller"].get<std::string>().c_str(),
+                  u["variant"].get<std::string>().c_str(), u["plant"].get<std::string>().c_str(),
+                  fixed(u["median_us"].get<double>(), 3).c_str(),
+                  fixed(u["max_us"].get<double>(), 1).c_str(), target.c_str());
+    out << line;
+  }
+  out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
+         "integrator; medians of alternated runs; the target is on wall-clock time; the CPU ratio, "
+         "from this thread's CPU time, is less disturbed by other processes)\n";
+  out << "  bare s: MuJoCo holding the arm at rest (gravity compensation); replay s: MuJoCo alone "
+         "stepping the closed loop's own torques (the same states, so the same physics cost)\n";
+  std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
+                "closed loop", "sim s", "bare s", "robosmc s", "ratio", "CPU ratio",
+                "target (< 1.2)", "replay s", "ratio", "vs replay");
+  out << line;
+  for (const auto& o : j["simulation_overhead"]) {
+    std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
+                  o["controller"].get<std::string>().c_str(),
+                  fixed(o["simulated_s"].get<double>(), 1).c_str(),
+                  fixed(o["bare_mujoco_s"].get<double>(), 4).c_str(),
+                  fixed(o["robosmc_s"].get<double>(), 4).c_str(),
+                  fixed(o["ratio"].get<double>(), 3).c_str(),
+                  fixed(o["cpu_ratio"].get<double>(), 3).c_str(),
+                  verdict(o["target_met"].get<bool>()).c_str(),
+                  fixed(o["replay_s"].get<double>(), 4).c_str(),
+                  fixed(o["replay_ratio"].get<double>(), 3).c_str(),
+                  verdict(o["replay_target_met"].get<bool>()).c_str());
+    out << line;
+  }
+  out << "\nreal-time factor of the analytic plants (simulated s / wall-clock s): the closed loop "
+         "(PD hold at 1 kHz, metrics and log included; the target is on its default-substep "
+         "figure) and the plant alone (Plant::advance, zero torque), at the default RK4 substeps "
+         "and at one per 1 ms sample; q error: largest |q| difference of the closed loop from "
+         "100 substeps\n";
+  std::snprintf(line, sizeof(line), "  %-14s %4s %8s %12s %12s %11s %12s  %s\n", "plant", "dof",
+                "substeps", "closed loop x", "plant alone x", "ns / deriv.", "q error rad",
+                "target (> 10,000x)");
+  out << line;
+  for (const auto& r : j["real_time_factor"])
+    for (const char* key : {"default_substeps", "one_substep"}) {
+      const auto& v = r[key];
+      const bool main = std::string(key) == "default_substeps";
+      std::snprintf(line, sizeof(line), "  %-14s %4d %8d %13s %13s %11s %12.1e  %s\n",
+                    main ? r["plant"].get<std::string>().c_str() : "",
+                    r["dof"].get<int>(), v["substeps"].get<int>(),
+                    fixed(v["real_time_factor"].get<double>(), 0).c_str(),
+                    fixed(v["plant_alone_real_time_factor"].get<double>(), 0).c_str(),
+                    fixed(v["ns_per_derivative_plant_alone"].get<double>(), 1).c_str(),
+                    v["max_q_error_vs_100_substeps_rad"].get<double>(),
+                    main ? verdict(r["target_met"].get<bool>()).c_str() : "-");
+      out << line;
+    }
+  out << "\ntargets: " << j["targets_met"].get<int>() << " of " << j["targets"].get<int>() << " met"
+      << (j["quick"].get<bool>() ? " (--quick: short run, rough figures)" : "") << '\n';
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
+              nlohmann::json* result) {
+  std::ofstream file;  // opened first: a bad path fails before a minute of measuring
+  if (!options.json_file.empty()) {
+    file.open(options.json_file);
+    if (!file) {
+      err << "robosmc bench: cannot write " << options.json_file << '\n';
+      return kExitBadInput;
+    }
+  }
+  const int warmup = options.quick ? 200 : 2000;
+  const int calls = options.quick ? 2000 : 20000;
+  const double sim_s = options.quick ? 0.5 : 5.0;
+  const int reps = options.quick ? 1 : 5;
+  nlohmann::json j = {{"quick", options.quick},
+                      {"update_warmup", warmup},
+                      {"update_calls", calls},
+                      {"note",
+                       "times as measured on this machine; update() max includes "
+                       "preemption and one steady_clock read"}};
+  try {
+    j["update"] = nlohmann::json::array();
+    for (const UpdateCase& u : update_cases())
+      j["update"].push_back(measure_update(u, warmup, calls));
+    j["simulation_overhead"] = {measure_overhead(true, sim_s, reps),
+                                measure_overhead(false, sim_s, reps)};
+    j["real_time_factor"] = nlohmann::json::array();
+    const std::string planar = "{type: planar_arm, lengths: [0.5, 0.5, 0.5], masses: [2, 2, 2]}";
+    for (const std::string plant :
+         {"{type: siso_axis}", "{type: edda}", "{type: comau_smart3}", planar.c_str()})
+      j["real_time_factor"].push_back(measure_real_time(plant, options.quick ? 0.5 : 10.0, reps));
+  } catch (const std::exception& e) {
+    err << "robosmc bench: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  int targets = 0, met = 0;
+  for (const char* section : {"update", "simulation_overhead", "real_time_factor"})
+    for (const auto& entry : j[section])
+      if (entry.contains("target_met")) {
+        ++targets;
+        met += entry["target_met"].get<bool>() ? 1 : 0;
+      }
+  j["targets"] = targets;
+  j["targets_met"] = met;
+  print_table(j, out);
+  if (file.is_open()) {
+    file << j.dump(2) << '\n';
+    file.close();
+    if (!file) {
+      err << "robosmc bench: cannot write " << options.json_file << '\n';
+      return kExitBadInput;
+    }
+  }
+  if (result) *result = j;
+  return kExitOk;
+}
+
+}  // namespace robosmc::app

@@ -1,0 +1,29 @@
+// robosmc command-line tool: see DESIGN.md's command-line contract and `robosmc --help`.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/cli/commands.hpp"
+#include "robosmc/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{"robosmc — sliding-mode control of robot manipulators"};
+  cli.set_version_flag("--version", robosmc::kVersion);
+  cli.require_subcommand(1);
+  int exit_code = robosmc::app::kExitOk;
+  robosmc::app::add_list_command(cli, exit_code);
+  robosmc::app::add_run_command(cli, exit_code);
+  robosmc::app::add_reproduce_command(cli, exit_code);
+  robosmc::app::add_fracdiff_command(cli, exit_code);
+  robosmc::app::add_differentiate_command(cli, exit_code);
+  robosmc::app::add_plot_command(cli, exit_code);
+  robosmc::app::add_report_command(cli, exit_code);
+  robosmc::app::add_compare_command(cli, exit_code);
+  robosmc::app::add_bench_command(cli, exit_code);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = cli.exit(e);
+    return status == 0 ? 0 : robosmc::app::kExitBadInput;
+  }
+  return exit_code;
+}

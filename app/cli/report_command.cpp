@@ -1,0 +1,35 @@
+// `robosmc report DIR`: figures and DIR/report.html (app/report/report.hpp).
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
+
+namespace robosmc::app {
+
+int run_report(const std::string& dir, std::ostream& out, std::ostream& err) {
+  if (!gnuplot_available()) {
+    err << "robosmc report: gnuplot not found (Debian: apt-get install gnuplot-nox)\n";
+    return kExitFailure;
+  }
+  try {
+    out << write_report(dir) << '\n';
+  } catch (const std::invalid_argument& e) {
+    err << "robosmc report: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "robosmc report: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+void add_report_command(CLI::App& cli, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  auto* cmd = cli.add_subcommand("report", "Write DIR/report.html: summary, figures, manifest");
+  cmd->add_option("dir", *dir, "Output folder of run or reproduce")->required();
+  cmd->callback([dir, &exit_code] { exit_code = run_report(*dir, std::cout, std::cerr); });
+}
+
+}  // namespace robosmc::app

@@ -1,0 +1,23 @@
+// `robosmc run SCENARIO.yaml [--out DIR] [--controller NAME]... [--set key=value]...`
+#include <iostream>
+#include <memory>
+
+#include "app/cli/commands.hpp"
+#include "app/output/run_scenario.hpp"
+#include "app/papers/catalog.hpp"
+
+namespace robosmc::app {
+
+void add_run_command(CLI::App& cli, int& exit_code) {
+  auto opts = std::make_shared<RunOptions>();
+  auto* cmd = cli.add_subcommand("run", "Run every controller of a scenario on its plant");
+  cmd->add_option("scenario", opts->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--out", opts->out_dir, "Output folder (default out/<scenario name>/)");
+  cmd->add_option("--controller", opts->controllers, "Run only this controller (repeatable)");
+  cmd->add_option("--set", opts->overrides,
+                  "Override a scenario value: key.path=value (repeatable), e.g. "
+                  "controllers.pd.kp=[50,50]");
+  cmd->callback([opts, &exit_code] { exit_code = run_scenario(registry(), *opts, std::cout, std::cerr); });
+}
+
+}  // namespace robosmc::app

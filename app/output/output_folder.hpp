@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Output files of `robosmc run` (the command-line contract): summary.json and one CSV per run,
+/// each written to a temporary file and renamed, so a reader never sees a half-written file.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/scenario/scenario.hpp"
+#include "robosmc/sim/simulator.hpp"
+
+namespace robosmc::app {
+
+/// Writes `content` to `path` through a temporary file in the same folder and a rename.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// The log as CSV with a header row (full double precision).
+std::string to_csv(const RunLog& log);
+
+/// The manifest: version, commit, scenario sha256, seed, compiler, build type, MuJoCo version.
+nlohmann::json manifest(const Scenario& scenario);
+
+/// summary.json without its runs: scenario, plant, dof, timing, integrator and the manifest.
+nlohmann::json summary_document(const Scenario& scenario);
+
+/// One run's entry of summary.json.
+nlohmann::json run_entry(const std::string& controller, const RunResult& result,
+                         const std::string& timeseries_file);
+
+/// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
+nlohmann::json metrics_json(const Metrics& metrics);
+
+/// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
+/// `<controller>.csv` per run, `scenario.yaml` (a copy of the scenario file, headed by where it
+/// came from and the --set overrides) and `summary.json`, written last, so a folder with a
+/// summary.json is complete. Every file goes through write_file_atomic.
+class OutputFolder {
+ public:
+  /// Creates `dir` (throws std::runtime_error when it cannot).
+  OutputFolder(std::string dir, const Scenario& scenario);
+
+  /// Writes the run's CSV and adds its entry to the summary; returns that entry, so a caller
+  /// may add to it (e.g. statistics over seeds) before finish().
+  nlohmann::json& add(const std::string& controller, const RunResult& result);
+
+  nlohmann::json& summary() noexcept { return summary_; }
+  const std::string& dir() const noexcept { return dir_; }
+
+  /// Writes scenario.yaml and summary.json.
+  void finish();
+
+ private:
+  std::string dir_;
+  std::string scenario_copy_;
+  nlohmann::json summary_;
+};
+
+}  // namespace robosmc::app

@@ -1,0 +1,36 @@
+#include "app/papers/catalog.hpp"
+
+#include "app/papers/ferrara2015/ferrara2015.hpp"
+#include "app/papers/galicki2015/galicki2015.hpp"
+#include "app/papers/wang2020/wang2020.hpp"
+
+namespace robosmc::app {
+
+const Registry& registry() {
+  static const Registry all = [] {
+    Registry r = Registry::builtin();
+    register_wang2020(r);
+    register_galicki2015(r);
+    register_ferrara2015(r);
+    return r;
+  }();
+  return all;
+}
+
+const std::vector<Reproduction>& reproductions() {
+  static const std::vector<Reproduction> papers = {
+      {"wang2020",
+       "FFOTSMC family with the SPO: SISO axis (§4.1) and 7-DOF arm Table 2 (§4.2)",
+       reproduce_wang2020},
+      {"galicki2015",
+       "Galicki 2015 experiments 1-3 on EDDA (STAND-IN theta), first-order SMC baseline, "
+       "sample-step sweep, differentiator table, verdicts",
+       reproduce_galicki2015},
+      {"ferrara2015",
+       "ISSOSM vs SSOSM vs PD on the COMAU SMART3-S2 stand-in: ||e||_RMS (43) over 10 seeds",
+       reproduce_ferrara2015},
+  };
+  return papers;
+}
+
+}  // namespace robosmc::app

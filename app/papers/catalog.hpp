@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// Everything robosmc knows: the builtin plant and controller types with each paper's, and the
+/// papers' reproductions. Adding a paper = a folder app/papers/<paper>/ (its registration and
+/// reproduction, declared in <paper>.hpp) and one line each in catalog.cpp.
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "app/scenario/registry.hpp"
+
+namespace robosmc::app {
+
+/// Registry::builtin() and every paper's plants and controllers, in a fixed order (builtin,
+/// wang2020, galicki2015, ferrara2015). Built once.
+const Registry& registry();
+
+/// `robosmc reproduce PAPER`: runs the paper's bundled scenarios, prints its table with our numbers
+/// beside the published ones and a verdict per claim. Returns an exit status.
+struct Reproduction {
+  std::string paper;  ///< e.g. "wang2020"
+  std::string description;
+  std::function<int(const std::string& out_dir, std::ostream& out, std::ostream& err)> run;
+};
+const std::vector<Reproduction>& reproductions();
+
+}  // namespace robosmc::app

@@ -1,0 +1,252 @@
+// `robosmc reproduce ferrara2015`: ‖e‖_RMS (43) of PD, SSOSM and ISSOSM on the COMAU stand-in over
+// ten noise seeds, for Table I and Table II gains, held and band-limited noise and the three ṡ(t0)
+// choices of ISSOSM, beside Table III; the ordering verdict; per-joint RMS, end-effector path
+// error, torque chattering; the mechanism numbers of docs/ferrara2015.md.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "app/output/output_folder.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/papers/ferrara2015/ferrara2015.hpp"
+#include "app/scenario/bundled_data.hpp"
+#include "app/scenario/scenario.hpp"
+#include "robosmc/control/suboptimal.hpp"
+#include "robosmc/model/comau_smart3.hpp"
+
+namespace robosmc::app {
+namespace {
+
+constexpr int kSeeds = 10;
+const Vector kLengths = ComauSmart3Params{}.lengths;
+
+struct Sample {  // one run's numbers
+  double rms = NAN, ee_rms = NAN, chattering = NAN;
+  Eigen::Vector3d joint_rms = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d window_rms = Eigen::Vector3d::Constant(NAN);  // [0,t0), [t0,tf], (tf,end]
+};
+
+struct Stats {
+  std::vector<Sample> runs;
+  double mean(double Sample::*f) const {
+    double s = 0.0;
+    for (const auto& r : runs) s += r.*f;
+    return s / double(runs.size());
+  }
+  double sd(double Sample::*f) const {
+    const double m = mean(f);
+    double s = 0.0;
+    for (const auto& r : runs) s += (r.*f - m) * (r.*f - m);
+    return runs.size() > 1 ? std::sqrt(s / double(runs.size() - 1)) : 0.0;
+  }
+  Eigen::Vector3d mean(Eigen::Vector3d Sample::*f) const {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (const auto& r : runs) s += r.*f;
+    return s / double(runs.size());
+  }
+};
+
+Sample measure(const RunResult& result) {
+  Sample s;
+  s.rms = result.metrics.rms_norm;
+  s.chattering = result.metrics.chattering.sum();
+  const Matrix& d = result.log.data;
+  const Eigen::Index n = d.rows();
+  Eigen::Vector3d sq = Eigen::Vector3d::Zero(), win = Eigen::Vector3d::Zero(),
+                  count = Eigen::Vector3d::Zero();
+  double ee = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Vector q(3), qd(3);
+    for (int i = 0; i < 3; ++i) {
+      q[i] = d(k, 1 + 4 * i);
+      qd[i] = d(k, 2 + 4 * i);
+      sq[i] += d(k, 3 + 4 * i) * d(k, 3 + 4 * i);
+    }
+    const Eigen::Vector3d p = comau_smart3_pose(kLengths, q), pd = comau_smart3_pose(kLengths, qd);
+    ee += (p - pd).head<2>().squaredNorm();  // path error in the plane, eq. (29)
+    const double t = d(k, 0);
+    const int w = t < 0.1 - 1e-9 ? 0 : (t <= 2.0 + 1e-9 ? 1 : 2);
+    win[w] += (qd - q).squaredNorm();
+    count[w] += 1.0;
+  }
+  s.joint_rms = (sq / double(n)).cwiseSqrt();
+  s.ee_rms = std::sqrt(ee / double(n));
+  s.window_rms = (win.array() / count.array()).sqrt();
+  return s;
+}
+
+std::string scenario_path(const std::string& file) {
+  return bundled_path("scenarios/ferrara2015/" + file);
+}
+
+const std::vector<std::pair<std::string, double>> kTable3 = {
+    {"pd", 0.016}, {"ssosm", 0.0056}, {"issosm", 0.0037}, {"issosm_zero", 0.0037},
+    {"issosm_fd", 0.0037}};
+
+/// Runs every controller of `file` over `seeds` seeds with `overrides`; keyed by controller name.
+/// With `out_dir`, writes the first seed's runs there as an output folder (summary.json, CSVs,
+/// scenario.yaml), each run's entry carrying ‖e‖_RMS over all seeds and Table III's value.
+std::map<std::string, Stats> run_all(const std::string& file, int seeds,
+                                     std::vector<std::string> overrides,
+                                     const std::vector<std::string>& only = {},
+                                     const std::string& out_dir = "") {
+  std::map<std::string, Stats> stats;
+  std::optional<OutputFolder> folder;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    LoadOptions o;
+    o.overrides = overrides;
+    o.overrides.push_back("seed=" + std::to_string(seed));
+    o.controllers = only;
+    Scenario sc = load_scenario(scenario_path(file), registry(), o);
+    if (seed == 1 && !out_dir.empty()) folder.emplace(out_dir, sc);
+    for (auto& c : sc.controllers) {
+      const RunResult result = sc.simulator.run(*c.controller);
+      stats[c.name].runs.push_back(measure(result));
+      if (seed == 1 && folder) folder->add(c.name, result);
+    }
+  }
+  if (!folder) return stats;
+  for (auto& run : folder->summary()["runs"]) {
+    const Stats& s = stats.at(run["controller"].get<std::string>());
+    run["over_seeds"] = {{"seeds", s.runs.size()},
+                         {"rms_norm_mean", s.mean(&Sample::rms)},
+                         {"rms_norm_sd", s.sd(&Sample::rms)}};
+    for (const auto& [name, value] : kTable3)
+      if (name == run["controller"])
+        run["paper"] = {{"rms_norm", value}, {"source", "Table III (experiment on the real arm)"}};
+  }
+  folder->finish();
+  return stats;
+}
+
+std::string pm(const Stats& s, double Sample::*f, int precision = 4) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << s.mean(f) << " ± " << std::setprecision(2) << s.sd(f);
+  return os.str();
+}
+
+void print_table(const std::string& title, const std::map<std::string, Stats>& stats,
+                 std::ostream& out, std::ostream* csv) {
+  out << "\n" << title << " (" << stats.begin()->second.runs.size() << " seeds, mean ± sd)\n";
+  out << std::left << std::setw(13) << "controller" << std::setw(22) << "||e||_RMS rad"
+      << std::setw(11) << "Table III" << std::setw(30) << "per-joint RMS rad" << std::setw(20)
+      << "EE path RMS mm" << "chattering N·m/s\n";
+  for (const auto& [name, table3] : kTable3) {
+    auto it = stats.find(name);
+    if (it == stats.end()) continue;
+    const Stats& s = it->second;
+    const Eigen::Vector3d j = s.mean(&Sample::joint_rms);
+    std::ostringstream joints;
+    joints << std::setprecision(3) << j[0] << ", " << j[1] << ", " << j[2];
+    out << std::left << std::setw(13) << name << std::setw(22) << pm(s, &Sample::rms)
+        << std::setw(11) << table3 << std::setw(30) << joints.str() << std::setw(20)
+        << std::setprecision(4) << 1e3 * s.mean(&Sample::ee_rms) << std::setprecision(4)
+        << s.mean(&Sample::chattering) << "\n";
+    if (csv)
+      *csv << title << ',' << name << ',' << s.mean(&Sample::rms) << ',' << s.sd(&Sample::rms)
+           << ',' << j[0] << ',' << j[1] << ',' << j[2] << ',' << s.mean(&Sample::ee_rms) << ','
+           << s.mean(&Sample::chattering) << ',' << table3 << '\n';
+  }
+  // the claim: ISSOSM < SSOSM < PD, with the mean difference beyond one sd of each
+  const auto& pd = stats.at("pd");
+  const auto& ss = stats.at("ssosm");
+  auto below = [](const Stats& a, const Stats& b) {
+    return a.mean(&Sample::rms) + a.sd(&Sample::rms) < b.mean(&Sample::rms) - b.sd(&Sample::rms);
+  };
+  out << "  SSOSM < PD: " << (below(ss, pd) ? "holds" : "does not hold");
+  for (const char* v : {"issosm", "issosm_zero", "issosm_fd"}) {
+    const auto& is = stats.at(v);
+    out << "; " << v << " < SSOSM: " << (below(is, ss) ? "holds" : "does not hold");
+  }
+  out << "\n";
+}
+
+}  // namespace
+
+int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
+  try {
+    std::filesystem::create_directories(out_dir);
+    std::ostringstream csv;
+    csv << "case,controller,rms_mean,rms_sd,rms_joint1,rms_joint2,rms_joint3,ee_rms_m,"
+           "chattering,table3\n";
+    out << "Ferrara & Incremona 2015 on the COMAU SMART3-S2 STAND-IN model (NOTES.md §3): t_s = 1 "
+           "ms, t0 = 0.1 s, t_f = 2 s, cubic (0,0,0) -> (pi/6, pi/4, -pi/4) in 2 s (stand-in), "
+           "3 s runs (stand-in), PD kp = 100, kd = 20 on the same inner loop (stand-in).\n"
+           "Table III is the paper's EXPERIMENT; ours are simulations. Ordering verdict: mean + sd "
+           "of the lower below mean - sd of the higher.\n";
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"comau_table1_held_noise.yaml", "Table I gains, held uniform noise (the paper's model)"},
+        {"comau_table1_band_limited_noise.yaml", "Table I gains, band-limited noise (10 rad/s)"},
+        {"comau_table2_held_noise.yaml", "Table II gains, held uniform noise"},
+        {"comau_table2_band_limited_noise.yaml", "Table II gains, band-limited noise (10 rad/s)"},
+    };
+    for (const auto& [file, title] : cases) {
+      // comau_table1_held_noise.yaml -> <out_dir>/table1_held_noise/
+      const std::string folder = out_dir + "/" + file.substr(6, file.size() - 6 - 5);
+      print_table(title, run_all(file, kSeeds, {}, {}, folder), out, &csv);
+    }
+    write_file_atomic(out_dir + "/ferrara2015_rms.csv", csv.str());
+
+    // mechanism 1: no noise at all — the cost of the designed transient
+    out << "\nMechanism: noise-free (Table I), RMS of ||e|| by window [0, t0) | [t0, t_f] | "
+           "(t_f, 3 s]\n";
+    const auto quiet =
+        run_all("comau_table1_held_noise.yaml", 1, {"acceleration_perturbations=[]"});
+    for (const auto& [name, s] : quiet) {
+      const Eigen::Vector3d w = s.mean(&Sample::window_rms);
+      out << "  " << std::left << std::setw(13) << name << " total " << std::setprecision(4)
+          << s.mean(&Sample::rms) << "  windows " << w[0] << " | " << w[1] << " | " << w[2] << "\n";
+    }
+    // mechanism 2: ṡ(t0) as each ISSOSM variant obtained it, and (13) with max|φ̈|
+    out << "\nMechanism: s(t0), sdot(t0) and the (13) margin U_max - bound(F0 = 0 + max|phi''|) per "
+           "joint, seed 1\n";
+    for (const char* noise : {"none", "held", "band"}) {
+      LoadOptions o;
+      if (std::string(noise) == "none") o.overrides = {"acceleration_perturbations=[]"};
+      const std::string file = std::string(noise) == "band" ? "comau_table1_band_limited_noise.yaml"
+                                                            : "comau_table1_held_noise.yaml";
+      Scenario sc = load_scenario(scenario_path(file), registry(), o);
+      for (auto& c : sc.controllers) {
+        auto* sub = dynamic_cast<SuboptimalController*>(c.controller.get());
+        if (!sub || sub->variant() != SuboptimalVariant::integral) continue;
+        sc.simulator.run(*sub);
+        out << "  noise " << std::setw(5) << noise << std::setw(13) << c.name << std::setprecision(3)
+            << " s(t0) = (" << sub->sliding_at_start().transpose() << ")  sdot(t0) = ("
+            << sub->sliding_rate_at_start().transpose() << ")  margin = ("
+            << sub->condition13_margin().transpose() << ")\n";
+      }
+    }
+    // mechanism 3: the noise's derivative, which (13) bounds since w = u̇
+    out << "\nMechanism: |d eta/dt| of the held noise is up to 2 * bound / t_s = (4e4, 1.6e5, 2e5) "
+           "rad/s^3 vs U_max = (630, 2130, 10250); band-limited: <= (400, 1600, 2000)\n";
+
+    // PD gains: the same closed-loop bandwidth and around it
+    out << "\nPD gains (kp = w^2, kd = 2 w), held and band-limited noise, " << kSeeds
+        << " seeds:\n";
+    for (double w : {5.0, 10.0, 20.0, 40.0}) {
+      std::ostringstream kp, kd;
+      kp << "controllers.pd.kp=" << w * w;
+      kd << "controllers.pd.kd=" << 2 * w;
+      const auto held = run_all("comau_table1_held_noise.yaml", kSeeds, {kp.str(), kd.str()}, {"pd"});
+      const auto band =
+          run_all("comau_table1_band_limited_noise.yaml", kSeeds, {kp.str(), kd.str()}, {"pd"});
+      out << "  w = " << std::setw(4) << w << " kp = " << std::setw(6) << w * w << " kd = "
+          << std::setw(4) << 2 * w << "  held " << pm(held.at("pd"), &Sample::rms) << "  band "
+          << pm(band.at("pd"), &Sample::rms) << "\n";
+    }
+    out << "\ntable: " << out_dir << "/ferrara2015_rms.csv; the first seed of each case in "
+        << out_dir << "/table{1,2}_{held,band_limited}_noise/\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "robosmc reproduce ferrara2015: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace robosmc::app

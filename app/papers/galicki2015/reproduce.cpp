@@ -1,0 +1,283 @@
+// `robosmc reproduce galicki2015`: experiments 1–3 of Galicki 2015 (EDDA with the STAND-IN θ),
+// the first-order SMC baseline, the sample-step sweep and the discretization table, with verdicts.
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "app/output/output_folder.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/papers/galicki2015/galicki2015.hpp"
+#include "app/scenario/bundled_data.hpp"
+#include "app/scenario/scenario.hpp"
+
+namespace robosmc::app {
+namespace {
+
+constexpr double kConvergenceBound = 1e-4;  // rad: ‖e‖ below this counts as converged
+constexpr double kSteadyWindow = 2.0;       // s: the last 2 s are the steady state
+
+struct Row {
+  std::string name;
+  bool diverged = false;
+  double diverged_at = NAN;
+  double convergence_time = NAN;  // first t after which ‖e‖ < bound stays; NaN = never
+  double steady_error = NAN;      // max ‖e‖ over the last kSteadyWindow [rad]
+  double max_torque = NAN;        // max |τ_i| [N·m]
+  double chattering = NAN;        // total variation of τ per second over the run, max joint
+  double steady_chattering = NAN; // the same over the steady window [N·m/s]
+  double max_jump = NAN;          // max |τ_k − τ_{k−1}| in the steady window [N·m]
+};
+
+Row evaluate(const std::string& name, const RunResult& res) {
+  Row row;
+  row.name = name;
+  const auto& cols = res.log.columns;
+  const Matrix& d = res.log.data;
+  auto col = [&](const std::string& c) {
+    return Eigen::Index(std::find(cols.begin(), cols.end(), c) - cols.begin());
+  };
+  const Eigen::Index t = col("t"), e1 = col("e_1"), e2 = col("e_2"), u1 = col("tau_1"),
+                     u2 = col("tau_2");
+  if (res.status != RunStatus::ok) {
+    row.diverged = true;
+    row.diverged_at = d.rows() ? d(d.rows() - 1, t) : 0.0;
+    return row;
+  }
+  const double t_end = d(d.rows() - 1, t);
+  row.convergence_time = d(0, t);
+  double steady = 0.0, tmax = 0.0, tv = 0.0, tv_steady = 0.0, jump = 0.0;
+  for (Eigen::Index k = 0; k < d.rows(); ++k) {
+    const double e = std::hypot(d(k, e1), d(k, e2));
+    if (e >= kConvergenceBound) row.convergence_time = k + 1 < d.rows() ? d(k + 1, t) : NAN;
+    tmax = std::max({tmax, std::abs(d(k, u1)), std::abs(d(k, u2))});
+    const bool in_steady = d(k, t) >= t_end - kSteadyWindow;
+    if (in_steady) steady = std::max(steady, e);
+    if (k > 0) {
+      const double j = std::max(std::abs(d(k, u1) - d(k - 1, u1)), std::abs(d(k, u2) - d(k - 1, u2)));
+      tv += j;
+      if (in_steady) {
+        tv_steady += j;
+        jump = std::max(jump, j);
+      }
+    }
+  }
+  row.steady_error = steady;
+  row.max_torque = tmax;
+  row.chattering = res.metrics.chattering.maxCoeff();
+  row.steady_chattering = tv_steady / kSteadyWindow;
+  row.max_jump = jump;
+  return row;
+}
+
+/// Runs a scenario file; with `out_dir`, also writes its summary.json and CSVs there (as
+/// `robosmc run` does), so `robosmc report` can draw the experiment.
+std::vector<Row> run_file(const std::string& file, const std::vector<std::string>& overrides,
+                          const std::vector<std::string>& controllers = {},
+                          const std::string& out_dir = "") {
+  LoadOptions options;
+  options.overrides = overrides;
+  options.controllers = controllers;
+  Scenario sc = load_scenario(file, registry(), options);
+  std::vector<Row> rows;
+  std::optional<OutputFolder> folder;
+  if (!out_dir.empty()) folder.emplace(out_dir, sc);
+  for (auto& c : sc.controllers) {
+    const RunResult result = sc.simulator.run(*c.controller);
+    rows.push_back(evaluate(c.name, result));
+    if (folder) folder->add(c.name, result);
+  }
+  if (folder) folder->finish();
+  return rows;
+}
+
+std::string sci(double v, int p = 2) {
+  if (std::isnan(v)) return "—";
+  std::ostringstream os;
+  os << std::scientific << std::setprecision(p) << v;
+  return os.str();
+}
+std::string fix(double v, int p = 3) {
+  if (std::isnan(v)) return "never";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(p) << v;
+  return os.str();
+}
+
+void print_rows(std::ostream& out, const std::vector<Row>& rows) {
+  out << "| controller | converged at [s] (‖e‖ < 1e-4 rad) | steady ‖e‖ max [rad] | max |τ| [N·m] "
+         "| chattering [N·m/s] | steady chattering [N·m/s] | steady max |Δτ| per sample [N·m] |\n"
+         "|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    if (r.diverged) {
+      out << "| " << r.name << " | DIVERGED at t = " << fix(r.diverged_at, 4)
+          << " s | — | — | — | — | — |\n";
+      continue;
+    }
+    out << "| " << r.name << " | " << fix(r.convergence_time) << " | " << sci(r.steady_error)
+        << " | " << fix(r.max_torque, 1) << " | " << sci(r.chattering) << " | "
+        << sci(r.steady_chattering) << " | " << sci(r.max_jump) << " |\n";
+  }
+}
+
+const Row* find(const std::vector<Row>& rows, const std::string& name) {
+  for (const Row& r : rows)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
+  double m = 0.0, s = 0.0;
+  int n = 0;
+  for (double x : v)
+    if (!std::isnan(x)) {
+      m += x;
+      ++n;
+    }
+  if (n == 0) return "—";
+  m /= n;
+  for (double x : v)
+    if (!std::isnan(x)) s += (x - m) * (x - m);
+  s = n > 1 ? std::sqrt(s / (n - 1)) : 0.0;
+  return (scientific ? sci(m) : fix(m)) + " ± " + (scientific ? sci(s) : fix(s)) +
+         (n < int(v.size()) ? " (" + std::to_string(int(v.size()) - n) + " never)" : "");
+}
+
+}  // namespace
+
+int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
+  const std::string dir = bundled_path("scenarios/galicki2015/");
+  try {
+    out << "# Galicki 2015 — finite-time continuous TSM on EDDA\n\n"
+        << "EDDA with the STAND-IN θ = (1.1030, 2.9362, 0.3658, 1.1712) (NOTES.md §2; the paper "
+           "prints no θ). The paper's gains; h = 1e-4 s (the paper gives no step); RK4 at h/4; "
+           "8 s runs, steady state = the last 2 s. The paper publishes figures only, no numbers.\n\n";
+    std::vector<std::vector<Row>> exp(3);
+    for (int i = 0; i < 2; ++i) {
+      const std::string name = "experiment" + std::to_string(i + 1);
+      exp[i] = run_file(dir + name + ".yaml", {}, {},
+                        (std::filesystem::path(out_dir) / name).string());
+      out << "## Experiment " << i + 1
+          << (i == 0 ? ": D = −2(q − q(0)) − 2q̇\n\n" : ": experiment 1 + 5 sign(q̇)\n\n");
+      print_rows(out, exp[i]);
+      out << "\n";
+    }
+    // experiment 3 over seeds
+    const int seeds = 5;
+    std::vector<std::vector<Row>> noisy;
+    for (int s = 1; s <= seeds; ++s)  // the first seed's run is also written out
+      noisy.push_back(run_file(dir + "experiment3.yaml", {"seed=" + std::to_string(s)}, {},
+                               s == 1 ? (std::filesystem::path(out_dir) / "experiment3").string()
+                                      : std::string()));
+    out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds
+        << " seeds (mean ± sd)\n\n| controller | diverged runs | converged at [s] | steady ‖e‖ "
+           "max [rad] | steady chattering [N·m/s] |\n|---|---|---|---|---|\n";
+    for (std::size_t c = 0; c < noisy[0].size(); ++c) {
+      std::vector<double> tc, ss, ch;
+      int div = 0;
+      for (const auto& run : noisy) {
+        div += run[c].diverged;
+        tc.push_back(run[c].convergence_time);
+        ss.push_back(run[c].steady_error);
+        ch.push_back(run[c].steady_chattering);
+      }
+      out << "| " << noisy[0][c].name << " | " << div << "/" << seeds << " | "
+          << (div == seeds ? "—" : mean_sd(tc, false)) << " | "
+          << (div == seeds ? "—" : mean_sd(ss)) << " | " << (div == seeds ? "—" : mean_sd(ch))
+          << " |\n";
+    }
+    exp[2] = noisy[0];
+    out << "\n";
+
+    // discretizations of the differentiator at h = 1e-4
+    out << "## Differentiator discretization and gains (experiment 1, implicit u_r, h = 1e-4 s)\n\n";
+    std::vector<Row> drows;
+    for (auto [disc, gains] : std::initializer_list<std::pair<const char*, const char*>>{
+             {"implicit", "printed"}, {"implicit", "standard"}, {"explicit", "printed"},
+             {"explicit", "standard"}}) {
+      auto rows = run_file(dir + "experiment1.yaml",
+                           {std::string("controllers.tsm_implicit_diff.differentiator_discretization=") +
+                                disc,
+                            std::string("controllers.tsm_implicit_diff.differentiator_gains=") + gains},
+                           {"tsm_implicit_diff"});
+      rows[0].name = std::string("differentiator ") + disc + ", gains " + gains;
+      drows.push_back(rows[0]);
+    }
+    print_rows(out, drows);
+    out << "\n";
+
+    // the sample-step sweep
+    out << "## Sample-step sweep (experiment 1, 8 s): status / steady ‖e‖ max [rad] / steady "
+           "chattering [N·m/s]\n\n| h [s] | literal, exact | implicit, exact | literal, "
+           "differentiator | implicit, differentiator |\n|---|---|---|---|---|\n";
+    const std::vector<std::string> variants = {"tsm_literal_exact", "tsm_implicit_exact",
+                                               "tsm_literal_diff", "tsm_implicit_diff"};
+    std::vector<double> largest(variants.size(), NAN);
+    for (double h : {1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5}) {
+      std::ostringstream hs;
+      hs << h;
+      auto rows = run_file(dir + "experiment1.yaml", {"sample_time=" + hs.str()},
+                           variants);
+      out << "| " << hs.str();
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        const Row& r = rows[v];
+        const bool ok = !r.diverged && r.steady_error < 1e-3;
+        if (ok && std::isnan(largest[v])) largest[v] = h;
+        out << " | " << (r.diverged ? "diverged at " + fix(r.diverged_at, 4) + " s"
+                                    : (ok ? "ok " : "NOT converged ") + sci(r.steady_error, 1) +
+                                          " / " + sci(r.steady_chattering, 1));
+      }
+      out << " |\n";
+    }
+    out << "\nLargest step that converges (steady ‖e‖ < 1e-3 rad, swept from 1e-3 down): ";
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      out << variants[v] << " " << (std::isnan(largest[v]) ? "none >= 1e-5 s" : sci(largest[v], 0) + " s")
+          << (v + 1 < variants.size() ? "; " : "\n\n");
+
+    // verdicts
+    const Row* i1 = find(exp[0], "tsm_implicit_diff");
+    const Row* l1 = find(exp[0], "tsm_literal_diff");
+    const Row* b1 = find(exp[0], "first_order_smc");
+    const Row* i2 = find(exp[1], "tsm_implicit_diff");
+    const Row* b2 = find(exp[1], "first_order_smc");
+    out << "## Verdicts on the paper's claims (h = 1e-4 s, STAND-IN θ)\n\n";
+    const bool ft = i1 && !i1->diverged && i1->steady_error < kConvergenceBound;
+    out << "- Finite-time convergence (Theorem 2): " << (ft ? "HOLDS" : "DOES NOT HOLD")
+        << " for the implicit u_r: ‖e‖ < 1e-4 rad from t = " << fix(i1->convergence_time)
+        << " s, steady ‖e‖ " << sci(i1->steady_error) << " rad; the LITERAL u_r of (16) "
+        << (l1->diverged ? "DIVERGES at t = " + fix(l1->diverged_at, 4) + " s" : "converges")
+        << " at this step.\n";
+    const bool cf = i1->max_jump < 1e-2 * b1->max_jump;
+    out << "- Continuous, chattering-free torque: " << (cf ? "HOLDS" : "DOES NOT HOLD")
+        << " for the implicit u_r (steady max |Δτ| per sample " << sci(i1->max_jump)
+        << " N·m, steady chattering " << sci(i1->steady_chattering) << " N·m/s vs the relay "
+        << "baseline's " << sci(b1->max_jump) << " N·m and " << sci(b1->steady_chattering)
+        << " N·m/s); the literal u_r has no steady state at this step.\n";
+    const double ratio = i2->steady_error / i1->steady_error;
+    out << "- No degradation at the friction discontinuities (experiment 2): "
+        << (ratio <= 2.0 ? "HOLDS" : "DOES NOT HOLD") << " by the criterion steady ‖e‖ within 2× "
+        << "experiment 1's: " << sci(i2->steady_error) << " vs " << sci(i1->steady_error)
+        << " rad (×" << fix(ratio, 1) << "); baseline " << sci(b2->steady_error) << " rad.\n";
+    std::vector<double> noisy_ss;
+    for (const auto& run : noisy)
+      if (const Row* r = find(run, "tsm_implicit_diff"); r && !r->diverged)
+        noisy_ss.push_back(r->steady_error);
+    double worst = 0.0;
+    for (double x : noisy_ss) worst = std::max(worst, x);
+    out << "- Good performance under 1e−8 noise (experiment 3, differentiator, implicit u_r): "
+        << (noisy_ss.size() == std::size_t(seeds) && worst < 1e-3 ? "HOLDS loosely"
+                                                                  : "DOES NOT HOLD")
+        << ": steady ‖e‖ up to " << sci(worst) << " rad over " << seeds
+        << " seeds, vs " << sci(i1->steady_error) << " rad without noise: 1e−8 rad of noise "
+        << "costs ×" << fix(worst / i1->steady_error, 0) << " in accuracy (L(t) ~ 1e6 amplifies "
+        << "the noise through y2).\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "reproduce galicki2015: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace robosmc::app

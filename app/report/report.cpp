@@ -1,0 +1,255 @@
+#include "app/report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/scenario/exit_status.hpp"
+#include "app/report/figures.hpp"
+#include "app/output/output_folder.hpp"
+#include "robosmc/version.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16 |
+                       static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) out += table[(v >> k) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+std::string number(const nlohmann::json& v, bool fixed = false) {
+  if (!v.is_number()) return "–";
+  std::ostringstream os;
+  if (fixed) {
+    os << std::fixed << std::setprecision(1) << v.get<double>();
+  } else {
+    os << std::scientific << std::setprecision(3) << v.get<double>();
+  }
+  return os.str();
+}
+
+nlohmann::json max_of(const nlohmann::json& a) {
+  nlohmann::json m;
+  for (const auto& v : a)
+    if (v.is_number() && (!m.is_number() || v.get<double>() > m.get<double>())) m = v;
+  return m;
+}
+
+std::string text(const nlohmann::json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+void summary_table(const nlohmann::json& s, std::ostream& os) {
+  os << "<table class=\"summary\"><thead><tr><th>controller</th><th>status</th>"
+        "<th>‖e‖<sub>RMS</sub> [rad]</th><th>max MAE [rad]</th><th>max |e| [rad]</th>"
+        "<th>max final |e| [rad]</th><th>max chattering [N·m/s]</th><th>energy</th>"
+        "<th>saturated [%]</th></tr></thead><tbody>\n";
+  for (const auto& run : s.value("runs", nlohmann::json::array())) {
+    const auto& m = run.value("metrics", nlohmann::json::object());
+    long saturated = 0;
+    for (const auto& v : run.value("saturated_samples", nlohmann::json::array()))
+      if (v.is_number()) saturated = std::max(saturated, v.get<long>());
+    const double samples = std::max(1.0, run.value("samples", 1.0));
+    os << "<tr><td>" << escape(run.value("controller", "")) << "</td><td>"
+       << escape(run.value("status", "")) << "</td><td>" << number(m.value("rms_norm", nlohmann::json()))
+       << "</td><td>" << number(max_of(m.value("mae", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("max_abs", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("final_abs", nlohmann::json::array()))) << "</td><td>"
+       << number(max_of(m.value("chattering", nlohmann::json::array()))) << "</td><td>"
+       << number(m.value("control_energy", nlohmann::json())) << "</td><td>"
+       << number(100.0 * static_cast<double>(saturated) / samples, true) << "</td></tr>\n";
+    if (run.contains("over_seeds") || run.contains("paper")) {
+      os << "<tr class=\"message\"><td colspan=\"9\">";
+      if (run.contains("over_seeds")) {
+        const auto& o = run["over_seeds"];
+        os << "‖e‖<sub>RMS</sub> over " << o.value("seeds", 0) << " seeds: "
+           << number(o.value("rms_norm_mean", nlohmann::json())) << " ± "
+           << number(o.value("rms_norm_sd", nlohmann::json())) << " rad (the row above and the "
+           << "figures are the first seed). ";
+      }
+      if (run.contains("paper")) {
+        const auto& paper = run["paper"];
+        os << "Paper (" << escape(paper.value("source", std::string())) << "): ";
+        if (paper.contains("rms_norm"))
+          os << "‖e‖<sub>RMS</sub> " << number(paper["rms_norm"]) << " rad. ";
+        if (paper.contains("mae")) os << "per-joint MAE marked × in the metrics figure.";
+      }
+      os << "</td></tr>\n";
+    }
+    if (run.contains("message"))
+      os << "<tr class=\"message\"><td colspan=\"9\">" << escape(text(run["message"]))
+         << "</td></tr>\n";
+  }
+  os << "</tbody></table>\n";
+}
+
+// `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
+void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ostream& os) {
+  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape(folder)
+     << "</code>. " << escape(c.value("what", ""))
+     << ". ‖e‖<sub>RMS</sub> and MAE (largest over joints) in rad, chattering (largest over joints) "
+        "in N·m/s, max |τ| in N·m, the share of samples at the torque limit (largest over "
+        "joints).</p>\n<table class=\"summary\"><thead><tr><th>plant</th><th>controller</th>"
+        "<th>status</th><th>‖e‖<sub>RMS</sub></th><th>MAE</th><th>chattering</th><th>max |τ|</th>"
+        "<th>saturated [%]</th></tr></thead><tbody>\n";
+  for (const auto& r : c.value("matrix", nlohmann::json::array())) {
+    const nlohmann::json share = r.value("saturated_share", nlohmann::json());
+    os << "<tr><td>" << escape(r.value("plant", "")) << "</td><td>"
+       << escape(r.value("controller", "")) << "</td><td>" << escape(r.value("status", ""))
+       << "</td><td>" << number(r.value("rms_norm", nlohmann::json())) << "</td><td>"
+       << number(r.value("mae_max", nlohmann::json())) << "</td><td>"
+       << number(r.value("chattering_max", nlohmann::json())) << "</td><td>"
+       << number(r.value("max_abs_tau", nlohmann::json())) << "</td><td>"
+       << (share.is_number() ? number(100.0 * share.get<double>(), true) : "–") << "</td></tr>\n";
+  }
+  os << "</tbody></table>\n<p>Each plant's section below holds its scenario file, which states "
+        "the gain rule and what every controller knows of the plant.</p>\n</section>\n";
+}
+
+void manifest_table(const nlohmann::json& s, std::ostream& os) {
+  os << "<table class=\"manifest\"><tbody>\n";
+  for (const char* key : {"plant", "dof", "sample_time", "duration", "substeps", "integrator"})
+    if (s.contains(key))
+      os << "<tr><th>" << key << (std::string(key) == "sample_time" || std::string(key) == "duration"
+                                      ? " [s]" : "")
+         << "</th><td>" << escape(text(s[key])) << "</td></tr>\n";
+  const nlohmann::json manifest = s.value("manifest", nlohmann::json::object());
+  for (const auto& [key, value] : manifest.items()) {
+    std::string shown = text(value);
+    if (key == "overrides" && value.is_array()) {
+      shown.clear();
+      for (const auto& o : value) shown += (shown.empty() ? "" : ", ") + text(o);
+      if (shown.empty()) shown = "none";
+    }
+    os << "<tr><th>" << escape(key) << "</th><td><code>" << escape(shown) << "</code></td></tr>\n";
+  }
+  os << "</tbody></table>\n";
+}
+
+const char* kStyle = R"(body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1em}
+th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:right}
+th{background:#f2f2f2}
+td:first-child,.manifest td,.manifest th{text-align:left}
+.message td{text-align:left;color:#a00;font-size:90%}
+pre{background:#f7f7f7;padding:0.5em;overflow-x:auto;font-size:85%}
+figure{margin:1em 0}
+figure img{max-width:100%;height:auto;border:1px solid #eee}
+figcaption{font-size:90%;color:#555}
+section{border-top:2px solid #888;margin-top:2em}
+)";
+
+}  // namespace
+
+std::string write_report(const std::string& dir) {
+  const std::vector<std::string> folders = output_folders(dir);
+  if (folders.empty())
+    throw std::invalid_argument(dir + " holds no output folder (no summary.json at or under it)");
+  std::ostringstream os;
+  os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+     << "<title>robosmc report: " << escape(fs::path(dir).filename().string()) << "</title>\n"
+     << "<style>" << kStyle << "</style></head><body>\n"
+     << "<h1>robosmc report</h1>\n<p>Folder <code>" << escape(fs::absolute(dir).string())
+     << "</code>, written by robosmc " << escape(kVersion) << ". " << folders.size()
+     << " output folder" << (folders.size() == 1 ? "" : "s") << ".</p>\n";
+  // robosmc compare's matrix, in this folder or one below it (out/compare under out)
+  std::vector<fs::path> matrices;
+  if (fs::exists(fs::path(dir) / "compare.json")) matrices.push_back(fs::path(dir) / "compare.json");
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_directory() && fs::exists(entry.path() / "compare.json"))
+      matrices.push_back(entry.path() / "compare.json");
+  std::sort(matrices.begin(), matrices.end());
+  for (const auto& file : matrices) {
+    nlohmann::json c;
+    try {
+      std::ifstream(file) >> c;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot read " + file.string() + ": " + e.what());
+    }
+    compare_matrix(c, fs::relative(file.parent_path(), dir).string(), os);
+  }
+  for (const auto& folder : folders) {
+    nlohmann::json s;
+    try {
+      std::ifstream(fs::path(folder) / "summary.json") >> s;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot read " + folder + "/summary.json: " + e.what());
+    }
+    FigureOptions figure_options;
+    figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
+    const std::vector<Figure> figures = write_figures(folder, figure_options);
+    const std::string relative = fs::relative(folder, dir).string();
+    os << "<section>\n<h2>" << escape(s.value("scenario", relative)) << "</h2>\n<p>Folder <code>"
+       << escape(relative) << "</code></p>\n";
+    if (!s.value("description", std::string()).empty())
+      os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+    os << "<h3>Summary</h3>\n";
+    summary_table(s, os);
+    os << "<h3>Scenario and software</h3>\n";
+    manifest_table(s, os);
+    const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
+    if (fs::exists(scenario_copy))
+      os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
+         << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
+    os << "<h3>Figures</h3>\n";
+    for (const auto& f : figures) {
+      os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
+         << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
+         << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
+         << "</code>)</figcaption></figure>\n";
+    }
+    os << "</section>\n";
+  }
+  os << "</body></html>\n";
+  const std::string path = (fs::path(dir) / "report.html").string();
+  write_file_atomic(path, os.str());
+  return path;
+}
+
+}  // namespace robosmc::app

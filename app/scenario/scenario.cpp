@@ -1,0 +1,251 @@
+#include "app/scenario/scenario.hpp"
+
+#include <openssl/evp.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+
+namespace robosmc::app {
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+PerturbationParams perturbation(const YamlNode& node, Eigen::Index n) {
+  PerturbationParams p;
+  const std::string kind = node.string("kind");
+  const std::vector<PerturbationKind> kinds = {
+      PerturbationKind::constant, PerturbationKind::sinusoid, PerturbationKind::uniform,
+      PerturbationKind::gaussian, PerturbationKind::spring_damper};
+  bool found = false;
+  std::string known;
+  for (auto k : kinds) {
+    known += (known.empty() ? "" : ", ") + std::string(to_string(k));
+    if (to_string(k) == kind) {
+      p.kind = k;
+      found = true;
+    }
+  }
+  if (!found) node.fail("kind", "unknown perturbation kind '" + kind + "' (known: " + known + ")");
+  p.amplitude = node.vector("amplitude", n, Vector());
+  p.frequency = node.vector("frequency", n, Vector());
+  p.phase = node.vector("phase", n, Vector());
+  p.stiffness = node.vector("stiffness", n, Vector());
+  p.damping = node.vector("damping", n, Vector());
+  p.bandwidth = node.number("bandwidth", 0.0);
+  p.start_time = node.number("start_time", p.start_time);
+  p.end_time = node.number("end_time", p.end_time);
+  if (auto err = p.validate(n)) node.fail(*err);
+  node.reject_unknown_keys();
+  return p;
+}
+
+SensorParams sensors(const YamlNode& node, Eigen::Index n) {
+  SensorParams s;
+  s.position_noise_std = node.vector("position_noise_std", n, Vector());
+  s.position_noise_bound = node.vector("position_noise_bound", n, Vector());
+  s.velocity_noise_std = node.vector("velocity_noise_std", n, Vector());
+  s.velocity_noise_bound = node.vector("velocity_noise_bound", n, Vector());
+  s.position_quantum = node.number("position_quantum", 0.0);
+  s.velocity_quantum = node.number("velocity_quantum", 0.0);
+  const std::string v = node.string("velocity", "state");
+  if (v == "state") {
+    s.velocity = VelocitySource::state;
+  } else if (v == "backward_difference") {
+    s.velocity = VelocitySource::backward_difference;
+  } else {
+    node.fail("velocity", "expected 'state' or 'backward_difference', got '" + v + "'");
+  }
+  s.delay = static_cast<int>(node.integer("delay", 0));
+  if (auto err = s.validate(n)) node.fail(*err);
+  node.reject_unknown_keys();
+  return s;
+}
+
+std::vector<FigureGroup> figure_groups(const YamlNode& root, const std::set<std::string>& names,
+                                       double duration) {
+  std::vector<FigureGroup> groups;
+  std::set<std::string> seen;
+  for (const YamlNode& g : root.sequence("figures", false)) {
+    FigureGroup group;
+    group.name = g.string("name");
+    if (group.name.empty() ||
+        group.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      g.fail("name", "'" + group.name + "' must be lower-case letters, digits or '_' (it names files)");
+    if (!seen.insert(group.name).second)
+      g.fail("name", "duplicate figure group name '" + group.name + "'");
+    group.title = g.string("title", group.name);
+    if (g.has("controllers")) {
+      for (const YamlNode& c : g.sequence("controllers")) {
+        if (!c.raw().IsScalar()) g.fail("controllers", "expected a list of controller names");
+        const std::string name = c.raw().as<std::string>();
+        if (!names.count(name)) g.fail("controllers", "no controller named '" + name + "'");
+        group.controllers.push_back(name);
+      }
+    }
+    if (g.has("zoom")) {
+      const Vector z = g.list("zoom");
+      if (z.size() != 2 || !(z[0] >= 0.0 && z[0] < z[1] && std::isfinite(z[1])))
+        g.fail("zoom", "expected [begin, end] in seconds with 0 <= begin < end");
+      // a shorter run (--set duration=...) keeps what it has of the window
+      if (z[0] < duration) {
+        group.zoom_begin = z[0];
+        group.zoom_end = std::min(z[1], duration);
+      }
+    }
+    g.reject_unknown_keys();
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+}  // namespace
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned int i = 0; i < length; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
+Scenario load_scenario(const std::string& path, const Registry& registry,
+                       const LoadOptions& options) {
+  Scenario sc;
+  sc.file = path;
+  const std::string text = read_file(path);
+  sc.sha256 = sha256_hex(text);
+  sc.text = text;
+  sc.overrides = options.overrides;
+
+  YAML::Node tree;
+  try {
+    tree = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
+  }
+  if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of scenario keys at the top");
+  for (const auto& o : options.overrides) apply_override(tree, o, path);
+  const YamlNode root(tree, "", path);
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+
+  sc.name = root.string("name");
+  sc.description = root.string("description", "");
+
+  // plant (validated once here; controllers' nominal models are built from the same node)
+  const YamlNode plant_node = root.child("plant");
+  const PlantType& plant_type = registry.plant_type(plant_node);
+  sc.plant = plant_type.type;
+  std::unique_ptr<Plant> plant = registry.make_plant(plant_node, base_dir);
+  plant_node.reject_unknown_keys();
+  const Eigen::Index n = plant->dof();
+  sc.dof = n;
+  sc.plant_name = plant->model().name();
+  sc.has_end_effector = plant->model().has_end_effector();
+
+  JointState x0(n);
+  if (root.has("initial_state")) {
+    const YamlNode init = root.child("initial_state");
+    x0.q = init.vector("q", n, x0.q);
+    x0.qdot = init.vector("qdot", n, x0.qdot);
+    init.reject_unknown_keys();
+  }
+  root.accept("initial_state");
+
+  // timing, randomness, conditions
+  SimulationParams sim;
+  sim.sample_time = root.number("sample_time");
+  sim.duration = root.number("duration");
+  sim.substeps = static_cast<int>(root.integer("substeps", 0));
+  const long seed = root.integer("seed", 1);
+  if (seed < 0) root.fail("seed", "expected a non-negative whole number");
+  sim.seed = static_cast<std::uint64_t>(seed);
+  if (root.has("sensors")) sim.sensors = sensors(root.child("sensors"), n);
+  root.accept("sensors");
+  sim.actuation_delay = static_cast<int>(root.integer("actuation_delay", 0));
+  sim.saturate = root.boolean("saturate", true);
+  for (const auto& d : root.sequence("torque_disturbances", false))
+    sim.torque_disturbances.push_back(perturbation(d, n));
+  for (const auto& a : root.sequence("acceleration_perturbations", false))
+    sim.acceleration_perturbations.push_back(perturbation(a, n));
+  if (root.has("divergence")) {
+    const YamlNode d = root.child("divergence");
+    sim.runaway_position = d.number("position", sim.runaway_position);
+    sim.runaway_velocity = d.number("velocity", sim.runaway_velocity);
+    d.reject_unknown_keys();
+  }
+  root.accept("divergence");
+  if (root.has("metrics")) {
+    const YamlNode m = root.child("metrics");
+    sim.metrics.settling_band = m.number("settling_band", sim.metrics.settling_band);
+    m.reject_unknown_keys();
+  }
+  root.accept("metrics");
+  if (auto err = sim.validate(n)) root.fail(*err);
+
+  // reference, checked against the joint limits
+  const YamlNode traj_node = root.child("trajectory");
+  std::unique_ptr<Trajectory> trajectory = make_trajectory(traj_node, x0.q);
+  traj_node.reject_unknown_keys();
+  if (auto err = check_within_limits(*trajectory, plant->model().q_min(), plant->model().q_max(),
+                                     sim.duration, sim.sample_time))
+    traj_node.fail(Error{"leaves the plant's joint limits: " + err->message});
+
+  // controllers, each with its nominal model
+  std::set<std::string> names;
+  const std::vector<YamlNode> specs = root.sequence("controllers");
+  if (specs.empty()) root.fail("controllers", "expected at least one controller");
+  for (const YamlNode& spec : specs) {
+    const std::string name = spec.string("name", spec.has("type") ? spec.string("type") : "");
+    if (name.empty()) spec.fail("name", "missing key 'name'");
+    if (!names.insert(name).second) spec.fail("name", "duplicate controller name '" + name + "'");
+    if (name.find_first_of("/\\ ") != std::string::npos)
+      spec.fail("name", "'" + name + "' must not contain '/', '\\' or spaces (it names a file)");
+    ControllerContext ctx;
+    ctx.dof = n;
+    ctx.sample_time = sim.sample_time;
+    if (spec.has("model")) {
+      const YamlNode model_node = spec.child("model");
+      const auto build = registry.plant_type(model_node).model;
+      auto probe = build(model_node, base_dir);
+      model_node.reject_unknown_keys();
+      if (probe->dof() != n) model_node.fail("", "the controller's model has a different dof");
+      ctx.nominal_model = [model_node, base_dir, build] { return build(model_node, base_dir); };
+    } else {
+      ctx.nominal_model = [plant_node, base_dir, build = plant_type.model] {
+        return build(plant_node, base_dir);
+      };
+    }
+    auto controller = registry.make_controller(spec, ctx);
+    const bool selected = options.controllers.empty() ||
+                          std::find(options.controllers.begin(), options.controllers.end(), name) !=
+                              options.controllers.end();
+    if (selected) sc.controllers.push_back({name, std::move(controller)});
+  }
+  for (const auto& wanted : options.controllers)
+    if (!names.count(wanted))
+      throw ScenarioError(path + ": --controller " + wanted + ": no controller of that name");
+
+  sc.figures = figure_groups(root, names, sim.duration);
+  root.reject_unknown_keys();
+  if (auto err = sc.simulator.configure(sim, std::move(plant), std::move(trajectory), x0))
+    root.fail(*err);
+  return sc;
+}
+
+}  // namespace robosmc::app

@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// Scenario files: one YAML file describes a plant, a reference trajectory, the sampled-data
+/// conditions (sample time, noise, disturbances, delays, seed) and the controllers to compare.
+/// See docs/scenarios.md for every key. Loading builds and validates everything up front, so a bad
+/// file fails before anything runs or is written.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/scenario/registry.hpp"
+#include "app/scenario/yaml_node.hpp"
+#include "robosmc/control/controller.hpp"
+#include "robosmc/sim/simulator.hpp"
+
+namespace robosmc::app {
+
+struct NamedController {
+  std::string name;  ///< unique within the scenario; names the CSV file
+  std::unique_ptr<Controller> controller;
+};
+
+/// A set of controllers drawn together (scenario key `figures:`); see docs/reports.md.
+struct FigureGroup {
+  std::string name;                      ///< [a-z0-9_]; figure files fig_<name>_*.png
+  std::string title;                     ///< shown in the figure titles
+  std::vector<std::string> controllers;  ///< in drawing order; empty = every controller
+  double zoom_begin = 0.0;  ///< [s] magnified error view over [begin, end] when end > begin;
+  double zoom_end = 0.0;    ///< [s] the end is cut to the duration, a window past it dropped
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string file;    ///< path as given
+  std::string sha256;  ///< of the file's bytes
+  std::string text;    ///< the file's bytes (copied into output folders)
+  std::vector<std::string> overrides;  ///< the --set assignments applied
+  std::string plant;   ///< plant type
+  std::string plant_name;  ///< the model's name
+  Eigen::Index dof = 0;
+  bool has_end_effector = false;
+  Simulator simulator;
+  std::vector<NamedController> controllers;
+  std::vector<FigureGroup> figures;  ///< empty = one figure set of every controller
+};
+
+struct LoadOptions {
+  std::vector<std::string> overrides;    ///< --set key=value
+  std::vector<std::string> controllers;  ///< --controller NAME (empty = all)
+};
+
+/// Reads, validates and builds a scenario whose plants and controllers are types of `registry`
+/// (app/papers/catalog.hpp's registry() has every type robosmc knows). Throws ScenarioError (one
+/// message naming the file, the key, the line where known, and what was expected). The scenario
+/// does not refer to `registry` once built.
+Scenario load_scenario(const std::string& path, const Registry& registry,
+                       const LoadOptions& options = {});
+
+/// Hex SHA-256 of a byte string.
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace robosmc::app

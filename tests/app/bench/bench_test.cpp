@@ -1,0 +1,100 @@
+// `robosmc bench --quick`: every figure is there, finite and positive, and the JSON file holds
+// the same document. The speed itself is never asserted (the machine is shared).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "app/bench/bench.hpp"
+#include "app/scenario/exit_status.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+void expect_positive_finite(const nlohmann::json& entry, const char* key) {
+  ASSERT_TRUE(entry.contains(key)) << entry.dump();
+  const double v = entry[key].get<double>();
+  EXPECT_TRUE(std::isfinite(v) && v > 0.0) << key << " = " << v << " in " << entry.dump();
+}
+
+TEST(BenchCommand, QuickRunWritesEveryFigure) {
+  const test::ScratchDir scratch("bench_test");
+  const fs::path file = scratch / "bench.json";
+  BenchOptions options;
+  options.quick = true;
+  options.json_file = file.string();
+  std::ostringstream out, err;
+  nlohmann::json result;
+  ASSERT_EQ(run_bench(options, out, err, &result), kExitOk) << err.str();
+  EXPECT_TRUE(err.str().empty()) << err.str();
+
+  std::ifstream in(file);
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  fs::remove(file);
+  EXPECT_EQ(j, result);
+  EXPECT_TRUE(j["quick"].get<bool>());
+
+  // every controller of the brief on its paper's plant, FFOTSMCSPO on the Panda twice
+  std::multiset<std::string> expected = {
+      "ffotsmc_spo/siso_axis",    "ffotsmc_spo/panda (7)",    "ffotsmc_spo/panda (7)",
+      "galicki_tsm/edda (2)",     "first_order_smc/edda (2)", "inner_loop_pd/comau_smart3 (3)",
+      "ssosm/comau_smart3 (3)",   "issosm/comau_smart3 (3)",  "pd/panda (7)",
+      "computed_torque/panda (7)"};
+  std::multiset<std::string> got;
+  for (const auto& u : j["update"]) {
+    got.insert(u["controller"].get<std::string>() + "/" + u["plant"].get<std::string>());
+    expect_positive_finite(u, "median_us");
+    expect_positive_finite(u, "max_us");
+    EXPECT_GE(u["max_us"].get<double>(), u["median_us"].get<double>());
+    EXPECT_EQ(u["calls"].get<int>(), j["update_calls"].get<int>());
+    EXPECT_EQ(u.contains("target_met"), u["dof"].get<int>() == 7) << u.dump();
+  }
+  EXPECT_EQ(got, expected);
+  std::set<std::string> memories;
+  for (const auto& u : j["update"])
+    if (u["controller"] == "ffotsmc_spo" && u["dof"] == 7) memories.insert(u["variant"]);
+  EXPECT_EQ(memories.size(), 2u);
+
+  ASSERT_EQ(j["simulation_overhead"].size(), 2u);
+  for (const auto& o : j["simulation_overhead"]) {
+    expect_positive_finite(o, "bare_mujoco_s");
+    expect_positive_finite(o, "robosmc_s");
+    expect_positive_finite(o, "ratio");
+    EXPECT_TRUE(o.contains("target_met"));
+  }
+
+  std::set<std::string> plants;
+  for (const auto& r : j["real_time_factor"]) {
+    plants.insert(r["plant"].get<std::string>());
+    expect_positive_finite(r, "wall_s");
+    expect_positive_finite(r, "real_time_factor");
+    EXPECT_TRUE(r.contains("target_met"));
+  }
+  EXPECT_EQ(plants, (std::set<std::string>{"siso_axis", "edda", "comau_smart3", "planar_arm"}));
+
+  // the table names every figure and says which targets hold
+  const std::string table = out.str();
+  for (const char* word :
+       {"galicki_tsm", "memory: fast (SOE)", "bare s", "comau_smart3", "preemption", "targets: "})
+    EXPECT_NE(table.find(word), std::string::npos) << word << " missing from\n" << table;
+}
+
+TEST(BenchCommand, UnwritableJsonIsBadInput) {
+  BenchOptions options;
+  options.quick = true;
+  options.json_file = "/nonexistent-dir/bench.json";
+  std::ostringstream out, err;
+  EXPECT_EQ(run_bench(options, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("/nonexistent-dir/bench.json"), std::string::npos) << err.str();
+}
+
+}  // namespace
+}  // namespace robosmc::app

@@ -1,0 +1,249 @@
+// `robosmc run` and scenario files: the command-line contract's outputs and its error rules
+// (exit 2, one message naming file, key, line and what was expected, nothing half-written).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/commands.hpp"
+#include "app/output/run_scenario.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/scenario/scenario.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kGood = R"(name: tiny
+description: a two-link arm, PD and computed torque
+plant:
+  type: planar_arm
+  lengths: [1.0, 0.8]
+  masses: [2.0, 1.5]
+  torque_limit: [150, 60]
+  q_min: [-3, -3]
+  q_max: [3, 3]
+initial_state:
+  q: [-1.5, 0.0]
+trajectory:
+  type: cubic
+  q1: [0.0, 1.0]
+  duration: 1.0
+sample_time: 0.001
+duration: 1.2
+seed: 3
+controllers:
+  - name: pd
+    type: pd
+    kp: [400, 200]
+    kd: 20
+  - name: ct
+    type: computed_torque
+)";
+
+class RunCommand : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text, const std::string& name = "scenario.yaml") {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  /// Runs and returns the exit status; `err_` holds the message.
+  int run(const std::string& text, std::vector<std::string> overrides = {}) {
+    RunOptions o;
+    o.scenario = write(text);
+    o.out_dir = (dir_ / "out").string();
+    o.overrides = std::move(overrides);
+    std::ostringstream out, err;
+    const int status = run_scenario(registry(), o, out, err);
+    out_ = out.str();
+    err_ = err.str();
+    return status;
+  }
+
+  /// Replaces the first occurrence of `from` in the good scenario.
+  static std::string edit(const std::string& from, const std::string& to) {
+    std::string s = kGood;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  }
+
+  void expect_bad(const std::string& text, const std::vector<std::string>& fragments) {
+    EXPECT_EQ(run(text), kExitBadInput) << out_;
+    for (const auto& f : fragments) EXPECT_NE(err_.find(f), std::string::npos) << err_;
+    EXPECT_EQ(std::count(err_.begin(), err_.end(), '\n'), 1) << "one message: " << err_;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing may be written on bad input";
+  }
+
+  test::ScratchDir scratch_{"run_test"};
+  const fs::path& dir_ = scratch_.path();
+  std::string out_, err_;
+};
+
+TEST_F(RunCommand, WritesTheSummaryAndOneCsvPerRun) {
+  ASSERT_EQ(run(kGood), kExitOk) << err_;
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["scenario"], "tiny");
+  EXPECT_EQ(s["plant"], "planar_arm(2)");
+  EXPECT_EQ(s["dof"], 2);
+  EXPECT_EQ(s["sample_time"], 0.001);
+  EXPECT_EQ(s["duration"], 1.2);
+  const auto& m = s["manifest"];
+  for (const char* key : {"version", "commit", "scenario_sha256", "compiler", "build_type", "mujoco"})
+    EXPECT_TRUE(m[key].is_string() && !m[key].get<std::string>().empty()) << key;
+  EXPECT_EQ(m["seed"], 3);
+  EXPECT_EQ(m["scenario_sha256"], sha256_hex(kGood));
+  ASSERT_EQ(s["runs"].size(), 2u);
+  for (const auto& r : s["runs"]) {
+    EXPECT_EQ(r["status"], "ok");
+    const auto& mt = r["metrics"];
+    for (const char* key : {"mae", "max_abs", "final_abs", "settling_time", "chattering"})
+      EXPECT_EQ(mt[key].size(), 2u) << key;
+    EXPECT_TRUE(mt["rms_norm"].is_number());
+    EXPECT_TRUE(mt["control_energy"].is_number());
+    EXPECT_EQ(mt["mae_task"].size(), 3u);
+    std::ifstream csv(dir_ / "out" / r["timeseries"].get<std::string>());
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("t,q_1,qd_1,e_1,tau_1,q_2,qd_2,e_2,tau_2", 0), 0u) << header;
+    long rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, 1200);
+  }
+  // computed torque on the exact model tracks far better than PD
+  EXPECT_LT(s["runs"][1]["metrics"]["rms_norm"].get<double>(),
+            0.1 * s["runs"][0]["metrics"]["rms_norm"].get<double>());
+  EXPECT_NE(out_.find("ct "), std::string::npos);
+  // no temporary files left behind
+  for (const auto& e : fs::directory_iterator(dir_ / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+}
+
+TEST_F(RunCommand, SameSeedSameRun) {
+  const std::string noisy = edit("seed: 3", "seed: 3\nsensors:\n  position_noise_std: 0.001");
+  ASSERT_EQ(run(noisy), kExitOk) << err_;
+  std::ifstream a(dir_ / "out" / "pd.csv");
+  const std::string first((std::istreambuf_iterator<char>(a)), {});
+  ASSERT_EQ(run(noisy), kExitOk);
+  std::ifstream b(dir_ / "out" / "pd.csv");
+  const std::string second((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_EQ(first, second);
+}
+
+TEST_F(RunCommand, OverridesAndControllerSelection) {
+  ASSERT_EQ(run(kGood, {"controllers.pd.kp=[50,25]", "duration=0.3", "seed=9"}), kExitOk) << err_;
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["duration"], 0.3);
+  EXPECT_EQ(s["manifest"]["seed"], 9);
+  EXPECT_EQ(s["manifest"]["overrides"].size(), 3u);
+
+  RunOptions o;
+  o.scenario = write(kGood);
+  o.out_dir = (dir_ / "sel").string();
+  o.controllers = {"ct"};
+  std::ostringstream out, err;
+  ASSERT_EQ(run_scenario(registry(), o, out, err), kExitOk);
+  std::ifstream sel(dir_ / "sel" / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(sel)["runs"].size(), 1u);
+  o.controllers = {"nope"};
+  EXPECT_EQ(run_scenario(registry(), o, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("--controller nope"), std::string::npos);
+}
+
+TEST_F(RunCommand, BadOverride) {
+  EXPECT_EQ(run(kGood, {"controllers.nobody.kp=1"}), kExitBadInput);
+  EXPECT_NE(err_.find("no element 'nobody'"), std::string::npos) << err_;
+  EXPECT_EQ(run(kGood, {"no_equals_sign"}), kExitBadInput);
+}
+
+TEST_F(RunCommand, MissingKey) {
+  expect_bad(edit("sample_time: 0.001\n", ""), {"scenario.yaml", "missing key 'sample_time'"});
+}
+
+TEST_F(RunCommand, WrongType) {
+  expect_bad(edit("kd: 20", "kd: fast"), {"scenario.yaml", "line 23", "controllers[0].kd",
+                                          "expected a number or a list of numbers"});
+  expect_bad(edit("masses: [2.0, 1.5]", "masses: [2.0, heavy]"),
+             {"line 6", "plant.masses", "element 1 is not a number"});
+}
+
+TEST_F(RunCommand, WrongLength) {
+  expect_bad(edit("kp: [400, 200]", "kp: [400, 200, 100]"),
+             {"controllers[0].kp", "expected 2 values (one per joint) or one number, got 3"});
+}
+
+TEST_F(RunCommand, ZeroOrNegativeSampleTime) {
+  expect_bad(edit("sample_time: 0.001", "sample_time: 0"), {"sample_time = 0 must be > 0"});
+  expect_bad(edit("sample_time: 0.001", "sample_time: -0.001"), {"sample_time = -0.001 must be > 0"});
+}
+
+TEST_F(RunCommand, InvalidGain) {
+  expect_bad(edit("kd: 20", "kd: -1"), {"scenario.yaml", "line 23", "controllers[0]",
+                                        "kd[0] = -1 must be >= 0"});
+}
+
+TEST_F(RunCommand, UnknownControllerPlantAndKey) {
+  expect_bad(edit("type: computed_torque", "type: magic"),
+             {"controllers[1].type", "unknown controller 'magic'", "known: zero_torque, pd"});
+  expect_bad(edit("type: planar_arm", "type: hovercraft"), {"plant.type", "unknown plant 'hovercraft'"});
+  expect_bad(edit("kd: 20", "kd: 20\n    kpp: 3"), {"controllers[0]", "unknown key 'kpp'"});
+  expect_bad(edit("seed: 3", "seed: 3\nsead: 4"), {"unknown key 'sead'"});
+}
+
+TEST_F(RunCommand, ModelFileMissingOrUnparsable) {
+  const std::string mujoco = edit(
+      "  type: planar_arm\n  lengths: [1.0, 0.8]\n  masses: [2.0, 1.5]\n  torque_limit: [150, 60]\n"
+      "  q_min: [-3, -3]\n  q_max: [3, 3]\n",
+      "  type: mujoco\n  file: robot.xml\n");
+  expect_bad(mujoco, {"plant.file", "robot.xml"});
+  write("<mujoco><worldbody><body", "robot.xml");
+  expect_bad(mujoco, {"plant.file", "robot.xml"});
+}
+
+TEST_F(RunCommand, TrajectoryOutsideTheJointLimits) {
+  expect_bad(edit("q1: [0.0, 1.0]", "q1: [0.0, 3.5]"), {"trajectory", "joint limits", "q[1] = 3.0", "> q_max[1] = 3"});
+}
+
+TEST_F(RunCommand, NotYaml) {
+  expect_bad("name: [unclosed\n", {"scenario.yaml", "not valid YAML"});
+  RunOptions o;
+  o.scenario = (dir_ / "absent.yaml").string();
+  std::ostringstream out, err;
+  EXPECT_EQ(run_scenario(registry(), o, out, err), kExitBadInput);
+  EXPECT_NE(err.str().find("absent.yaml: cannot open"), std::string::npos);
+}
+
+TEST_F(RunCommand, ADivergingControllerDoesNotStopTheOthers) {
+  // a PD with an absurd gain at a coarse step diverges; computed torque still runs
+  const std::string text = edit("kp: [400, 200]", "kp: 1e7") + "divergence:\n  velocity: 1e3\n";
+  std::string s = text;
+  s.replace(s.find("torque_limit: [150, 60]"), 23, "torque_limit: [1e12, 1e12]");
+  ASSERT_EQ(run(s), kExitOk) << err_;
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["runs"][0]["status"], "diverged");
+  EXPECT_EQ(j["runs"][1]["status"], "ok");
+}
+
+TEST(BundledScenarios, AllLoad) {
+  // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job)
+  int count = 0;
+  for (const auto& e : fs::recursive_directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(load_scenario(e.path().string(), registry()));
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
+}  // namespace
+}  // namespace robosmc::app

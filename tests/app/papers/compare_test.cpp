@@ -1,0 +1,94 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/papers/catalog.hpp"
+#include "app/papers/compare.hpp"
+#include "app/scenario/scenario.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the controller families every plant's file must hold (by type)
+const std::set<std::string> kFamilies = {"pd", "computed_torque", "ffotsmc_spo", "galicki_tsm",
+                                         "first_order_smc", "inner_loop_pd", "ssosm", "issosm"};
+
+TEST(CompareCommand, EveryPlantFileLoadsWithEveryFamily) {
+  const auto files = compare_scenarios();
+  ASSERT_EQ(files.size(), 4u);
+  std::set<std::string> plants;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file);
+    const Scenario s = load_scenario(file, registry());  // throws on any bad key or limit violation
+    plants.insert(s.plant);
+    std::set<std::string> types;
+    std::set<std::string> names;
+    for (const auto& c : s.controllers) {
+      types.insert(std::string(c.controller->type()));
+      names.insert(c.name);
+    }
+    EXPECT_EQ(types, kFamilies);
+    EXPECT_TRUE(names.count("FFOTSMCSPO") && names.count("SMCSPO"));
+  }
+  EXPECT_EQ(plants, (std::set<std::string>{"siso_axis", "edda", "comau_smart3", "mujoco"}));
+}
+
+TEST(CompareCommand, MatrixHasAnEntryPerControllerAndFilesAgree) {
+  const test::ScratchDir scratch("compare_test");
+  const fs::path& out = scratch.path();
+  CompareOptions options;
+  options.out_dir = out.string();
+  options.plants = {"siso_axis"};
+  options.report = false;
+  std::ostringstream sout, serr;
+  std::vector<CompareEntry> entries;
+  ASSERT_EQ(run_compare(options, sout, serr, &entries), 0) << serr.str();
+
+  std::string file;
+  for (const auto& f : compare_scenarios())
+    if (fs::path(f).stem() == "siso_axis") file = f;
+  const Scenario s = load_scenario(file, registry());
+  ASSERT_EQ(s.plant, "siso_axis");
+  ASSERT_EQ(entries.size(), s.controllers.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    EXPECT_EQ(entries[i].controller, s.controllers[i].name);
+    EXPECT_NE(sout.str().find(entries[i].controller), std::string::npos);
+    if (entries[i].status == "diverged") continue;
+    // one joint: ||e||_RMS = rms(e) >= mean|e| = MAE (Cauchy-Schwarz)
+    EXPECT_GE(entries[i].rms_norm, entries[i].mae_max) << entries[i].controller;
+    EXPECT_GT(entries[i].max_abs_tau, 0.0);
+  }
+
+  std::ifstream json_file(out / "compare.json");
+  const auto json = nlohmann::json::parse(json_file);
+  ASSERT_EQ(json.at("matrix").size(), entries.size());
+  EXPECT_DOUBLE_EQ(json["matrix"][0]["rms_norm"].get<double>(), entries[0].rms_norm);
+  std::ifstream csv(out / "compare.csv");
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, entries.size() + 1);
+  fs::remove_all(out);
+}
+
+TEST(CompareCommand, UnknownPlantIsBadInput) {
+  CompareOptions options;
+  options.plants = {"no_such_plant"};
+  const test::ScratchDir scratch("compare_bad");
+  options.out_dir = scratch.path().string();
+  std::ostringstream sout, serr;
+  EXPECT_EQ(run_compare(options, sout, serr), 2);
+  EXPECT_NE(serr.str().find("known: comau_smart3"), std::string::npos) << serr.str();
+}
+
+}  // namespace
+}  // namespace robosmc::app
