@@ -41,6 +41,15 @@ add_test(NAME packaging.find_package
                  ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging.find_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
+# The installed robosmc, moved away from its prefix, finds its bundled data (app/scenario/bundled_data.hpp).
+if(TARGET robosmc_cli)
+  add_test(NAME packaging.installed_cli
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/installed_cli -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_install_test.cmake)
+  set_tests_properties(packaging.installed_cli PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+
 # The include direction of the library layers and the app rooms, and a tree that breaks it.
 add_test(NAME layers.include_direction
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
@@ -59,5 +68,7 @@ if(TARGET robosmc_cli)
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)
   robosmc_cli_test(list 0 "computed_torque.*basics/planar2" list)
+  robosmc_cli_test(list_type 0 "kp +100 +N m/rad +> 0.*gravity_compensation +false" list pd)
+  robosmc_cli_test(list_unknown_type_exits_2 2 "no controller or plant type 'pdd' \\(known: zero_torque, pd" list pdd)
   robosmc_cli_test(version 0 "0\\.1\\.0" --version)
 endif()

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 #include "app/cli/commands.hpp"
 #include "app/papers/catalog.hpp"
@@ -42,11 +43,62 @@ void print_list(std::ostream& out) {
   }
 }
 
+// every key of one controller or plant type: the table its factory reads with
+int print_keys(const std::string& type, std::ostream& out, std::ostream& err) {
+  auto table = [&out](const std::string& what, const std::string& description,
+                      const std::vector<KeyDoc>& keys) {
+    out << what << ": " << description << '\n';
+    if (keys.empty()) {
+      out << "  (no keys)\n";
+      return;
+    }
+    std::size_t w_name = 3, w_value = 7, w_unit = 4;
+    for (const auto& k : keys) {
+      w_name = std::max(w_name, k.name.size());
+      w_value = std::max(w_value, k.value.size());
+      w_unit = std::max(w_unit, k.unit.size());
+    }
+    auto row = [&](const std::string& a, const std::string& b, const std::string& c,
+                   const std::string& d) {
+      out << "  " << std::left << std::setw(static_cast<int>(w_name + 2)) << a
+          << std::setw(static_cast<int>(w_value + 2)) << b << std::setw(static_cast<int>(w_unit + 2))
+          << c << d << '\n';
+    };
+    row("key", "default", "unit", "rule");
+    for (const auto& k : keys) row(k.name, k.value, k.unit.empty() ? "-" : k.unit, k.rule);
+    out << "  (a per-joint value is a list with one number per joint, or one number for all)\n";
+  };
+  for (const auto& c : registry().controllers())
+    if (c.type == type) {
+      table("controller " + c.type, c.description, c.keys());
+      out << "  (also: name, and model: a plant node for the controller's own nominal model)\n";
+      return kExitOk;
+    }
+  for (const auto& p : registry().plants())
+    if (p.type == type) {
+      table("plant " + p.type, p.description, p.keys());
+      return kExitOk;
+    }
+  std::string known;
+  for (const auto& c : registry().controllers()) known += (known.empty() ? "" : ", ") + c.type;
+  for (const auto& p : registry().plants()) known += ", " + p.type;
+  err << "robosmc list: no controller or plant type '" << type << "' (known: " << known << ")\n";
+  return kExitBadInput;
+}
+
 void add_list_command(CLI::App& cli, int& exit_code) {
-  auto* cmd = cli.add_subcommand("list", "List the controllers, plants and bundled scenarios");
-  cmd->callback([&exit_code] {
-    print_list(std::cout);
-    exit_code = kExitOk;
+  auto type = std::make_shared<std::string>();
+  auto* cmd = cli.add_subcommand(
+      "list", "List the controllers, plants and bundled scenarios; with TYPE, every key of that "
+              "controller or plant with its default, unit and rule");
+  cmd->add_option("type", *type, "a controller or plant type, e.g. pd or planar_arm");
+  cmd->callback([type, &exit_code] {
+    if (type->empty()) {
+      print_list(std::cout);
+      exit_code = kExitOk;
+    } else {
+      exit_code = print_keys(*type, std::cout, std::cerr);
+    }
   });
 }
 

@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int status = cli.exit(e);
     return status == 0 ? 0 : robosmc::app::kExitBadInput;
+  } catch (const std::exception& e) {  // e.g. no bundled data: one message, not an abort
+    std::cerr << "robosmc: " << e.what() << '\n';
+    return robosmc::app::kExitFailure;
   }
   return exit_code;
 }

@@ -1,5 +1,7 @@
 #include "app/scenario/registry.hpp"
 
+#include "app/scenario/keys.hpp"
+
 #include <filesystem>
 
 #include "robosmc/control/computed_torque.hpp"
@@ -29,47 +31,88 @@ std::string resolve(const std::string& file, const std::string& base_dir) {
 
 // ---- plant builders ----------------------------------------------------------------------------
 
+const std::vector<Key<PlanarArmParams>>& planar_arm_keys() {
+  using P = PlanarArmParams;
+  static const std::vector<Key<P>> keys = {
+      required(Key<P>{"lengths", "m", "> 0; one per link, sets the dof",
+                      [](const YamlNode& node, P& p, Eigen::Index) { p.lengths = node.list("lengths"); },
+                      {}}),
+      required(joint_key("masses", &P::masses, "kg", "> 0")),
+      joint_key("com", &P::com, "m", ">= 0, joint to centre of mass", "half the length"),
+      joint_key("inertia", &P::inertia, "kg m^2", ">= 0, about the centre of mass", "m l^2/12"),
+      joint_key("armature", &P::armature, "kg m^2", ">= 0, added to M_ii", "0"),
+      number_key("gravity", &P::gravity, "m/s^2", ">= 0"),
+      Key<P>{"gravity_direction", "-", "2 numbers (x, y in the arm's plane), normalised",
+             [](const YamlNode& node, P& p, Eigen::Index) {
+               if (node.has("gravity_direction")) {
+                 const Vector g = node.list("gravity_direction");
+                 if (g.size() != 2)
+                   node.fail("gravity_direction", "expected 2 numbers (x, y in the arm's plane)");
+                 p.gravity_direction = g;
+               }
+               node.accept("gravity_direction");
+             },
+             [](const P& p) { return key_text(Vector(p.gravity_direction), ""); }},
+      joint_key("viscous_friction", &P::viscous_friction, "N m s/rad", ">= 0", "0"),
+      joint_key("coulomb_friction", &P::coulomb_friction, "N m", ">= 0", "0"),
+      joint_key("q_min", &P::q_min, "rad", "< q_max; given with q_max", "none (-inf)"),
+      joint_key("q_max", &P::q_max, "rad", "> q_min; given with q_min", "none (+inf)"),
+      joint_key("torque_limit", &P::torque_limit, "N m", "> 0", ".inf"),
+  };
+  return keys;
+}
+
 std::unique_ptr<RobotModel> planar_arm(const YamlNode& node, const std::string&) {
   PlanarArmParams p;
-  p.lengths = node.list("lengths");
-  const Eigen::Index n = p.lengths.size();
-  p.masses = node.vector("masses", n);
-  p.com = node.vector("com", n, Vector());
-  p.inertia = node.vector("inertia", n, Vector());
-  p.armature = node.vector("armature", n, Vector());
-  p.gravity = node.number("gravity", p.gravity);
-  if (node.has("gravity_direction")) {
-    const Vector g = node.list("gravity_direction");
-    if (g.size() != 2) node.fail("gravity_direction", "expected 2 numbers (x, y in the arm's plane)");
-    p.gravity_direction = g;
-  }
-  node.accept("gravity_direction");
-  p.viscous_friction = node.vector("viscous_friction", n, Vector());
-  p.coulomb_friction = node.vector("coulomb_friction", n, Vector());
-  p.q_min = node.vector("q_min", n, Vector());
-  p.q_max = node.vector("q_max", n, Vector());
-  p.torque_limit = node.vector("torque_limit", n, Vector());
+  p.masses = Vector();  // required, like the lengths
+  const Eigen::Index n = node.list("lengths").size();
+  read_keys(node, planar_arm_keys(), p, n);
   if (auto err = p.validate()) node.fail(*err);
   return std::make_unique<PlanarArm>(p);
 }
 
-std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string& base_dir) {
+// the keys of a `mujoco` plant; torque_limit is read once the model's dof is known
+struct MujocoPlantKeys {
+  std::string file;
   MujocoModelOptions options;
-  options.ee_site = node.string("ee_site", options.ee_site);
-  options.ee_body = node.string("ee_body", options.ee_body);
-  const std::string file = resolve(node.string("file"), base_dir);
+  Vector torque_limit;
+};
+
+const std::vector<Key<MujocoPlantKeys>>& mujoco_keys() {
+  using P = MujocoPlantKeys;
+  static const std::vector<Key<P>> keys = {
+      required(string_key("file", &P::file, "an MJCF or URDF file, relative to the scenario's")),
+      Key<P>{"ee_site", "", "the site whose position is the end effector",
+             [](const YamlNode& node, P& p, Eigen::Index) {
+               p.options.ee_site = node.string("ee_site", p.options.ee_site);
+             },
+             [](const P& p) { return p.options.ee_site; }},
+      Key<P>{"ee_body", "", "the body whose origin is the end effector when there is no ee_site",
+             [](const YamlNode& node, P& p, Eigen::Index) {
+               p.options.ee_body = node.string("ee_body", p.options.ee_body);
+             },
+             [](const P& p) { return p.options.ee_body.empty() ? "none" : p.options.ee_body; }},
+      joint_key("torque_limit", &P::torque_limit, "N m", "> 0", "the model's actuator limits"),
+  };
+  return keys;
+}
+
+std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string& base_dir) {
+  MujocoPlantKeys k;
+  const auto& keys = mujoco_keys();
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) keys[i].read(node, k, 0);
+  const std::string file = resolve(k.file, base_dir);
   std::unique_ptr<MujocoModel> model;
   try {
-    model = MujocoModel::load(file, options);
+    model = MujocoModel::load(file, k.options);
   } catch (const std::exception& e) {
     node.fail("file", e.what());
   }
-  if (node.has("torque_limit")) {
-    const Vector limit = node.vector("torque_limit", model->dof());
-    if (auto err = require_positive("torque_limit", limit)) node.fail(*err);
-    model->set_torque_limit(limit);
+  keys.back().read(node, k, model->dof());
+  if (k.torque_limit.size() > 0) {
+    if (auto err = require_positive("torque_limit", k.torque_limit)) node.fail(*err);
+    model->set_torque_limit(k.torque_limit);
   }
-  node.accept("torque_limit");
   return model;
 }
 
@@ -87,21 +130,35 @@ std::unique_ptr<Controller> zero_torque(const YamlNode& node, const ControllerCo
   return configured(std::move(c), err, node);
 }
 
+const std::vector<Key<PdParams>>& pd_keys() {
+  static const std::vector<Key<PdParams>> keys = {
+      joint_key("kp", &PdParams::kp, "N m/rad", "> 0"),
+      joint_key("kd", &PdParams::kd, "N m s/rad", ">= 0"),
+      bool_key("gravity_compensation", &PdParams::gravity_compensation,
+               "add g(q) of the nominal model"),
+  };
+  return keys;
+}
+
 std::unique_ptr<Controller> pd(const YamlNode& node, const ControllerContext& ctx) {
-  PdParams p;
-  p.kp = node.vector("kp", ctx.dof, Vector::Constant(ctx.dof, 100.0));
-  p.kd = node.vector("kd", ctx.dof, Vector::Constant(ctx.dof, 20.0));
-  p.gravity_compensation = node.boolean("gravity_compensation", false);
+  PdParams p = PdParams::defaults(ctx.dof);
+  read_keys(node, pd_keys(), p, ctx.dof);
   auto c = std::make_unique<PdController>();
   auto err = c->configure(p, p.gravity_compensation ? ctx.nominal_model() : nullptr);
   return configured(std::move(c), err, node);
 }
 
+const std::vector<Key<ComputedTorqueParams>>& computed_torque_keys() {
+  static const std::vector<Key<ComputedTorqueParams>> keys = {
+      joint_key("kp", &ComputedTorqueParams::kp, "1/s^2", "> 0"),
+      joint_key("kd", &ComputedTorqueParams::kd, "1/s", ">= 0"),
+  };
+  return keys;
+}
+
 std::unique_ptr<Controller> computed_torque(const YamlNode& node, const ControllerContext& ctx) {
-  ComputedTorqueParams p;
-  // default: ω = 20 rad/s, ζ = 1 on every joint
-  p.kp = node.vector("kp", ctx.dof, Vector::Constant(ctx.dof, 400.0));
-  p.kd = node.vector("kd", ctx.dof, Vector::Constant(ctx.dof, 40.0));
+  ComputedTorqueParams p = ComputedTorqueParams::defaults(ctx.dof);
+  read_keys(node, computed_torque_keys(), p, ctx.dof);
   auto c = std::make_unique<ComputedTorqueController>();
   auto err = c->configure(p, ctx.nominal_model());
   return configured(std::move(c), err, node);
@@ -112,14 +169,20 @@ std::unique_ptr<Controller> computed_torque(const YamlNode& node, const Controll
 Registry Registry::builtin() {
   Registry r;
   r.add(PlantType{"planar_arm", "planar n-link revolute arm with uniform links (analytic, RK4)",
-                  planar_arm, false});
+                  planar_arm, false,
+                  [] { return describe_keys(planar_arm_keys(), PlanarArmParams{}); }});
   r.add(PlantType{"mujoco", "any MJCF or URDF model, simulated by MuJoCo (file: path)",
-                  mujoco_model, true});
-  r.add(ControllerType{"zero_torque", "tau = 0 (for validating a plant model)", zero_torque});
-  r.add(ControllerType{"pd", "joint PD, optional gravity compensation from the nominal model", pd});
+                  mujoco_model, true, [] { return describe_keys(mujoco_keys(), MujocoPlantKeys{}); }});
+  r.add(ControllerType{"zero_torque", "tau = 0 (for validating a plant model)", zero_torque,
+                       [] { return std::vector<KeyDoc>{}; }});
+  r.add(ControllerType{"pd", "joint PD, optional gravity compensation from the nominal model", pd,
+                       [] { return describe_keys(pd_keys(), PdParams::defaults(1)); }});
   r.add(ControllerType{"computed_torque",
                        "inverse dynamics of the nominal model with PD on the acceleration",
-                       computed_torque});
+                       computed_torque, [] {
+                         return describe_keys(computed_torque_keys(),
+                                              ComputedTorqueParams::defaults(1));
+                       }});
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario/keys.hpp"
 #include "app/scenario/yaml_node.hpp"
 #include "robosmc/control/controller.hpp"
 #include "robosmc/model/robot_model.hpp"
@@ -25,6 +26,9 @@ struct PlantType {
   /// Builds the model from the plant node (files resolved against `base_dir`).
   std::function<std::unique_ptr<RobotModel>(const YamlNode&, const std::string& base_dir)> model;
   bool mujoco = false;  ///< simulated with MuJoCo's integrator (else RK4)
+  /// Its keys with their defaults, units and rules (`robosmc list TYPE`): the table the model
+  /// builder reads with (app/scenario/keys.hpp).
+  std::function<std::vector<KeyDoc>()> keys;
 };
 
 // ---- trajectories ------------------------------------------------------------------------------
@@ -53,6 +57,8 @@ struct ControllerType {
   std::string description;
   /// Reads the parameters from `node` (defaults for what is absent) and configures.
   std::function<std::unique_ptr<Controller>(const YamlNode& node, const ControllerContext&)> make;
+  /// Its keys (besides name, type and model) with defaults, units and rules, as for PlantType.
+  std::function<std::vector<KeyDoc>()> keys;
 };
 
 // ---- the registry ------------------------------------------------------------------------------

@@ -22,20 +22,12 @@ std::string read_file(const std::string& path) {
 
 PerturbationParams perturbation(const YamlNode& node, Eigen::Index n) {
   PerturbationParams p;
-  const std::string kind = node.string("kind");
-  const std::vector<PerturbationKind> kinds = {
-      PerturbationKind::constant, PerturbationKind::sinusoid, PerturbationKind::uniform,
-      PerturbationKind::gaussian, PerturbationKind::spring_damper};
-  bool found = false;
-  std::string known;
-  for (auto k : kinds) {
-    known += (known.empty() ? "" : ", ") + std::string(to_string(k));
-    if (to_string(k) == kind) {
-      p.kind = k;
-      found = true;
-    }
-  }
-  if (!found) node.fail("kind", "unknown perturbation kind '" + kind + "' (known: " + known + ")");
+  std::vector<std::pair<std::string_view, PerturbationKind>> kinds;
+  for (auto k : {PerturbationKind::constant, PerturbationKind::sinusoid, PerturbationKind::uniform,
+                 PerturbationKind::gaussian, PerturbationKind::spring_damper})
+    kinds.emplace_back(to_string(k), k);
+  (void)node.string("kind");  // required
+  p.kind = node.enumeration("kind", p.kind, kinds);
   p.amplitude = node.vector("amplitude", n, Vector());
   p.frequency = node.vector("frequency", n, Vector());
   p.phase = node.vector("phase", n, Vector());
@@ -57,14 +49,9 @@ SensorParams sensors(const YamlNode& node, Eigen::Index n) {
   s.velocity_noise_bound = node.vector("velocity_noise_bound", n, Vector());
   s.position_quantum = node.number("position_quantum", 0.0);
   s.velocity_quantum = node.number("velocity_quantum", 0.0);
-  const std::string v = node.string("velocity", "state");
-  if (v == "state") {
-    s.velocity = VelocitySource::state;
-  } else if (v == "backward_difference") {
-    s.velocity = VelocitySource::backward_difference;
-  } else {
-    node.fail("velocity", "expected 'state' or 'backward_difference', got '" + v + "'");
-  }
+  s.velocity = node.enumeration("velocity", s.velocity,
+                                {{"state", VelocitySource::state},
+                                 {"backward_difference", VelocitySource::backward_difference}});
   s.delay = static_cast<int>(node.integer("delay", 0));
   if (auto err = s.validate(n)) node.fail(*err);
   node.reject_unknown_keys();

@@ -58,6 +58,14 @@ void YamlNode::fail(const Error& error) const {
   throw ScenarioError(where(at, "") + m);
 }
 
+void YamlNode::fail_enumeration(const std::string& key, const std::string& word,
+                                const std::vector<std::string_view>& known) const {
+  std::string list;
+  for (std::size_t i = 0; i < known.size(); ++i)
+    list += std::string(i == 0 ? "" : i + 1 == known.size() ? " or " : ", ") + std::string(known[i]);
+  fail(key, "expected " + list + ", got '" + word + "'");
+}
+
 bool YamlNode::has(const std::string& key) const {
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
 }

@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "robosmc/core/error.hpp"
@@ -54,6 +56,24 @@ class YamlNode {
   /// A list of lists of numbers, each of length n (e.g. via points).
   std::vector<Vector> rows(const std::string& key, Eigen::Index n) const;
 
+  /// The enumerator named by the word at `key` (`fallback` when absent), `names` pairing each
+  /// word with its enumerator; an unknown word fails naming the known ones.
+  template <typename E>
+  E enumeration(const std::string& key, E fallback,
+                const std::vector<std::pair<std::string_view, E>>& names) const {
+    if (!has(key)) {
+      accept(key);
+      return fallback;
+    }
+    const std::string word = string(key);
+    std::vector<std::string_view> known;
+    for (const auto& [name, value] : names) {
+      if (word == name) return value;
+      known.push_back(name);
+    }
+    fail_enumeration(key, word, known);
+  }
+
   /// Throws if this map has keys that were never read (lists the known ones).
   void reject_unknown_keys() const;
   /// Marks a key as known without reading it (read elsewhere).
@@ -66,6 +86,8 @@ class YamlNode {
 
  private:
   YAML::Node get(const std::string& key) const;  // throws when missing
+  [[noreturn]] void fail_enumeration(const std::string& key, const std::string& word,
+                                     const std::vector<std::string_view>& known) const;
   std::string where(const YAML::Node& n, const std::string& key) const;
   YAML::Node node_;
   std::string path_;

@@ -1,6 +1,7 @@
 // Ferrara & Incremona 2015: ISSOSM, SSOSM and PD with an inverse-dynamics inner loop: the plants,
 // controllers and reproduction this paper adds to the tool.
 #include "app/papers/ferrara2015/ferrara2015.hpp"
+#include "app/scenario/keys.hpp"
 #include "robosmc/control/inner_loop.hpp"
 #include "robosmc/control/suboptimal.hpp"
 #include "robosmc/model/comau_smart3.hpp"
@@ -10,28 +11,71 @@ namespace robosmc::app {
 namespace {
 
 // the stand-in COMAU SMART3-S2 (NOTES.md §3); every key overrides one stand-in value
+struct ComauKeys {
+  ComauSmart3Params arm;
+  Vector torque_limit;
+};
+
+const std::vector<Key<ComauKeys>>& comau_keys() {
+  using P = ComauKeys;
+  auto arm = [](std::string name, Vector ComauSmart3Params::*member, std::string unit,
+                std::string rule) {
+    Key<ComauSmart3Params> k = joint_key(name, member, std::move(unit), std::move(rule));
+    return Key<P>{k.name, k.unit, k.rule,
+                  [read = k.read](const YamlNode& node, P& p, Eigen::Index n) { read(node, p.arm, n); },
+                  [show = k.show](const P& p) { return show(p.arm); }};
+  };
+  static const std::vector<Key<P>> keys = {
+      arm("lengths", &ComauSmart3Params::lengths, "m", "> 0 (STAND-IN: Smart SiX geometry)"),
+      arm("masses", &ComauSmart3Params::masses, "kg", "> 0 (STAND-IN)"),
+      arm("armature", &ComauSmart3Params::armature, "kg m^2", ">= 0, reflected rotor inertia (STAND-IN)"),
+      arm("viscous_friction", &ComauSmart3Params::viscous_friction, "N m s/rad", ">= 0 (STAND-IN)"),
+      arm("coulomb_friction", &ComauSmart3Params::coulomb_friction, "N m", ">= 0 (STAND-IN)"),
+      Key<P>{"gravity", "m/s^2", ">= 0, in the vertical plane along the paper's -y",
+             [](const YamlNode& node, P& p, Eigen::Index) {
+               p.arm.gravity = node.number("gravity", p.arm.gravity);
+             },
+             [](const P& p) { return key_text(p.arm.gravity); }},
+      joint_key("torque_limit", &P::torque_limit, "N m", "> 0"),
+  };
+  return keys;
+}
+
 std::unique_ptr<RobotModel> comau_smart3(const YamlNode& node, const std::string&) {
-  ComauSmart3Params p;
-  p.lengths = node.vector("lengths", 3, p.lengths);
-  p.masses = node.vector("masses", 3, p.masses);
-  p.armature = node.vector("armature", 3, p.armature);
-  p.viscous_friction = node.vector("viscous_friction", 3, p.viscous_friction);
-  p.coulomb_friction = node.vector("coulomb_friction", 3, p.coulomb_friction);
-  p.gravity = node.number("gravity", p.gravity);
-  PlanarArmParams arm = comau_smart3_params(p);
-  arm.torque_limit = node.vector("torque_limit", 3, Vector());
+  ComauKeys k;
+  read_keys(node, comau_keys(), k, 3);
+  PlanarArmParams arm = comau_smart3_params(k.arm);
+  arm.torque_limit = k.torque_limit;
   if (auto err = arm.validate()) node.fail(*err);
   return std::make_unique<PlanarArm>(arm);
 }
 
-// n̂ of the inner loop (33): nhat_* keys shared by the three controllers
-InnerLoopParams inner_loop(const YamlNode& node) {
-  InnerLoopParams p;
-  p.coriolis_gravity = node.boolean("nhat_coriolis_gravity", p.coriolis_gravity);
-  p.viscous_friction = node.boolean("nhat_viscous_friction", p.viscous_friction);
-  p.static_friction = node.boolean("nhat_static_friction", p.static_friction);
-  p.scale = node.number("nhat_scale", p.scale);
-  return p;
+// n̂ of the inner loop (33): nhat_* keys shared by the three controllers (P has .inner_loop)
+template <typename P>
+std::vector<Key<P>> inner_loop_keys() {
+  auto flag = [](std::string name, bool InnerLoopParams::*member, std::string rule) {
+    return Key<P>{name, "", std::move(rule),
+                  [name, member](const YamlNode& node, P& p, Eigen::Index) {
+                    p.inner_loop.*member = node.boolean(name, p.inner_loop.*member);
+                  },
+                  [member](const P& p) { return std::string(p.inner_loop.*member ? "true" : "false"); }};
+  };
+  return {flag("nhat_coriolis_gravity", &InnerLoopParams::coriolis_gravity,
+               "n_hat includes C(q, q') q' + g(q), eq. (33)"),
+          flag("nhat_viscous_friction", &InnerLoopParams::viscous_friction, "n_hat includes F_v q'"),
+          flag("nhat_static_friction", &InnerLoopParams::static_friction,
+               "n_hat includes F_s sgn(q') (left out, as in the paper)"),
+          Key<P>{"nhat_scale", "-", "finite, n_hat = nhat_scale x (the terms above)",
+                 [](const YamlNode& node, P& p, Eigen::Index) {
+                   p.inner_loop.scale = node.number("nhat_scale", p.inner_loop.scale);
+                 },
+                 [](const P& p) { return key_text(p.inner_loop.scale); }}};
+}
+
+template <typename P>
+std::vector<Key<P>> with_inner_loop(std::vector<Key<P>> keys) {
+  for (auto& k : inner_loop_keys<P>()) keys.push_back(std::move(k));
+  return keys;
 }
 
 std::unique_ptr<Controller> configured(std::unique_ptr<Controller> c, MaybeError err,
@@ -40,60 +84,64 @@ std::unique_ptr<Controller> configured(std::unique_ptr<Controller> c, MaybeError
   return c;
 }
 
+const std::vector<Key<InnerLoopPdParams>>& inner_loop_pd_keys() {
+  using P = InnerLoopPdParams;
+  static const std::vector<Key<P>> keys = with_inner_loop<P>({
+      joint_key("kp", &P::kp, "1/s^2", "> 0"),
+      joint_key("kd", &P::kd, "1/s", ">= 0"),
+      bool_key("feedforward", &P::feedforward, "include q''_d in u"),
+  });
+  return keys;
+}
+
 std::unique_ptr<Controller> inner_loop_pd(const YamlNode& node, const ControllerContext& ctx) {
-  InnerLoopPdParams p;
-  // default: a double pole at -10 rad/s, the bandwidth m = 10 of Table I's sliding surfaces
-  p.kp = node.vector("kp", ctx.dof, Vector::Constant(ctx.dof, 100.0));
-  p.kd = node.vector("kd", ctx.dof, Vector::Constant(ctx.dof, 20.0));
-  p.feedforward = node.boolean("feedforward", p.feedforward);
-  p.inner_loop = inner_loop(node);
+  InnerLoopPdParams p = InnerLoopPdParams::defaults(ctx.dof);
+  read_keys(node, inner_loop_pd_keys(), p, ctx.dof);
   auto c = std::make_unique<InnerLoopPdController>();
   auto err = c->configure(p, ctx.nominal_model());
   return configured(std::move(c), err, node);
 }
 
-template <typename E>
-E choice(const YamlNode& node, const std::string& key, E fallback,
-         std::initializer_list<std::pair<const char*, E>> options) {
-  if (!node.has(key)) return fallback;
-  const std::string v = node.string(key);
-  std::string known;
-  for (const auto& [name, value] : options) {
-    if (v == name) return value;
-    known += (known.empty() ? "" : ", ") + std::string(name);
-  }
-  node.fail(key, "unknown value '" + v + "' (known: " + known + ")");
+const std::vector<Key<SuboptimalParams>>& suboptimal_keys() {
+  using P = SuboptimalParams;
+  static const std::vector<Key<P>> keys = with_inner_loop<P>({
+      joint_key("m", &P::m, "1/s", "> 0, s = m e + e' (36)"),
+      joint_key("alpha_star", &P::alpha_star, "-", "in (0, 1] and < 3 g1/g2"),
+      joint_key("u_max", &P::u_max, "rad/s^3", "> 0, U_max"),
+      joint_key("perturbation_bound", &P::perturbation_bound, "rad/s^3",
+                "> 0, F0 for checking (13) at configure", "not checked"),
+      number_key("g1", &P::g1, "-", "> 0, G1"),
+      number_key("g2", &P::g2, "-", ">= g1, G2"),
+      number_key("t0", &P::t0, "s", ">= 0, start of the algorithm (u = 0 before)"),
+      number_key("tf", &P::tf, "s", "> t0, ISSOSM: end of the transient phi"),
+      enum_key("peak_detection", &P::peak_detection,
+               {{"derivative_sign", PeakDetection::derivative_sign},
+                {"sample_difference", PeakDetection::sample_difference}}),
+      joint_key("dead_band", &P::dead_band, "rad/s", ">= 0, sample_difference dead band", "0"),
+      joint_key("lipschitz", &P::lipschitz, "rad/s^3", "> 0, the differentiator's L", "2 u_max"),
+      enum_key("differentiator", &P::discretization,
+               {{"implicit_euler", DifferentiatorDiscretization::implicit_euler},
+                {"explicit_euler", DifferentiatorDiscretization::explicit_euler}}),
+      enum_key("sdot_start", &P::sdot_start,
+               {{"differentiator", SlidingRateAtStart::differentiator},
+                {"zero", SlidingRateAtStart::zero},
+                {"finite_difference", SlidingRateAtStart::finite_difference}},
+               "s'(t0)"),
+  });
+  return keys;
 }
 
 std::unique_ptr<Controller> suboptimal(const YamlNode& node, const ControllerContext& ctx,
                                        SuboptimalVariant variant) {
-  const Eigen::Index n = ctx.dof;
-  SuboptimalParams p = SuboptimalParams::uniform(n);  // Table I's joint-1 values on every joint
-  p.m = node.vector("m", n, p.m);
-  p.alpha_star = node.vector("alpha_star", n, p.alpha_star);
-  p.u_max = node.vector("u_max", n, p.u_max);
-  p.perturbation_bound = node.vector("perturbation_bound", n, Vector());
-  p.g1 = node.number("g1", p.g1);
-  p.g2 = node.number("g2", p.g2);
-  p.t0 = node.number("t0", p.t0);
-  p.tf = node.number("tf", p.tf);
-  p.peak_detection = choice(node, "peak_detection", p.peak_detection,
-                            {{"derivative_sign", PeakDetection::derivative_sign},
-                             {"sample_difference", PeakDetection::sample_difference}});
-  p.dead_band = node.vector("dead_band", n, Vector());
-  p.lipschitz = node.vector("lipschitz", n, Vector());
-  p.discretization =
-      choice(node, "differentiator", p.discretization,
-             {{"implicit_euler", DifferentiatorDiscretization::implicit_euler},
-              {"explicit_euler", DifferentiatorDiscretization::explicit_euler}});
-  p.sdot_start = choice(node, "sdot_start", p.sdot_start,
-                        {{"differentiator", SlidingRateAtStart::differentiator},
-                         {"zero", SlidingRateAtStart::zero},
-                         {"finite_difference", SlidingRateAtStart::finite_difference}});
-  p.inner_loop = inner_loop(node);
+  SuboptimalParams p = SuboptimalParams::uniform(ctx.dof);  // Table I's joint-1 values
+  read_keys(node, suboptimal_keys(), p, ctx.dof);
   auto c = std::make_unique<SuboptimalController>(variant);
   auto err = c->configure(p, ctx.nominal_model(), ctx.sample_time);
   return configured(std::move(c), err, node);
+}
+
+std::vector<KeyDoc> suboptimal_docs() {
+  return describe_keys(suboptimal_keys(), SuboptimalParams::uniform(1));
 }
 
 }  // namespace
@@ -102,20 +150,23 @@ void register_ferrara2015(Registry& registry) {
   registry.add(PlantType
       {"comau_smart3",
        "COMAU SMART3-S2, 3 vertical-plane joints, STAND-IN parameters (Ferrara 2015; RK4)",
-       comau_smart3, false});
+       comau_smart3, false, [] { return describe_keys(comau_keys(), ComauKeys{}); }});
   registry.add(ControllerType
       {"inner_loop_pd", "PD on the inverse-dynamics inner loop tau = B u + n_hat (Ferrara 2015)",
-       inner_loop_pd});
+       inner_loop_pd,
+       [] { return describe_keys(inner_loop_pd_keys(), InnerLoopPdParams::defaults(1)); }});
   registry.add(ControllerType
       {"ssosm", "Suboptimal 2-sliding mode on the inner loop, u = int w (Ferrara 2015, Sec. II-B)",
        [](const YamlNode& node, const ControllerContext& ctx) {
          return suboptimal(node, ctx, SuboptimalVariant::plain);
-       }});
+       },
+       suboptimal_docs});
   registry.add(ControllerType
       {"issosm", "Integral Suboptimal 2-SM, Sigma = s - phi (Ferrara 2015, Sec. III)",
        [](const YamlNode& node, const ControllerContext& ctx) {
          return suboptimal(node, ctx, SuboptimalVariant::integral);
-       }});
+       },
+       suboptimal_docs});
 }
 
 }  // namespace robosmc::app

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/papers/wang2020/wang2020.hpp"
+#include "app/scenario/keys.hpp"
 #include "robosmc/control/ffotsmc_spo.hpp"
 #include "robosmc/model/siso_axis.hpp"
 
@@ -11,13 +12,65 @@ namespace robosmc::app {
 
 namespace {
 
+const std::vector<Key<SisoAxisParams>>& siso_axis_keys() {
+  using P = SisoAxisParams;
+  static const std::vector<Key<P>> keys = {
+      number_key("mass", &P::mass, "kg m^2", "> 0 (m of eq. (36))"),
+      number_key("damping", &P::damping, "kg m^2/s", ">= 0 (c of eq. (36))"),
+      number_key("torque_limit", &P::torque_limit, "N m", "> 0, .inf for none"),
+  };
+  return keys;
+}
+
 std::unique_ptr<RobotModel> siso_axis(const YamlNode& node, const std::string&) {
   SisoAxisParams p;
-  p.mass = node.number("mass", p.mass);
-  p.damping = node.number("damping", p.damping);
-  p.torque_limit = node.number("torque_limit", p.torque_limit);
+  read_keys(node, siso_axis_keys(), p, 1);
   if (auto err = p.validate()) node.fail(*err);
   return std::make_unique<SisoAxis>(p);
+}
+
+std::string preset_words() {
+  std::string words;
+  for (auto k : kWangPresets) words += (words.empty() ? "" : ", ") + std::string(k);
+  return words;
+}
+
+// the keys after `preset`, whose defaults are the preset's (FFOTSMCSPO when absent)
+const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
+  using P = FfotsmcSpoParams;
+  static const std::vector<Key<P>> keys = {
+      joint_key("beta", &P::beta, "-", "in (0.5, 1], order of the reaching law (Table 1)"),
+      joint_key("alpha", &P::alpha, "-", "in (0, 1], order of the surface (Table 1)"),
+      joint_key("r1", &P::r1, "-", "in (0, 1], terminal exponent of the surface (Table 1)"),
+      joint_key("r2", &P::r2, "-", "in (0, 1], exponent of the reaching law (Table 1)"),
+      joint_key("lambda1", &P::lambda1, "1/s^alpha", "> 0, surface slope"),
+      joint_key("eta", &P::eta, "1/s", "> 0, eq. (14) and the SPO"),
+      joint_key("k1", &P::k1, "1/s^beta", "> 0"),
+      joint_key("k2", &P::k2, "", "> 0"),
+      joint_key("k3", &P::k3, "rad/s^2", "> 0, switching gain"),
+      joint_key("m_o", &P::m_o, "kg m^2", "> 0, M_o (identified inertia)"),
+      joint_key("c_o", &P::c_o, "N m s/rad", ">= 0, C_o (identified damping)"),
+      joint_key("g1", &P::g1, "rad/s", "> 0, SPO gain", "STAND-IN 10 eta^2 epsilon0"),
+      joint_key("g2", &P::g2, "rad/s^2", "> 0, SPO gain", "STAND-IN 4 eta^2 g1"),
+      joint_key("epsilon0", &P::epsilon0, "rad", "> 0, SPO boundary layer", "STAND-IN 1e-3"),
+      joint_key("torque_limit", &P::torque_limit, "N m", "> 0, the command is clipped to it"),
+      enum_key("spo_method", &P::spo_method,
+               {{"exact", SpoMethod::exact}, {"explicit_euler", SpoMethod::explicit_euler}},
+               "the SPO's discretization"),
+      enum_key("spo_feed", &P::spo_feed,
+               {{"hold", SpoFeed::hold}, {"linear", SpoFeed::linear},
+                {"quadratic", SpoFeed::quadratic}},
+               "the SPO's input between samples"),
+      integer_key("spo_substeps", &P::spo_substeps, "", ">= 1, SPO steps per sample"),
+      enum_key("memory", &P::memory,
+               {{"window", FractionalMemory::window}, {"full", FractionalMemory::full},
+                {"fast", FractionalMemory::fast}},
+               "the fractional operators' memory: the paper's (35) window, full GL, SOE"),
+      integer_key("window_terms", &P::window_terms, "samples", ">= 1, N of the window", 1L),
+      number_key("memory_duration", &P::memory_duration, "s", "> 0, history full/fast are sized for"),
+      number_key("fast_tolerance", &P::fast_tolerance, "-", "> 0, relative error of fast"),
+  };
+  return keys;
 }
 
 std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerContext& ctx) {
@@ -29,56 +82,19 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
   } catch (const std::invalid_argument& e) {
     node.fail("preset", e.what());
   }
-  p.beta = node.vector("beta", n, p.beta);
-  p.alpha = node.vector("alpha", n, p.alpha);
-  p.r1 = node.vector("r1", n, p.r1);
-  p.r2 = node.vector("r2", n, p.r2);
-  p.lambda1 = node.vector("lambda1", n, p.lambda1);
-  p.eta = node.vector("eta", n, p.eta);
-  p.k1 = node.vector("k1", n, p.k1);
-  p.k2 = node.vector("k2", n, p.k2);
-  p.k3 = node.vector("k3", n, p.k3);
-  p.m_o = node.vector("m_o", n, p.m_o);
-  p.c_o = node.vector("c_o", n, p.c_o);
-  p.g1 = node.vector("g1", n, Vector());
-  p.g2 = node.vector("g2", n, Vector());
-  p.epsilon0 = node.vector("epsilon0", n, Vector());
-  p.torque_limit = node.vector("torque_limit", n, Vector());
-  const std::string method = node.string("spo_method", "exact");
-  if (method == "exact")
-    p.spo_method = SpoMethod::exact;
-  else if (method == "explicit_euler")
-    p.spo_method = SpoMethod::explicit_euler;
-  else
-    node.fail("spo_method", "expected exact or explicit_euler, got '" + method + "'");
-  const std::string feed = node.string("spo_feed", "quadratic");
-  if (feed == "hold")
-    p.spo_feed = SpoFeed::hold;
-  else if (feed == "linear")
-    p.spo_feed = SpoFeed::linear;
-  else if (feed == "quadratic")
-    p.spo_feed = SpoFeed::quadratic;
-  else
-    node.fail("spo_feed", "expected hold, linear or quadratic, got '" + feed + "'");
-  p.spo_substeps = static_cast<int>(node.integer("spo_substeps", 1));
-  const std::string memory = node.string("memory", "window");
-  if (memory == "window")
-    p.memory = FractionalMemory::window;
-  else if (memory == "full")
-    p.memory = FractionalMemory::full;
-  else if (memory == "fast")
-    p.memory = FractionalMemory::fast;
-  else
-    node.fail("memory", "expected window, full or fast, got '" + memory + "'");
-  const long terms = node.integer("window_terms", 50);
-  if (terms < 1) node.fail("window_terms", "must be >= 1");
-  p.window_terms = static_cast<std::size_t>(terms);
-  p.memory_duration = node.number("memory_duration", p.memory_duration);
-  p.fast_tolerance = node.number("fast_tolerance", p.fast_tolerance);
+  read_keys(node, ffotsmc_spo_keys(), p, n);
   p.sample_time = ctx.sample_time;
   auto c = std::make_unique<FfotsmcSpoController>();
   if (auto err = c->configure(p)) node.fail(*err);
   return c;
+}
+
+std::vector<KeyDoc> ffotsmc_spo_docs() {
+  std::vector<KeyDoc> docs = {{"preset", "FFOTSMCSPO", "", "one of " + preset_words() +
+                                                            "; sets beta, alpha, r1, r2"}};
+  for (auto& d : describe_keys(ffotsmc_spo_keys(), FfotsmcSpoParams::preset("FFOTSMCSPO", 1)))
+    docs.push_back(std::move(d));
+  return docs;
 }
 
 }  // namespace
@@ -86,12 +102,13 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
 void register_wang2020(Registry& registry) {
   registry.add(PlantType{"siso_axis",
                          "Wang 2020 eq. (36): m x'' + c x' = tau + d, one axis (analytic, RK4)",
-                         siso_axis, false});
+                         siso_axis, false,
+                         [] { return describe_keys(siso_axis_keys(), SisoAxisParams{}); }});
   registry.add(ControllerType
       {"ffotsmc_spo",
        "Wang 2020 eq. (27) with the SPO; preset SMCSPO | TSMCSPO | FOSMCSPO | FOTSMCSPO | "
        "FFOTSMCSPO (default)",
-       ffotsmc_spo});
+       ffotsmc_spo, ffotsmc_spo_docs});
 }
 
 }  // namespace robosmc::app

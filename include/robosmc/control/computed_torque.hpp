@@ -17,6 +17,11 @@
 namespace robosmc {
 
 struct ComputedTorqueParams {
+  /// The tool's defaults: ω = 20 rad/s, ζ = 1 on every joint (kp = ω², kd = 2ζω).
+  static ComputedTorqueParams defaults(Eigen::Index dof) {
+    return {Vector::Constant(dof, 400.0), Vector::Constant(dof, 40.0)};
+  }
+
   Vector kp;  ///< acceleration-level proportional gains [1/s²], > 0
   Vector kd;  ///< acceleration-level derivative gains [1/s], >= 0
 

@@ -58,6 +58,15 @@ class InnerLoopController : public Controller {
 /// K_d = 20 s⁻¹ (a double pole at −10 rad/s) matches the bandwidth m_i = 10 s⁻¹ of the sliding
 /// surfaces s = m e + ė of Table I.
 struct InnerLoopPdParams {
+  /// The tool's defaults: a double pole at −10 rad/s (kp = 100, kd = 20, the bandwidth m = 10
+  /// of Ferrara's Table I sliding surfaces) on every joint, with feed-forward.
+  static InnerLoopPdParams defaults(Eigen::Index dof) {
+    InnerLoopPdParams p;
+    p.kp = Vector::Constant(dof, 100.0);
+    p.kd = Vector::Constant(dof, 20.0);
+    return p;
+  }
+
   Vector kp;                    ///< [1/s²] per joint, > 0
   Vector kd;                    ///< [1/s] per joint, >= 0
   bool feedforward = true;      ///< include q̈_d in u

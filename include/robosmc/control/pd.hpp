@@ -21,6 +21,12 @@
 namespace robosmc {
 
 struct PdParams {
+  /// The tool's defaults: kp = 100, kd = 20 on every joint (ω = 10 rad/s, ζ = 1 on a unit
+  /// inertia), no gravity compensation.
+  static PdParams defaults(Eigen::Index dof) {
+    return {Vector::Constant(dof, 100.0), Vector::Constant(dof, 20.0), false};
+  }
+
   Vector kp;                          ///< proportional gains per joint [N·m/rad], > 0
   Vector kd;                          ///< derivative gains per joint [N·m·s/rad], >= 0
   bool gravity_compensation = false;  ///< add ĝ(q) of the controller's model
