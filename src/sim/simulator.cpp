@@ -29,6 +29,12 @@ MaybeError optional_size(std::string_view name, const Vector& v, Eigen::Index n)
 
 std::string_view to_string(RunStatus s) noexcept { return s == RunStatus::ok ? "ok" : "diverged"; }
 
+std::optional<Eigen::Index> RunLog::column(std::string_view name) const {
+  for (std::size_t j = 0; j < columns.size(); ++j)
+    if (columns[j] == name) return static_cast<Eigen::Index>(j);
+  return std::nullopt;
+}
+
 MaybeError SensorParams::validate(Eigen::Index dof) const {
   return first_error(optional_size("sensors.position_noise_std", position_noise_std, dof),
                      optional_size("sensors.position_noise_bound", position_noise_bound, dof),

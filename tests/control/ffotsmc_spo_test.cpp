@@ -213,11 +213,8 @@ TEST(FfotsmcSpo, TruthSignalIsThePerturbationTheObserverEstimates) {
   ASSERT_FALSE(s.configure(sim, std::make_unique<AnalyticPlant>(std::make_unique<SisoAxis>(SisoAxisParams{})),
                            std::make_unique<ConstantTrajectory>(hold), JointState(1)));
   const RunResult r = s.run(c);
-  const auto col = [&r](const std::string& name) {
-    return std::find(r.log.columns.begin(), r.log.columns.end(), name) - r.log.columns.begin();
-  };
-  const Eigen::Index psi = col("psi_1"), psi_hat = col("psi_hat_1");
-  ASSERT_LT(psi, r.log.data.cols());
+  ASSERT_TRUE(r.log.column("psi_1") && r.log.column("psi_hat_1"));
+  const Eigen::Index psi = *r.log.column("psi_1"), psi_hat = *r.log.column("psi_hat_1");
   double sum2 = 0.0;
   Eigen::Index count = 0;
   for (Eigen::Index k = 0; k < r.log.data.rows(); ++k) {

@@ -61,9 +61,8 @@ TEST(FirstOrderSmc, ReachesTheSurfaceAndChatters) {
   app::Scenario sc = app::load_scenario(file, app::registry(), options);
   const RunResult res = sc.simulator.run(*sc.controllers[0].controller);
   ASSERT_EQ(res.status, RunStatus::ok);
-  const auto& cols = res.log.columns;
-  const auto s1 = std::find(cols.begin(), cols.end(), "s_1") - cols.begin();
-  const auto tau1 = std::find(cols.begin(), cols.end(), "tau_1") - cols.begin();
+  ASSERT_TRUE(res.log.column("s_1") && res.log.column("tau_1"));
+  const Eigen::Index s1 = *res.log.column("s_1"), tau1 = *res.log.column("tau_1");
   const Matrix& d = res.log.data;
   double late_s = 0.0, late_jump = 0.0;
   for (Eigen::Index k = d.rows() / 2; k < d.rows(); ++k) {

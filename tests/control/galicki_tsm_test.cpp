@@ -154,8 +154,8 @@ TEST(GalickiTsm, ExperimentOneClosedLoop) {
   const RunResult implicit = sc.simulator.run(*sc.controllers[1].controller);
   ASSERT_EQ(implicit.status, RunStatus::ok);
   EXPECT_LT(implicit.metrics.final_abs.maxCoeff(), 1e-5);
-  const auto& cols = implicit.log.columns;
-  const auto tau1 = std::find(cols.begin(), cols.end(), "tau_1") - cols.begin();
+  ASSERT_TRUE(implicit.log.column("tau_1"));
+  const Eigen::Index tau1 = *implicit.log.column("tau_1");
   const Matrix& d = implicit.log.data;
   double max_jump = 0.0;
   for (Eigen::Index k = d.rows() / 2; k < d.rows(); ++k)

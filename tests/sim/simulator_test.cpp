@@ -88,6 +88,31 @@ TEST(Simulator, ZeroOrderHoldOfAConstantTorqueIsExact) {
   }
 }
 
+TEST(RunLog, ColumnIsTheIndexOfANameOrNone) {
+  RunLog log;
+  log.columns = {"t", "q_1", "qd_1", "e_1", "tau_1", "measured_q_1"};
+  EXPECT_EQ(log.column("t"), Eigen::Index{0});
+  EXPECT_EQ(log.column("tau_1"), Eigen::Index{4});
+  EXPECT_EQ(log.column("measured_q_1"), Eigen::Index{5});
+  EXPECT_EQ(log.column("tau_2"), std::nullopt);  // absent
+  EXPECT_EQ(log.column("tau"), std::nullopt);    // a prefix is not a name
+  EXPECT_EQ(log.column(""), std::nullopt);
+  EXPECT_EQ(RunLog{}.column("t"), std::nullopt);
+
+  // a run's log: the CSV contract's columns, then the controller's signals
+  SimulationParams p;
+  p.sample_time = 0.01;
+  p.duration = 0.1;
+  Simulator sim = make(p, rod());
+  Recorder c;
+  c.configure(1, Vector::Constant(1, 2.0));
+  const RunResult r = sim.run(c);
+  EXPECT_EQ(r.log.column("e_1"), Eigen::Index{3});
+  ASSERT_TRUE(r.log.column("measured_q_1").has_value());
+  EXPECT_EQ(r.log.columns[static_cast<std::size_t>(*r.log.column("measured_q_1"))], "measured_q_1");
+  EXPECT_EQ(r.log.column("q_2"), std::nullopt);
+}
+
 TEST(Simulator, HeldRampTorqueGivesTheStaircaseSolution) {
   // τ_k = c t_k held over each sample: q̈ piecewise constant, so q(t_N) = Σ exact parabolas
   SimulationParams p;
@@ -411,11 +436,11 @@ TEST(Simulator, MujocoPlantAgreesWithTheAnalyticPlant) {
   EXPECT_LT(analytic_vs_mujoco(true), 1e-5);
 }
 
-/// The index of a named column of a run's log.
+/// The index of a named column of a run's log, which must have it.
 Eigen::Index column(const RunLog& log, const std::string& name) {
-  const auto it = std::find(log.columns.begin(), log.columns.end(), name);
-  EXPECT_NE(it, log.columns.end()) << name;
-  return it - log.columns.begin();
+  const std::optional<Eigen::Index> j = log.column(name);
+  EXPECT_TRUE(j.has_value()) << name;
+  return j.value_or(0);
 }
 
 /// Logs the true acceleration as its truth signal.

@@ -22,6 +22,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "robosmc/control/controller.hpp"
@@ -77,6 +78,9 @@ std::string_view to_string(RunStatus s) noexcept;
 struct RunLog {
   std::vector<std::string> columns;
   Matrix data;  ///< rows = samples actually run
+
+  /// The index in `data` of the column named `name` (e.g. "tau_1"), or nullopt if none is.
+  std::optional<Eigen::Index> column(std::string_view name) const;
 };
 
 struct RunResult {
