@@ -1,65 +1,80 @@
 #include "app/output/run_scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <optional>
-#include <sstream>
 
-#include "app/output/output_folder.hpp"
+#include "app/output/table.hpp"
 #include "app/scenario/exit_status.hpp"
-#include "app/scenario/scenario.hpp"
 
 namespace robosmc::app {
 namespace {
 
-std::string fixed(const nlohmann::json& v, int precision = 4, bool scientific = true) {
-  if (!v.is_number()) return "-";
-  std::ostringstream os;
-  const double x = v.get<double>();
-  if (scientific) {
-    os << std::scientific << std::setprecision(precision - 1) << x;
-  } else {
-    os << std::fixed << std::setprecision(precision) << x;
-  }
-  return os.str();
+// 4 significant digits; a non-finite value (null in summary.json) as "-"
+std::string cell(double v) {
+  return std::isfinite(v) ? format_scientific(v, 4) : "-";
 }
 
-double max_of(const nlohmann::json& a) {
+// max of the finite entries and 0
+double max_of(const Vector& v) {
   double m = 0.0;
-  for (const auto& v : a)
-    if (v.is_number()) m = std::max(m, v.get<double>());
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (std::isfinite(v[i])) m = std::max(m, v[i]);
   return m;
 }
 
 }  // namespace
 
-void print_summary_table(const nlohmann::json& s, std::ostream& out) {
-  out << "scenario " << s["scenario"].get<std::string>() << ": plant " << s["plant"].get<std::string>()
-      << ", " << s["dof"].get<int>() << " dof, h = " << s["sample_time"].get<double>()
-      << " s, duration " << s["duration"].get<double>() << " s\n";
-  out << std::left << std::setw(22) << "controller" << std::setw(10) << "status" << std::right
-      << std::setw(13) << "rms|e| rad" << std::setw(13) << "max MAE rad" << std::setw(13)
-      << "max|e| rad" << std::setw(13) << "final|e|" << std::setw(14) << "chatter Nm/s"
-      << std::setw(13) << "energy" << std::setw(10) << "sat %" << '\n';
-  for (const auto& run : s["runs"]) {
-    const auto& m = run["metrics"];
-    long saturated = 0;
-    for (const auto& v : run["saturated_samples"]) saturated = std::max(saturated, v.get<long>());
-    const double samples = std::max<double>(1.0, run["samples"].get<double>());
-    out << std::left << std::setw(22) << run["controller"].get<std::string>() << std::setw(10)
-        << run["status"].get<std::string>() << std::right << std::setw(13) << fixed(m["rms_norm"])
-        << std::setw(13) << fixed(max_of(m["mae"])) << std::setw(13) << fixed(max_of(m["max_abs"]))
-        << std::setw(13) << fixed(max_of(m["final_abs"])) << std::setw(14)
-        << fixed(max_of(m["chattering"])) << std::setw(13) << fixed(m["control_energy"])
-        << std::setw(10) << fixed(100.0 * static_cast<double>(saturated) / samples, 1, false) << '\n';
-    if (run.contains("message")) out << "    " << run["message"].get<std::string>() << '\n';
+const RunResult* ScenarioRuns::find(std::string_view controller) const {
+  for (const ControllerRun& r : runs)
+    if (r.controller == controller) return &r.result;
+  return nullptr;
+}
+
+ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder) {
+  ScenarioRuns out;
+  out.scenario = sc.name;
+  out.plant = sc.plant_name;
+  out.dof = sc.dof;
+  out.sample_time = sc.simulator.params().sample_time;
+  out.duration = sc.simulator.params().duration;
+  for (auto& [name, controller] : sc.controllers) {
+    out.runs.push_back({name, sc.simulator.run(*controller)});
+    if (folder) folder->add(name, out.runs.back().result);
+  }
+  return out;
+}
+
+void print_summary_table(const ScenarioRuns& s, std::ostream& out) {
+  out << "scenario " << s.scenario << ": plant " << s.plant << ", " << s.dof
+      << " dof, h = " << s.sample_time << " s, duration " << s.duration << " s\n";
+  const Table table({{"controller", 22},
+                     {"status", 10},
+                     {"rms|e| rad", 13, Align::right},
+                     {"max MAE rad", 13, Align::right},
+                     {"max|e| rad", 13, Align::right},
+                     {"final|e|", 13, Align::right},
+                     {"chatter Nm/s", 14, Align::right},
+                     {"energy", 13, Align::right},
+                     {"sat %", 10, Align::right}});
+  table.header(out);
+  for (const auto& [controller, r] : s.runs) {
+    const Metrics& m = r.metrics;
+    const long saturated =
+        r.saturated_samples.size() ? std::max(0, r.saturated_samples.maxCoeff()) : 0;
+    const double samples = std::max<double>(1.0, static_cast<double>(r.log.data.rows()));
+    table.row(out, {controller, std::string(to_string(r.status)), cell(m.rms_norm),
+                    cell(max_of(m.mae)), cell(max_of(m.max_abs)), cell(max_of(m.final_abs)),
+                    cell(max_of(m.chattering)), cell(m.control_energy),
+                    format_fixed(100.0 * static_cast<double>(saturated) / samples, 1)});
+    if (!r.message.empty()) out << "    " << r.message << '\n';
   }
 }
 
 int run_scenario(const Registry& registry, const RunOptions& options, std::ostream& out,
-                 std::ostream& err, nlohmann::json* summary_out) {
+                 std::ostream& err, ScenarioRuns* runs_out) {
   Scenario sc;
   try {
     sc = load_scenario(options.scenario, registry, {options.overrides, options.controllers});
@@ -75,20 +90,20 @@ int run_scenario(const Registry& registry, const RunOptions& options, std::ostre
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
-  nlohmann::json summary;
+  ScenarioRuns runs;
   try {
-    for (auto& [name, controller] : sc.controllers) folder->add(name, sc.simulator.run(*controller));
+    runs = run_controllers(sc, &*folder);
+    if (options.annotate) options.annotate(folder->summary());
     folder->finish();
-    summary = folder->summary();
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitFailure;
   }
   if (!options.quiet) {
-    print_summary_table(summary, out);
+    print_summary_table(runs, out);
     out << "outputs in " << dir << "/\n";
   }
-  if (summary_out) *summary_out = summary;
+  if (runs_out) *runs_out = std::move(runs);
   return kExitOk;
 }
 

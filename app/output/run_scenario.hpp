@@ -1,15 +1,21 @@
 #pragma once
 /// \file
 /// Runs a scenario into an output folder: what `robosmc run` does, and what the reproductions and
-/// `robosmc compare` call for each of their scenarios.
+/// `robosmc compare` call for each of their scenarios. The runs come back typed (ScenarioRuns);
+/// summary.json is what is written for other programs, never read back.
 
+#include <functional>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "app/output/output_folder.hpp"
 #include "app/scenario/registry.hpp"
+#include "app/scenario/scenario.hpp"
+#include "robosmc/sim/simulator.hpp"
 
 namespace robosmc::app {
 
@@ -19,15 +25,40 @@ struct RunOptions {
   std::vector<std::string> controllers;
   std::vector<std::string> overrides;
   bool quiet = false;  ///< no table on stdout
+  /// Called with summary.json's document before it is written, e.g. to add a paper's values.
+  std::function<void(nlohmann::json& summary)> annotate;
 };
 
-/// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs.
-/// Returns the exit status (2 for bad input, with one message on `err`). `summary` receives the
-/// summary document when non-null (for `reproduce`).
-int run_scenario(const Registry& registry, const RunOptions& options, std::ostream& out,
-                 std::ostream& err, nlohmann::json* summary = nullptr);
+/// One controller's run of a scenario.
+struct ControllerRun {
+  std::string controller;  ///< its name in the scenario
+  RunResult result;
+};
 
-/// Prints the table of one summary.json document.
-void print_summary_table(const nlohmann::json& summary, std::ostream& out);
+/// The runs of one scenario, in the scenario's order, with what the tables print about it.
+struct ScenarioRuns {
+  std::string scenario;  ///< the scenario's name
+  std::string plant;     ///< the plant model's name (summary.json's "plant")
+  Eigen::Index dof = 0;
+  double sample_time = 0.0;  ///< [s]
+  double duration = 0.0;     ///< [s]
+  std::vector<ControllerRun> runs;
+
+  /// The run of the controller named `controller`, or nullptr.
+  const RunResult* find(std::string_view controller) const;
+};
+
+/// Runs every controller of `scenario`, in order. With a folder, adds each run to it (its CSV
+/// and summary entry); the caller may add to the summary and then calls folder->finish().
+ScenarioRuns run_controllers(Scenario& scenario, OutputFolder* folder = nullptr);
+
+/// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs.
+/// Returns the exit status (2 for bad input, with one message on `err`). `runs` receives the
+/// runs when non-null (for `compare`).
+int run_scenario(const Registry& registry, const RunOptions& options, std::ostream& out,
+                 std::ostream& err, ScenarioRuns* runs = nullptr);
+
+/// Prints the metrics table of a scenario's runs (what `robosmc run` prints).
+void print_summary_table(const ScenarioRuns& runs, std::ostream& out);
 
 }  // namespace robosmc::app

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -14,6 +12,7 @@
 
 #include "app/output/output_folder.hpp"
 #include "app/output/run_scenario.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
@@ -28,42 +27,20 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string bundled_dir() { return bundled_path("scenarios/compare"); }
 
-// max over joints; NaN if any is NaN or null (a diverged run's metrics are null)
-double max_of(const nlohmann::json& values) {
-  if (values.is_number()) return values.get<double>();
-  if (!values.is_array() || values.empty()) return kNaN;
-  double m = -std::numeric_limits<double>::infinity();
-  for (const auto& v : values) {
-    if (!v.is_number()) return kNaN;
-    m = std::max(m, v.get<double>());
-  }
-  return m;
+// max over joints; NaN if any is not finite (null in summary.json: a diverged run's metrics)
+double max_of(const Vector& values) {
+  if (values.size() == 0 || !values.allFinite()) return kNaN;
+  return values.maxCoeff();
 }
 
-// max |tau_j| over the rows of a run's CSV (the logged torque)
-double max_abs_torque(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  if (!in || !std::getline(in, line)) return kNaN;
-  std::vector<std::size_t> columns;
-  {
-    std::stringstream header(line);
-    std::string name;
-    for (std::size_t i = 0; std::getline(header, name, ','); ++i)
-      if (name.rfind("tau_", 0) == 0) columns.push_back(i);
-  }
+// max |tau_j| over the samples of a run's log (the logged torque); NaN if one is not finite
+double max_abs_torque(const RunLog& log) {
   double m = 0.0;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    std::size_t next = 0;
-    for (std::size_t i = 0; std::getline(row, cell, ',') && next < columns.size(); ++i) {
-      if (i != columns[next]) continue;
-      ++next;
-      const double v = std::strtod(cell.c_str(), nullptr);
-      if (!std::isfinite(v)) return kNaN;
-      m = std::max(m, std::abs(v));
-    }
+  for (std::size_t j = 0; j < log.columns.size(); ++j) {
+    if (log.columns[j].rfind("tau_", 0) != 0) continue;
+    const auto tau = log.data.col(static_cast<Eigen::Index>(j));
+    if (!tau.allFinite()) return kNaN;
+    if (tau.size()) m = std::max(m, tau.cwiseAbs().maxCoeff());
   }
   return m;
 }
@@ -71,13 +48,7 @@ double max_abs_torque(const fs::path& csv) {
 std::string cell(double v, bool diverged) {
   if (diverged) return "DIVERGED";
   if (!std::isfinite(v)) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3e", v);
-  return buf;
-}
-
-std::string pad(const std::string& s, std::size_t w) {
-  return s.size() >= w ? s + " " : s + std::string(w - s.size(), ' ');
+  return format_scientific(v, 4);
 }
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
@@ -85,22 +56,25 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 void print_matrix(const std::vector<CompareEntry>& entries, std::ostream& out) {
   std::size_t wc = 10;
   for (const auto& e : entries) wc = std::max(wc, e.controller.size() + 1);
+  // each cell padded to its width and followed by at least one space
+  const Table table({{"controller", wc - 1, Align::left, " "},
+                     {"|e|_RMS", 10, Align::left, " "},
+                     {"MAE max", 10, Align::left, " "},
+                     {"chatter max", 11, Align::left, " "},
+                     {"max|tau|", 10, Align::left, " "},
+                     {"sat."}});
   std::string last;
   for (const auto& e : entries) {
     if (e.scenario != last) {
       last = e.scenario;
-      out << "\n" << e.scenario << " (plant " << e.plant << ")\n"
-          << pad("controller", wc) << pad("|e|_RMS", 11) << pad("MAE max", 11)
-          << pad("chatter max", 12) << pad("max|tau|", 11) << "sat.\n";
+      out << "\n" << e.scenario << " (plant " << e.plant << ")\n";
+      table.header(out);
     }
     const bool diverged = e.status == "diverged";
-    char sat[16];
-    std::snprintf(sat, sizeof(sat), "%.0f%%", 100.0 * e.saturated_share);
-    out << pad(e.controller, wc) << pad(cell(e.rms_norm, diverged), 11)
-        << pad(cell(e.mae_max, diverged), 11) << pad(cell(e.chattering_max, diverged), 12)
-        << pad(cell(e.max_abs_tau, diverged), 11) << (diverged ? "-" : sat);
-    if (!diverged && e.status != "ok") out << "  (" << e.status << ")";
-    out << "\n";
+    std::string sat = diverged ? "-" : format_fixed(100.0 * e.saturated_share, 0) + "%";
+    if (!diverged && e.status != "ok") sat += "  (" + e.status + ")";
+    table.row(out, {e.controller, cell(e.rms_norm, diverged), cell(e.mae_max, diverged),
+                    cell(e.chattering_max, diverged), cell(e.max_abs_tau, diverged), sat});
   }
 }
 
@@ -178,28 +152,27 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
     run.scenario = file;
     run.out_dir = (fs::path(options.out_dir) / stem).string();
     run.quiet = true;
-    nlohmann::json summary;
-    if (const int rc = run_scenario(registry(), run, out, err, &summary); rc != 0) return rc;
-    scenarios.push_back({{"scenario", summary.value("scenario", stem)},
+    ScenarioRuns runs;
+    if (const int rc = run_scenario(registry(), run, out, err, &runs); rc != 0) return rc;
+    scenarios.push_back({{"scenario", runs.scenario},
                          {"file", fs::path(file).filename().string()},
-                         {"plant", summary.value("plant", "")},
-                         {"sample_time", summary.value("sample_time", 0.0)},
-                         {"duration", summary.value("duration", 0.0)},
+                         {"plant", runs.plant},
+                         {"sample_time", runs.sample_time},
+                         {"duration", runs.duration},
                          {"output", stem}});
-    for (const auto& r : summary.at("runs")) {
+    for (const auto& [controller, r] : runs.runs) {
       CompareEntry e;
-      e.scenario = summary.value("scenario", stem);
-      e.plant = summary.value("plant", "");
-      e.controller = r.at("controller").get<std::string>();
-      e.status = r.value("status", "");
-      const auto& m = r.at("metrics");
-      e.rms_norm = m.at("rms_norm").is_number() ? m.at("rms_norm").get<double>() : kNaN;
-      e.mae_max = max_of(m.at("mae"));
-      e.chattering_max = max_of(m.at("chattering"));
-      e.max_abs_tau = max_abs_torque(fs::path(run.out_dir) / r.value("timeseries", ""));
-      const double samples = r.value("samples", 0.0);
+      e.scenario = runs.scenario;
+      e.plant = runs.plant;
+      e.controller = controller;
+      e.status = std::string(to_string(r.status));
+      e.rms_norm = std::isfinite(r.metrics.rms_norm) ? r.metrics.rms_norm : kNaN;
+      e.mae_max = max_of(r.metrics.mae);
+      e.chattering_max = max_of(r.metrics.chattering);
+      e.max_abs_tau = max_abs_torque(r.log);
+      const auto samples = static_cast<double>(r.log.data.rows());
       e.saturated_share =
-          samples > 0 ? max_of(r.at("saturated_samples")) / samples : kNaN;
+          samples > 0 ? max_of(r.saturated_samples.cast<double>()) / samples : kNaN;
       entries.push_back(e);
     }
   }

@@ -6,8 +6,8 @@
 /// Runs each scenario of scenarios/compare/ (one per plant: siso_axis, edda, comau_smart3 and
 /// the 7-DOF Panda) through run_scenario into DIR/<scenario name>/, then prints the matrix
 /// plant × controller of ‖e‖_RMS, the MAE (max over joints), the chattering index (max over
-/// joints), max |τ| (from the tau_j columns of the CSV, i.e. the logged torque) and the share of
-/// saturated samples, marking diverged runs. Writes DIR/compare.json and DIR/compare.csv and,
+/// joints), max |τ| (from the tau_j columns of the run's log, i.e. the logged torque) and the
+/// share of saturated samples, marking diverged runs. Writes DIR/compare.json and DIR/compare.csv and,
 /// when gnuplot is available, DIR/report.html with the figures (write_report); otherwise a note.
 /// On a plant every controller sees the same reference, sample time, noise sequence and
 /// disturbance; each scenario file states its gain rule and which controllers use only a

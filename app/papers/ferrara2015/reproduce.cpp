@@ -9,10 +9,14 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/output/output_folder.hpp"
+#include "app/output/run_scenario.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/papers/ferrara2015/ferrara2015.hpp"
 #include "app/scenario/bundled_data.hpp"
@@ -58,19 +62,31 @@ Sample measure(const RunResult& result) {
   s.chattering = result.metrics.chattering.sum();
   const Matrix& d = result.log.data;
   const Eigen::Index n = d.rows();
+  auto col = [&](const std::string& name) {
+    if (const auto j = result.log.column(name)) return *j;
+    throw std::runtime_error("the log has no column " + name);
+  };
+  const Eigen::Index t_col = col("t");
+  Eigen::Index q_col[3], qd_col[3], e_col[3];
+  for (int i = 0; i < 3; ++i) {
+    const std::string joint = std::to_string(i + 1);
+    q_col[i] = col("q_" + joint);
+    qd_col[i] = col("qd_" + joint);
+    e_col[i] = col("e_" + joint);
+  }
   Eigen::Vector3d sq = Eigen::Vector3d::Zero(), win = Eigen::Vector3d::Zero(),
                   count = Eigen::Vector3d::Zero();
   double ee = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
     Vector q(3), qd(3);
     for (int i = 0; i < 3; ++i) {
-      q[i] = d(k, 1 + 4 * i);
-      qd[i] = d(k, 2 + 4 * i);
-      sq[i] += d(k, 3 + 4 * i) * d(k, 3 + 4 * i);
+      q[i] = d(k, q_col[i]);
+      qd[i] = d(k, qd_col[i]);
+      sq[i] += d(k, e_col[i]) * d(k, e_col[i]);
     }
     const Eigen::Vector3d p = comau_smart3_pose(kLengths, q), pd = comau_smart3_pose(kLengths, qd);
     ee += (p - pd).head<2>().squaredNorm();  // path error in the plane, eq. (29)
-    const double t = d(k, 0);
+    const double t = d(k, t_col);
     const int w = t < 0.1 - 1e-9 ? 0 : (t <= 2.0 + 1e-9 ? 1 : 2);
     win[w] += (qd - q).squaredNorm();
     count[w] += 1.0;
@@ -105,11 +121,9 @@ std::map<std::string, Stats> run_all(const std::string& file, int seeds,
     o.controllers = only;
     Scenario sc = load_scenario(scenario_path(file), registry(), o);
     if (seed == 1 && !out_dir.empty()) folder.emplace(out_dir, sc);
-    for (auto& c : sc.controllers) {
-      const RunResult result = sc.simulator.run(*c.controller);
-      stats[c.name].runs.push_back(measure(result));
-      if (seed == 1 && folder) folder->add(c.name, result);
-    }
+    OutputFolder* to = seed == 1 && folder ? &*folder : nullptr;  // the first seed's runs
+    for (const auto& [name, result] : run_controllers(sc, to).runs)
+      stats[name].runs.push_back(measure(result));
   }
   if (!folder) return stats;
   for (auto& run : folder->summary()["runs"]) {
@@ -125,29 +139,30 @@ std::map<std::string, Stats> run_all(const std::string& file, int seeds,
   return stats;
 }
 
-std::string pm(const Stats& s, double Sample::*f, int precision = 4) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << s.mean(f) << " ± " << std::setprecision(2) << s.sd(f);
-  return os.str();
+std::string pm(const Stats& s, double Sample::*f) {
+  return format_mean_sd(format_general(s.mean(f), 4), format_general(s.sd(f), 2));
 }
 
 void print_table(const std::string& title, const std::map<std::string, Stats>& stats,
                  std::ostream& out, std::ostream* csv) {
   out << "\n" << title << " (" << stats.begin()->second.runs.size() << " seeds, mean ± sd)\n";
-  out << std::left << std::setw(13) << "controller" << std::setw(22) << "||e||_RMS rad"
-      << std::setw(11) << "Table III" << std::setw(30) << "per-joint RMS rad" << std::setw(20)
-      << "EE path RMS mm" << "chattering N·m/s\n";
+  const Table table({{"controller", 13},
+                     {"||e||_RMS rad", 22},
+                     {"Table III", 11},
+                     {"per-joint RMS rad", 30},
+                     {"EE path RMS mm", 20},
+                     {"chattering N·m/s"}});
+  table.header(out);
   for (const auto& [name, table3] : kTable3) {
     auto it = stats.find(name);
     if (it == stats.end()) continue;
     const Stats& s = it->second;
     const Eigen::Vector3d j = s.mean(&Sample::joint_rms);
-    std::ostringstream joints;
-    joints << std::setprecision(3) << j[0] << ", " << j[1] << ", " << j[2];
-    out << std::left << std::setw(13) << name << std::setw(22) << pm(s, &Sample::rms)
-        << std::setw(11) << table3 << std::setw(30) << joints.str() << std::setw(20)
-        << std::setprecision(4) << 1e3 * s.mean(&Sample::ee_rms) << std::setprecision(4)
-        << s.mean(&Sample::chattering) << "\n";
+    const std::string joints = format_general(j[0], 3) + ", " + format_general(j[1], 3) + ", " +
+                               format_general(j[2], 3);
+    table.row(out, {name, pm(s, &Sample::rms), format_general(table3, 4), joints,
+                    format_general(1e3 * s.mean(&Sample::ee_rms), 4),
+                    format_general(s.mean(&Sample::chattering), 4)});
     if (csv)
       *csv << title << ',' << name << ',' << s.mean(&Sample::rms) << ',' << s.sd(&Sample::rms)
            << ',' << j[0] << ',' << j[1] << ',' << j[2] << ',' << s.mean(&Sample::ee_rms) << ','
@@ -198,10 +213,16 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
            "(t_f, 3 s]\n";
     const auto quiet =
         run_all("comau_table1_held_noise.yaml", 1, {"acceleration_perturbations=[]"});
+    const Table windows({{"", 13, Align::left, " total "},
+                         {"", 0, Align::left, "  windows "},
+                         {"", 0, Align::left, " | "},
+                         {"", 0, Align::left, " | "},
+                         {""}},
+                        "  ");
     for (const auto& [name, s] : quiet) {
       const Eigen::Vector3d w = s.mean(&Sample::window_rms);
-      out << "  " << std::left << std::setw(13) << name << " total " << std::setprecision(4)
-          << s.mean(&Sample::rms) << "  windows " << w[0] << " | " << w[1] << " | " << w[2] << "\n";
+      windows.row(out, {name, format_general(s.mean(&Sample::rms), 4), format_general(w[0], 4),
+                        format_general(w[1], 4), format_general(w[2], 4)});
     }
     // mechanism 2: ṡ(t0) as each ISSOSM variant obtained it, and (13) with max|φ̈|
     out << "\nMechanism: s(t0), sdot(t0) and the (13) margin U_max - bound(F0 = 0 + max|phi''|) per "
@@ -216,7 +237,9 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
         auto* sub = dynamic_cast<SuboptimalController*>(c.controller.get());
         if (!sub || sub->variant() != SuboptimalVariant::integral) continue;
         sc.simulator.run(*sub);
-        out << "  noise " << std::setw(5) << noise << std::setw(13) << c.name << std::setprecision(3)
+        // Eigen pads the vectors' entries as the stream's flags say: left, 3 digits
+        out << "  noise " << std::left << std::setw(5) << noise << std::setw(13) << c.name
+            << std::setprecision(3)
             << " s(t0) = (" << sub->sliding_at_start().transpose() << ")  sdot(t0) = ("
             << sub->sliding_rate_at_start().transpose() << ")  margin = ("
             << sub->condition13_margin().transpose() << ")\n";
@@ -229,16 +252,19 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
     // PD gains: the same closed-loop bandwidth and around it
     out << "\nPD gains (kp = w^2, kd = 2 w), held and band-limited noise, " << kSeeds
         << " seeds:\n";
+    const Table gains({{"", 4, Align::left, " kp = "},
+                       {"", 6, Align::left, " kd = "},
+                       {"", 4, Align::left, "  held "},
+                       {"", 0, Align::left, "  band "},
+                       {""}},
+                      "  w = ");
     for (double w : {5.0, 10.0, 20.0, 40.0}) {
-      std::ostringstream kp, kd;
-      kp << "controllers.pd.kp=" << w * w;
-      kd << "controllers.pd.kd=" << 2 * w;
-      const auto held = run_all("comau_table1_held_noise.yaml", kSeeds, {kp.str(), kd.str()}, {"pd"});
-      const auto band =
-          run_all("comau_table1_band_limited_noise.yaml", kSeeds, {kp.str(), kd.str()}, {"pd"});
-      out << "  w = " << std::setw(4) << w << " kp = " << std::setw(6) << w * w << " kd = "
-          << std::setw(4) << 2 * w << "  held " << pm(held.at("pd"), &Sample::rms) << "  band "
-          << pm(band.at("pd"), &Sample::rms) << "\n";
+      const std::string kp = "controllers.pd.kp=" + format_general(w * w, 6),
+                        kd = "controllers.pd.kd=" + format_general(2 * w, 6);
+      const auto held = run_all("comau_table1_held_noise.yaml", kSeeds, {kp, kd}, {"pd"});
+      const auto band = run_all("comau_table1_band_limited_noise.yaml", kSeeds, {kp, kd}, {"pd"});
+      gains.row(out, {format_general(w, 3), format_general(w * w, 3), format_general(2 * w, 3),
+                      pm(held.at("pd"), &Sample::rms), pm(band.at("pd"), &Sample::rms)});
     }
     out << "\ntable: " << out_dir << "/ferrara2015_rms.csv; the first seed of each case in "
         << out_dir << "/table{1,2}_{held,band_limited}_noise/\n";

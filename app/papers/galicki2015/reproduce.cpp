@@ -1,13 +1,17 @@
 // `robosmc reproduce galicki2015`: experiments 1–3 of Galicki 2015 (EDDA with the STAND-IN θ),
 // the first-order SMC baseline, the sample-step sweep and the discretization table, with verdicts.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <optional>
 #include <ostream>
-#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/output/output_folder.hpp"
+#include "app/output/run_scenario.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/papers/galicki2015/galicki2015.hpp"
 #include "app/scenario/bundled_data.hpp"
@@ -34,10 +38,10 @@ struct Row {
 Row evaluate(const std::string& name, const RunResult& res) {
   Row row;
   row.name = name;
-  const auto& cols = res.log.columns;
   const Matrix& d = res.log.data;
   auto col = [&](const std::string& c) {
-    return Eigen::Index(std::find(cols.begin(), cols.end(), c) - cols.begin());
+    if (const auto j = res.log.column(c)) return *j;
+    throw std::runtime_error("the run of " + name + " logs no column " + c);
   };
   const Eigen::Index t = col("t"), e1 = col("e_1"), e2 = col("e_2"), u1 = col("tau_1"),
                      u2 = col("tau_2");
@@ -81,44 +85,33 @@ std::vector<Row> run_file(const std::string& file, const std::vector<std::string
   options.overrides = overrides;
   options.controllers = controllers;
   Scenario sc = load_scenario(file, registry(), options);
-  std::vector<Row> rows;
   std::optional<OutputFolder> folder;
   if (!out_dir.empty()) folder.emplace(out_dir, sc);
-  for (auto& c : sc.controllers) {
-    const RunResult result = sc.simulator.run(*c.controller);
-    rows.push_back(evaluate(c.name, result));
-    if (folder) folder->add(c.name, result);
-  }
+  std::vector<Row> rows;
+  for (const auto& [name, result] : run_controllers(sc, folder ? &*folder : nullptr).runs)
+    rows.push_back(evaluate(name, result));
   if (folder) folder->finish();
   return rows;
 }
 
-std::string sci(double v, int p = 2) {
-  if (std::isnan(v)) return "—";
-  std::ostringstream os;
-  os << std::scientific << std::setprecision(p) << v;
-  return os.str();
-}
-std::string fix(double v, int p = 3) {
-  if (std::isnan(v)) return "never";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(p) << v;
-  return os.str();
-}
+// scientific with p digits after the point; NaN as "—"
+std::string sci(double v, int p = 2) { return std::isnan(v) ? "—" : format_scientific(v, p + 1); }
+// fixed with p decimals; NaN (a time never reached) as "never"
+std::string fix(double v, int p = 3) { return std::isnan(v) ? "never" : format_fixed(v, p); }
 
 void print_rows(std::ostream& out, const std::vector<Row>& rows) {
-  out << "| controller | converged at [s] (‖e‖ < 1e-4 rad) | steady ‖e‖ max [rad] | max |τ| [N·m] "
-         "| chattering [N·m/s] | steady chattering [N·m/s] | steady max |Δτ| per sample [N·m] |\n"
-         "|---|---|---|---|---|---|---|\n";
+  const Table table = Table::markdown(
+      {"controller", "converged at [s] (‖e‖ < 1e-4 rad)", "steady ‖e‖ max [rad]", "max |τ| [N·m]",
+       "chattering [N·m/s]", "steady chattering [N·m/s]", "steady max |Δτ| per sample [N·m]"});
+  table.header(out);
   for (const Row& r : rows) {
     if (r.diverged) {
-      out << "| " << r.name << " | DIVERGED at t = " << fix(r.diverged_at, 4)
-          << " s | — | — | — | — | — |\n";
+      table.row(out, {r.name, "DIVERGED at t = " + fix(r.diverged_at, 4) + " s", "—", "—", "—",
+                      "—", "—"});
       continue;
     }
-    out << "| " << r.name << " | " << fix(r.convergence_time) << " | " << sci(r.steady_error)
-        << " | " << fix(r.max_torque, 1) << " | " << sci(r.chattering) << " | "
-        << sci(r.steady_chattering) << " | " << sci(r.max_jump) << " |\n";
+    table.row(out, {r.name, fix(r.convergence_time), sci(r.steady_error), fix(r.max_torque, 1),
+                    sci(r.chattering), sci(r.steady_chattering), sci(r.max_jump)});
   }
 }
 
@@ -141,7 +134,7 @@ std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
   for (double x : v)
     if (!std::isnan(x)) s += (x - m) * (x - m);
   s = n > 1 ? std::sqrt(s / (n - 1)) : 0.0;
-  return (scientific ? sci(m) : fix(m)) + " ± " + (scientific ? sci(s) : fix(s)) +
+  return format_mean_sd(scientific ? sci(m) : fix(m), scientific ? sci(s) : fix(s)) +
          (n < int(v.size()) ? " (" + std::to_string(int(v.size()) - n) + " never)" : "");
 }
 
@@ -172,8 +165,10 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
                                s == 1 ? (std::filesystem::path(out_dir) / "experiment3").string()
                                       : std::string()));
     out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds
-        << " seeds (mean ± sd)\n\n| controller | diverged runs | converged at [s] | steady ‖e‖ "
-           "max [rad] | steady chattering [N·m/s] |\n|---|---|---|---|---|\n";
+        << " seeds (mean ± sd)\n\n";
+    const Table noisy_table = Table::markdown({"controller", "diverged runs", "converged at [s]",
+                                               "steady ‖e‖ max [rad]", "steady chattering [N·m/s]"});
+    noisy_table.header(out);
     for (std::size_t c = 0; c < noisy[0].size(); ++c) {
       std::vector<double> tc, ss, ch;
       int div = 0;
@@ -183,10 +178,9 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
         ss.push_back(run[c].steady_error);
         ch.push_back(run[c].steady_chattering);
       }
-      out << "| " << noisy[0][c].name << " | " << div << "/" << seeds << " | "
-          << (div == seeds ? "—" : mean_sd(tc, false)) << " | "
-          << (div == seeds ? "—" : mean_sd(ss)) << " | " << (div == seeds ? "—" : mean_sd(ch))
-          << " |\n";
+      noisy_table.row(out, {noisy[0][c].name, std::to_string(div) + "/" + std::to_string(seeds),
+                            div == seeds ? "—" : mean_sd(tc, false), div == seeds ? "—" : mean_sd(ss),
+                            div == seeds ? "—" : mean_sd(ch)});
     }
     exp[2] = noisy[0];
     out << "\n";
@@ -210,26 +204,26 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
 
     // the sample-step sweep
     out << "## Sample-step sweep (experiment 1, 8 s): status / steady ‖e‖ max [rad] / steady "
-           "chattering [N·m/s]\n\n| h [s] | literal, exact | implicit, exact | literal, "
-           "differentiator | implicit, differentiator |\n|---|---|---|---|---|\n";
+           "chattering [N·m/s]\n\n";
+    const Table sweep = Table::markdown({"h [s]", "literal, exact", "implicit, exact",
+                                         "literal, differentiator", "implicit, differentiator"});
+    sweep.header(out);
     const std::vector<std::string> variants = {"tsm_literal_exact", "tsm_implicit_exact",
                                                "tsm_literal_diff", "tsm_implicit_diff"};
     std::vector<double> largest(variants.size(), NAN);
     for (double h : {1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5}) {
-      std::ostringstream hs;
-      hs << h;
-      auto rows = run_file(dir + "experiment1.yaml", {"sample_time=" + hs.str()},
-                           variants);
-      out << "| " << hs.str();
+      const std::string hs = format_general(h, 6);
+      auto rows = run_file(dir + "experiment1.yaml", {"sample_time=" + hs}, variants);
+      std::vector<std::string> cells = {hs};
       for (std::size_t v = 0; v < variants.size(); ++v) {
         const Row& r = rows[v];
         const bool ok = !r.diverged && r.steady_error < 1e-3;
         if (ok && std::isnan(largest[v])) largest[v] = h;
-        out << " | " << (r.diverged ? "diverged at " + fix(r.diverged_at, 4) + " s"
-                                    : (ok ? "ok " : "NOT converged ") + sci(r.steady_error, 1) +
-                                          " / " + sci(r.steady_chattering, 1));
+        cells.push_back(r.diverged ? "diverged at " + fix(r.diverged_at, 4) + " s"
+                                   : (ok ? "ok " : "NOT converged ") + sci(r.steady_error, 1) +
+                                         " / " + sci(r.steady_chattering, 1));
       }
-      out << " |\n";
+      sweep.row(out, cells);
     }
     out << "\nLargest step that converges (steady ‖e‖ < 1e-3 rad, swept from 1e-3 down): ";
     for (std::size_t v = 0; v < variants.size(); ++v)

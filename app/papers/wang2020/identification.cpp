@@ -1,0 +1,184 @@
+// `robosmc reproduce wang2020`, section (0): the diagonal model M_o, C_o identified on the Panda
+// plant from an excitation run, beside the paper's values and the read-off stand-in it replaces.
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/output/output_folder.hpp"
+#include "app/output/table.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/papers/wang2020/wang2020.hpp"
+#include "app/scenario/exit_status.hpp"
+#include "app/scenario/scenario.hpp"
+#include "robosmc/estimation/diagonal_identification.hpp"
+
+namespace robosmc::app {
+namespace {
+
+// the paper's own M_o, C_o (§2.1) and the earlier read-off stand-in (diag M(q_home), MJCF damping)
+const double kPaperMo[7] = {0.213, 1.159, 0.171, 0.328, 0.0643, 0.057, 0.064};
+const double kPaperCo[7] = {2.47, 10.359, 0.849, 2.21, 0.555, 0.56, 0.56};
+constexpr double kReadOffCo = 1.0;  // the MJCF joint damping [N m s/rad]
+constexpr double kSkip = 2.0;       // s of start-up transient left out of the fit
+
+// Wraps the excitation controller; logs the measured q̇ it was given (what an experimenter
+// records) and, as a simulation-only truth signal, the true q̈ (to check the difference against).
+class ExcitationProbe final : public Controller {
+ public:
+  explicit ExcitationProbe(Controller& inner) : inner_(inner) {
+    const Eigen::Index n = inner.dof();
+    std::vector<std::string> measured, truth;
+    for (Eigen::Index i = 1; i <= n; ++i) {
+      measured.push_back("qdot_" + std::to_string(i));
+      truth.push_back("qddot_true_" + std::to_string(i));
+    }
+    set_dof(n, measured);
+    set_truth_signal_names(truth);
+    qdot_ = Vector::Zero(n);
+  }
+  std::string_view type() const noexcept override { return "excitation_probe"; }
+  void signals(Eigen::Ref<Vector> out) const noexcept override { out = qdot_; }
+  void truth_signals(const JointState&, const Vector& qddot, const Vector&,
+                     Eigen::Ref<Vector> out) const noexcept override {
+    out = qddot;
+  }
+
+ protected:
+  void do_reset(const JointState& x0, double t0) noexcept override {
+    inner_.reset(x0, t0);
+    qdot_.setZero();
+  }
+  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+    qdot_ = in.measured.qdot;
+    return inner_.update(in, tau);
+  }
+
+ private:
+  Controller& inner_;
+  Vector qdot_;
+};
+
+Eigen::Index column(const RunLog& log, const std::string& name) {
+  if (const auto j = log.column(name)) return *j;
+  throw std::runtime_error("no column " + name);
+}
+
+struct Identification {
+  DiagonalModel difference;  // q̈ by central difference of the measured q̇: what we use
+  DiagonalModel truth;       // q̈ = the plant's true acceleration: the check
+  Vector read_off_m;         // diag M(q_home)
+  Vector qddot_error_rms;    // rms(central difference − true q̈) per joint [rad/s²]
+  Vector qddot_rms;          // rms(true q̈) per joint [rad/s²]
+  Eigen::Index samples = 0;
+  std::string status;
+};
+
+int identify(const std::string& scenario, const std::string& out_dir, std::ostream& err,
+             Identification& id) {
+  Scenario sc;
+  try {
+    sc = load_scenario(scenario, registry());
+  } catch (const ScenarioError& e) {
+    err << e.what() << '\n';
+    return kExitBadInput;
+  }
+  Controller& pd = *sc.controllers.at(0).controller;
+  ExcitationProbe probe(pd);
+  const RunResult r = sc.simulator.run(probe);
+  id.status = std::string(to_string(r.status));
+  if (r.status != RunStatus::ok) {
+    err << "identification run " << id.status << ": " << r.message << '\n';
+    return kExitFailure;
+  }
+  std::filesystem::create_directories(out_dir);
+  write_file_atomic(out_dir + "/excitation.csv", to_csv(r.log));
+  const Eigen::Index n = sc.dof;
+  const double h = sc.simulator.params().sample_time;
+  const auto k0 = static_cast<Eigen::Index>(std::lround(kSkip / h));
+  const Eigen::Index N = r.log.data.rows() - 1 - k0;  // k0 … rows − 2 (central difference)
+  Matrix qdot(N, n), qdd_diff(N, n), qdd_true(N, n), tau(N, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::string s = std::to_string(j + 1);
+    const Eigen::Index v = column(r.log, "qdot_" + s), a = column(r.log, "qddot_true_" + s),
+                       t = column(r.log, "tau_" + s);
+    for (Eigen::Index i = 0; i < N; ++i) {
+      const Eigen::Index k = k0 + i;
+      qdot(i, j) = r.log.data(k, v);
+      qdd_diff(i, j) = (r.log.data(k + 1, v) - r.log.data(k - 1, v)) / (2.0 * h);
+      qdd_true(i, j) = r.log.data(k, a);
+      tau(i, j) = r.log.data(k, t);
+    }
+  }
+  id.samples = N;
+  id.qddot_error_rms =
+      ((qdd_diff - qdd_true).array().square().colwise().mean()).sqrt().transpose();
+  id.qddot_rms = (qdd_true.array().square().colwise().mean()).sqrt().transpose();
+  for (auto* pair : {&id.difference, &id.truth}) {
+    const Matrix& qdd = pair == &id.difference ? qdd_diff : qdd_true;
+    if (auto e = identify_diagonal_model(qdot, qdd, tau, *pair)) {
+      err << "identification: " << e->message << '\n';
+      return kExitFailure;
+    }
+  }
+  Vector q_home(n);  // the run starts at home
+  for (Eigen::Index j = 0; j < n; ++j)
+    q_home[j] = r.log.data(0, column(r.log, "q_" + std::to_string(j + 1)));
+  Matrix M(n, n);
+  sc.simulator.plant().model().mass_matrix(q_home, M);
+  id.read_off_m = M.diagonal();
+  return kExitOk;
+}
+
+void identification_section(const Identification& id, std::ostream& out) {
+  out << "(0) identified diagonal model on the Panda plant: PD + gravity compensation tracking one\n"
+         "    sine per joint about home (scenarios/wang2020/panda_identification.yaml), q̈ by a central\n"
+         "    difference of the measured q̇, tau_j = M_o,j q̈_j + C_o,j q̇_j + b_j by least squares\n"
+         "    (QR), "
+      << id.samples << " samples after the first 2 s; check: the same fit on the true q̈\n";
+  out << "      joint  M_o      C_o      b        R²      rms res  | true q̈: M_o    C_o     R²     "
+         "| diag M(home)  paper M_o  paper C_o\n";
+  // (the header is aligned by eye: R² and q̈ take more bytes than columns)
+  const Table table({{"", 7},
+                     {"", 9},
+                     {"", 9},
+                     {"", 9},
+                     {"", 8},
+                     {"", 9, Align::left, "|          "},
+                     {"", 8},
+                     {"", 8},
+                     {"", 7, Align::left, "| "},
+                     {"", 14},
+                     {"", 11},
+                     {""}},
+                    "      ");
+  for (Eigen::Index j = 0; j < id.difference.m_o.size(); ++j) {
+    const auto& d = id.difference;
+    const auto& t = id.truth;
+    table.row(out, {std::to_string(j + 1), format_fixed(d.m_o[j], 4), format_fixed(d.c_o[j], 4),
+                    format_fixed(d.b[j], 3), format_fixed(d.r_squared[j], 4),
+                    format_general(d.residual_rms[j], 3), format_fixed(t.m_o[j], 4),
+                    format_fixed(t.c_o[j], 4), format_fixed(t.r_squared[j], 4),
+                    format_fixed(id.read_off_m[j], 4), format_general(kPaperMo[j], 4),
+                    format_general(kPaperCo[j], 4)});
+  }
+  out << "      central difference vs true q̈: rms error / rms q̈ per joint:";
+  for (Eigen::Index j = 0; j < id.qddot_rms.size(); ++j)
+    out << ' ' << format_general(id.qddot_error_rms[j] / id.qddot_rms[j], 2);
+  out << "\n      (read-off stand-in it replaces: M_o = diag M(home), C_o = " << kReadOffCo
+      << " N m s/rad, the MJCF joint damping)\n";
+}
+
+}  // namespace
+
+int reproduce_wang2020_identification(const std::string& scenario, const std::string& out_dir,
+                                      std::ostream& out, std::ostream& err) {
+  Identification id;
+  if (int st = identify(scenario, out_dir, err, id)) return st;
+  identification_section(id, out);
+  return kExitOk;
+}
+
+}  // namespace robosmc::app
