@@ -115,7 +115,7 @@ std::vector<double> time_updates(Controller& c, const Vector& q0, double h, int 
       x.qdot[i] = r.qdot[i] + 0.03 * std::cos(3.0 * t);
     }
     const Clock::time_point start = Clock::now();
-    c.update({t, x, r}, tau);
+    (void)c.update({t, x, r}, tau);  // timed only: the status is not what is measured
     const Clock::time_point stop = Clock::now();
     if (k >= warmup)
       times.push_back(std::chrono::duration<double, std::micro>(stop - start).count());

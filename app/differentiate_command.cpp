@@ -83,8 +83,8 @@ int run_differentiate(const DifferentiateOptions& options, std::istream& in, std
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (k == 0)
       d.reset(rows[0].value, options.initial);
-    else
-      d.update(rows[k].value);
+    else  // the row shows the state whatever the status (held on a non-finite sample)
+      (void)d.update(rows[k].value);
     out << rows[k].t_text;
     for (double z : d.state()) {
       std::snprintf(buf, sizeof buf, "%.17g", z);

@@ -222,7 +222,7 @@ class ExcitationProbe final : public Controller {
     inner_.reset(x0, t0);
     qdot_.setZero();
   }
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
     qdot_ = in.measured.qdot;
     return inner_.update(in, tau);
   }

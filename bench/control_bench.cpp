@@ -42,7 +42,7 @@ void time_updates(benchmark::State& state, Controller& c) {
     r.qdot[0] = 0.3 * std::cos(t);
     x.q[0] = 0.29 * std::sin(t);
     const auto start = std::chrono::steady_clock::now();
-    const ControlStatus status = c.update({t, x, r}, tau);
+    const Status status = c.update({t, x, r}, tau);
     const auto stop = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(tau.data());

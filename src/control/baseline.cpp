@@ -31,7 +31,7 @@ MaybeError PdController::configure(const PdParams& params, std::unique_ptr<Robot
   return std::nullopt;
 }
 
-ControlStatus PdController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
+Status PdController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   tau = params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
@@ -39,7 +39,7 @@ ControlStatus PdController::compute(const ControlInput& in, Eigen::Ref<Vector> t
     model_->gravity(x.q, g_);
     tau += g_;
   }
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 MaybeError ComputedTorqueParams::validate(Eigen::Index dof) const {
@@ -58,14 +58,13 @@ MaybeError ComputedTorqueController::configure(const ComputedTorqueParams& param
   return std::nullopt;
 }
 
-ControlStatus ComputedTorqueController::compute(const ControlInput& in,
-                                                Eigen::Ref<Vector> tau) noexcept {
+Status ComputedTorqueController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   // commanded acceleration: feedforward plus PD on the error
   a_ = r.qddot + params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
   model_->inverse_dynamics(x.q, x.qdot, a_, tau);
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 }  // namespace robosmc

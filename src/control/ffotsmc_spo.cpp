@@ -216,12 +216,11 @@ void FfotsmcSpoController::truth_signals(const JointState& x, const Vector& qddo
   out = qddot - (tau - params_.c_o.cwiseProduct(x.qdot)).cwiseQuotient(params_.m_o);
 }
 
-ControlStatus FfotsmcSpoController::compute(const ControlInput& in,
-                                            Eigen::Ref<Vector> tau) noexcept {
+Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   const FfotsmcSpoParams& p = params_;
-  ControlStatus status = ControlStatus::ok;
+  Status status = Status::ok;
   for (Eigen::Index j = 0; j < dof(); ++j) {
     const auto u = static_cast<std::size_t>(j);
     const double e = x.q[j] - r.q[j];  // eq. (5)
@@ -231,8 +230,10 @@ ControlStatus FfotsmcSpoController::compute(const ControlInput& in,
       reaching_[u].reset(0.0);
       composite_[u].reset(f);
     } else {
-      // the observer advances over the last sample with the ū it was given
-      psi_hat_[j] = spo_[u].update(x.q[j], ubar_[j], x.qdot[j]);
+      // the observer advances over the last sample with the ū it was given; its status is not
+      // the command's (the inputs are finite here, and it holds a finite Ψ̂ whatever happens)
+      (void)spo_[u].update(x.q[j], ubar_[j], x.qdot[j]);
+      psi_hat_[j] = spo_[u].psi_hat();
     }
     // Wang 2020, eq. (18)
     const double s = surface_[u].update(e) + f;
@@ -247,7 +248,7 @@ ControlStatus FfotsmcSpoController::compute(const ControlInput& in,
     if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {
       t = std::copysign(p.torque_limit[j], t);
       ubar = (t - p.c_o[j] * x.qdot[j]) / (p.m_o[j] * p.eta[j]);  // what the SPO must be told
-      status = ControlStatus::saturated;
+      status = Status::saturated;
     }
     tau[j] = t;
     ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;

@@ -22,8 +22,7 @@ MaybeError FirstOrderSmcController::configure(const FirstOrderSmcParams& params,
   return std::nullopt;
 }
 
-ControlStatus FirstOrderSmcController::compute(const ControlInput& in,
-                                               Eigen::Ref<Vector> tau) noexcept {
+Status FirstOrderSmcController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   const double lam = params_.Lambda;
@@ -37,7 +36,7 @@ ControlStatus FirstOrderSmcController::compute(const ControlInput& in,
   tau += h_;
   for (Eigen::Index i = 0; i < s_.size(); ++i)
     tau[i] -= params_.K * (s_[i] > 0.0 ? 1.0 : (s_[i] < 0.0 ? -1.0 : 0.0));
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 }  // namespace robosmc

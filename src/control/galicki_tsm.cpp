@@ -183,8 +183,7 @@ void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
   }
 }
 
-ControlStatus GalickiTsmController::compute(const ControlInput& in,
-                                            Eigen::Ref<Vector> tau) noexcept {
+Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   const GalickiTsmParams& p = params_;
@@ -192,7 +191,9 @@ ControlStatus GalickiTsmController::compute(const ControlInput& in,
 
   // ---- q̇, q̈: exact (Theorem 1) or the differentiator (Theorem 2, eq. (25))
   if (p.source == DerivativeSource::differentiator) {
-    if (!first_) diff_.update(x.q, L_);
+    // the differentiator's status is not the command's: q is finite and of size dof() here,
+    // and it holds a finite state whatever happens
+    if (!first_) (void)diff_.update(x.q, L_);
     qd_ = diff_.z(1);
     qdd_ = diff_.z(2);
   } else {
@@ -260,7 +261,7 @@ ControlStatus GalickiTsmController::compute(const ControlInput& in,
     L_ = Lp + Lpp;
   }
   tau = v_;
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 void GalickiTsmController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,

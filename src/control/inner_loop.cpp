@@ -23,9 +23,8 @@ MaybeError InnerLoopController::configure_inner_loop(const InnerLoopParams& para
   return std::nullopt;
 }
 
-ControlStatus InnerLoopController::compute(const ControlInput& in,
-                                           Eigen::Ref<Vector> tau) noexcept {
-  const ControlStatus status = acceleration(in, u_);
+Status InnerLoopController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
+  const Status status = acceleration(in, u_);
   const Vector& q = in.measured.q;
   const Vector& qdot = in.measured.qdot;
   // n_hat: the modelled part of n(q, q̇), Ferrara 2015 eq. (33)
@@ -57,13 +56,12 @@ MaybeError InnerLoopPdController::configure(const InnerLoopPdParams& params,
   return configure_inner_loop(params.inner_loop, std::move(model));
 }
 
-ControlStatus InnerLoopPdController::acceleration(const ControlInput& in,
-                                                  Eigen::Ref<Vector> u) noexcept {
+Status InnerLoopPdController::acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   u = params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
   if (params_.feedforward) u += r.qddot;
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 }  // namespace robosmc

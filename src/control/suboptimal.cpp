@@ -266,8 +266,7 @@ void SuboptimalController::start(double t) noexcept {
   started_ = true;
 }
 
-ControlStatus SuboptimalController::acceleration(const ControlInput& in,
-                                                 Eigen::Ref<Vector> u) noexcept {
+Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept {
   const auto& x = in.measured;
   const auto& r = in.reference;
   // s = m e + ė, e = q_d − q (36)
@@ -276,8 +275,12 @@ ControlStatus SuboptimalController::acceleration(const ControlInput& in,
   ref_qddot_ = r.qddot;
   for (size_t i = 0; i < differentiator_.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    if (first_sample_) differentiator_[i].reset(s_[k]);
-    else differentiator_[i].update(s_[k]);
+    // the differentiator's status is not the command's: s is finite here, and it holds a
+    // finite state whatever happens
+    if (first_sample_)
+      differentiator_[i].reset(s_[k]);
+    else
+      (void)differentiator_[i].update(s_[k]);
     sdot_hat_[k] = differentiator_[i].z(1);
   }
   if (first_sample_) s_prev_ = s_;
@@ -297,7 +300,7 @@ ControlStatus SuboptimalController::acceleration(const ControlInput& in,
   }
   s_prev_ = s_;
   u = u_;
-  return ControlStatus::ok;
+  return Status::ok;
 }
 
 void SuboptimalController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,

@@ -81,7 +81,7 @@ MaybeError LevantParams::validate() const {
 
 MaybeError LevantDifferentiator::configure(const LevantParams& params) {
   configured_ = false;
-  status_ = DifferentiatorStatus::not_configured;
+  status_ = Status::not_configured;
   if (auto e = params.validate()) return e;
   params_ = params;
   const auto n = std::size_t(params.order);
@@ -149,7 +149,7 @@ void LevantDifferentiator::reset(double f0, std::span<const double> z_initial) n
   last_f_ = f0;
   sigma_ = 0.0;
   sliding_ = false;
-  status_ = DifferentiatorStatus::ok;
+  status_ = Status::ok;
   steps_ = non_finite_inputs_ = non_finite_outputs_ = invalid_lipschitz_ = 0;
   max_iterations_ = 0;
 }
@@ -188,24 +188,20 @@ double LevantDifferentiator::solve(double big_p) noexcept {
   return v;
 }
 
-void LevantDifferentiator::update(double f, double lipschitz) noexcept {
-  if (!configured_) {
-    status_ = DifferentiatorStatus::not_configured;
-    return;
-  }
+Status LevantDifferentiator::update(double f, double lipschitz) noexcept {
+  if (!configured_) return status_ = Status::not_configured;
   if (!std::isfinite(f)) {
     ++non_finite_inputs_;
-    status_ = DifferentiatorStatus::input_not_finite;
-    return;
+    return status_ = Status::input_not_finite;
   }
-  DifferentiatorStatus status = DifferentiatorStatus::ok;
+  Status status = Status::ok;
   double L = params_.lipschitz;
   if (!std::isnan(lipschitz)) {
     if (lipschitz > 0.0 && std::isfinite(lipschitz)) {
       L = lipschitz;
     } else {
       ++invalid_lipschitz_;
-      status = DifferentiatorStatus::lipschitz_invalid;
+      status = Status::lipschitz_invalid;
     }
   }
   const auto n = std::size_t(params_.order);
@@ -261,8 +257,7 @@ void LevantDifferentiator::update(double f, double lipschitz) noexcept {
   for (std::size_t i = 0; i <= n; ++i) {
     if (!std::isfinite(work_[i]) || !std::isfinite(out_[i])) {
       ++non_finite_outputs_;
-      status_ = DifferentiatorStatus::output_not_finite;
-      return;
+      return status_ = Status::output_not_finite;
     }
   }
   std::copy(work_.begin(), work_.end(), x_.begin());
@@ -271,14 +266,14 @@ void LevantDifferentiator::update(double f, double lipschitz) noexcept {
   last_f_ = f;
   sigma_ = sigma;
   sliding_ = sliding;
-  status_ = status;
   ++steps_;
+  return status_ = status;
 }
 
 MaybeError JointDifferentiators::configure(const LevantParams& params, Eigen::Index dof) {
   joints_.clear();
   estimates_.clear();
-  status_ = DifferentiatorStatus::not_configured;
+  status_ = Status::not_configured;
   if (dof < 1) return Error{"dof = " + std::to_string(dof) + " must be >= 1"};
   if (auto e = params.validate()) return e;
   joints_.resize(std::size_t(dof));
@@ -286,16 +281,16 @@ MaybeError JointDifferentiators::configure(const LevantParams& params, Eigen::In
     if (auto e = d.configure(params)) return e;
   estimates_.assign(std::size_t(params.order) + 1, Vector::Zero(dof));
   zero_ = Vector::Zero(dof);
-  status_ = DifferentiatorStatus::ok;
+  status_ = Status::ok;
   return std::nullopt;
 }
 
 void JointDifferentiators::gather() noexcept {
-  status_ = DifferentiatorStatus::ok;
+  status_ = Status::ok;
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const auto s = joints_[j].state();
     for (std::size_t i = 0; i < s.size(); ++i) estimates_[i][Eigen::Index(j)] = s[i];
-    status_ = std::max(status_, joints_[j].status());
+    status_ = worst(status_, joints_[j].status());
   }
 }
 
@@ -313,13 +308,14 @@ void JointDifferentiators::reset(const Vector& q0, std::span<const Vector> deriv
   gather();
 }
 
-void JointDifferentiators::update(const Vector& q, double lipschitz) noexcept {
-  if (joints_.empty() || q.size() != dof()) {
-    status_ = DifferentiatorStatus::not_configured;
-    return;
-  }
-  for (std::size_t j = 0; j < joints_.size(); ++j) joints_[j].update(q[Eigen::Index(j)], lipschitz);
+Status JointDifferentiators::update(const Vector& q, double lipschitz) noexcept {
+  if (joints_.empty()) return status_ = Status::not_configured;
+  if (q.size() != dof()) return status_ = Status::size_mismatch;
+  // each joint's status is gathered into status_ below
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    (void)joints_[j].update(q[Eigen::Index(j)], lipschitz);
   gather();
+  return status_;
 }
 
 const Vector& JointDifferentiators::z(int i) const noexcept {

@@ -298,7 +298,7 @@ void SlidingPerturbationObserver::reset(double x1, double x2, double psi) noexce
   v_last_ = x2;
   outside_ = 0;
   non_finite_ = 0;
-  status_ = configured_ ? SpoStatus::ok : SpoStatus::not_configured;
+  status_ = configured_ ? Status::ok : Status::not_configured;
 }
 
 double SlidingPerturbationObserver::sat(double e) const noexcept {
@@ -401,16 +401,12 @@ void SlidingPerturbationObserver::exact_step(double tau0, double r, const Feed& 
   if (enters && r - t > 0.0) layer_step(tau0 + t, r - t, f, ubar);
 }
 
-double SlidingPerturbationObserver::update(double x1, double ubar, double x1dot) noexcept {
-  if (!configured_) {
-    status_ = SpoStatus::not_configured;
-    return 0.0;
-  }
+Status SlidingPerturbationObserver::update(double x1, double ubar, double x1dot) noexcept {
+  if (!configured_) return status_ = Status::not_configured;
   const bool quadratic = params_.feed == SpoFeed::quadratic;
   if (!std::isfinite(x1) || !std::isfinite(ubar) || (quadratic && !std::isfinite(x1dot))) {
     ++non_finite_;
-    status_ = SpoStatus::input_not_finite;
-    return psi_;
+    return status_ = Status::input_not_finite;
   }
   const double saved[4] = {x1h_, x2h_, x3h_, psi_};
   const double h = params_.sample_time;
@@ -439,18 +435,15 @@ double SlidingPerturbationObserver::update(double x1, double ubar, double x1dot)
     x3h_ = saved[2];
     psi_ = saved[3];
     ++non_finite_;
-    status_ = SpoStatus::state_not_finite;
     x1_last_ = x1;
-    return psi_;
+    return status_ = Status::output_not_finite;
   }
   x1_last_ = x1;
   if (std::abs(x1h_ - x1) >= params_.epsilon0) {
     ++outside_;
-    status_ = SpoStatus::outside_layer;
-  } else {
-    status_ = SpoStatus::ok;
+    return status_ = Status::outside_layer;
   }
-  return psi_;
+  return status_ = Status::ok;
 }
 
 }  // namespace robosmc

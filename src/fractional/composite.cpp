@@ -23,7 +23,7 @@ SoeParams composite_soe_params(double alpha, double sample_time, double toleranc
 }
 
 MaybeError GlChain::configure(double alpha, double sample_time, GlMemory memory) {
-  status_ = FractionalStatus::not_configured;
+  status_ = Status::not_configured;
   GlParams p;
   p.sample_time = sample_time;
   p.memory = memory;
@@ -42,13 +42,12 @@ void GlChain::reset(double initial_value) noexcept {
   middle_.reset(0.0);
   last_.reset(0.0);
   value_ = 0.0;
-  status_ = first_.configured() && last_.configured() ? FractionalStatus::ok
-                                                       : FractionalStatus::not_configured;
+  status_ = first_.configured() && last_.configured() ? Status::ok : Status::not_configured;
 }
 
 double GlChain::update(double sample) noexcept {
   value_ = last_.update(middle_.update(first_.update(sample)));
-  status_ = std::max({first_.status(), middle_.status(), last_.status()});
+  status_ = worst(worst(first_.status(), middle_.status()), last_.status());
   return value_;
 }
 

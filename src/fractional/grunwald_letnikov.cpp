@@ -49,7 +49,7 @@ MaybeError GlParams::validate() const {
 
 MaybeError GrunwaldLetnikov::configure(const GlParams& params) {
   configured_ = false;
-  status_ = FractionalStatus::not_configured;
+  status_ = Status::not_configured;
   if (auto e = params.validate()) return e;
   params_ = params;
   capacity_ = params.memory.kind == GlMemory::Kind::terms
@@ -73,20 +73,20 @@ void GrunwaldLetnikov::reset(double initial_value) noexcept {
   initial_ = std::isfinite(initial_value) ? initial_value : 0.0;
   last_input_ = initial_;
   value_ = 0.0;
-  status_ = FractionalStatus::ok;
+  status_ = Status::ok;
   steps_ = beyond_ = non_finite_ = 0;
 }
 
 double GrunwaldLetnikov::update(double sample) noexcept {
   if (!configured_) {
-    status_ = FractionalStatus::not_configured;
+    status_ = Status::not_configured;
     return value_ = 0.0;
   }
-  FractionalStatus status = FractionalStatus::ok;
+  Status status = Status::ok;
   // gate the input: a non-finite sample is replaced by the last finite one
   if (!std::isfinite(sample)) {
     sample = last_input_;
-    status = FractionalStatus::input_not_finite;
+    status = Status::input_not_finite;
     ++non_finite_;
   }
   last_input_ = sample;
@@ -100,7 +100,7 @@ double GrunwaldLetnikov::update(double sample) noexcept {
   // a full memory that has filled up drops its oldest sample: a capacity-long window from now on
   if (steps_ > capacity_ && params_.memory.kind == GlMemory::Kind::full) {
     ++beyond_;
-    if (status == FractionalStatus::ok) status = FractionalStatus::beyond_memory;
+    if (status == Status::ok) status = Status::beyond_memory;
   }
 
   // eq. (32)/(35): h^{-q} Σ_{j < min(k+1, N)} w_j f_{k-j}
@@ -108,7 +108,7 @@ double GrunwaldLetnikov::update(double sample) noexcept {
   const double sum = detail::dot(weights_.data(), buffer_.data() + pos_, n);
   const double y = detail::scale_by_step(sum, scale_, divide_);
   if (!std::isfinite(y)) {
-    status_ = FractionalStatus::output_not_finite;
+    status_ = Status::output_not_finite;
     return value_;
   }
   status_ = status;

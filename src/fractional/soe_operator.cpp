@@ -259,7 +259,7 @@ MaybeError SoeParams::validate() const {
 
 MaybeError SoeOperator::configure(const SoeParams& params) {
   configured_ = false;
-  status_ = FractionalStatus::not_configured;
+  status_ = Status::not_configured;
   if (auto e = params.validate()) return e;
   // integer part m = ⌈q⌉, fractional part p = q − m in (−1, 0]
   const int m = static_cast<int>(std::ceil(params.order));
@@ -310,19 +310,19 @@ void SoeOperator::reset(double initial_value) noexcept {
   w_next_ = window_w_.back() * (1.0 - (p_ + 1.0) / static_cast<double>(k0_));
   tail_weight_sum_ = 0.0;
   g_max_ = 0.0;
-  status_ = FractionalStatus::ok;
+  status_ = Status::ok;
   steps_ = beyond_ = non_finite_ = 0;
 }
 
 double SoeOperator::update(double sample) noexcept {
   if (!configured_) {
-    status_ = FractionalStatus::not_configured;
+    status_ = Status::not_configured;
     return value_ = 0.0;
   }
-  FractionalStatus status = FractionalStatus::ok;
+  Status status = Status::ok;
   if (!std::isfinite(sample)) {
     sample = last_input_;
-    status = FractionalStatus::input_not_finite;
+    status = Status::input_not_finite;
     ++non_finite_;
   }
   last_input_ = sample;
@@ -345,11 +345,11 @@ double SoeOperator::update(double sample) noexcept {
   g_max_ = std::max(g_max_, std::abs(g));
   if (k > sum_.max_history && sum_.exponents.size() > 0) {
     ++beyond_;
-    if (status == FractionalStatus::ok) status = FractionalStatus::beyond_memory;
+    if (status == Status::ok) status = Status::beyond_memory;
   }
 
   if (!std::isfinite(y)) {
-    status_ = FractionalStatus::output_not_finite;
+    status_ = Status::output_not_finite;
     return value_;
   }
   status_ = status;

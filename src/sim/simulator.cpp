@@ -204,9 +204,9 @@ RunResult Simulator::run(Controller& controller) {
     sense(x, sensor_line[slot]);
     measured = sensor_line[read];  // written `delay` samples ago
     // control, then actuation delay and saturation
-    const ControlStatus status = controller.update({t, measured, ref}, command);
-    if (status == ControlStatus::input_not_finite) ++result.input_not_finite;
-    if (status == ControlStatus::output_not_finite) ++result.output_not_finite;
+    const Status status = controller.update({t, measured, ref}, command);
+    if (status == Status::input_not_finite) ++result.input_not_finite;
+    if (status == Status::output_not_finite) ++result.output_not_finite;
     const std::size_t aslot = static_cast<std::size_t>(k) % actuator_line.size();
     const std::size_t aread = static_cast<std::size_t>(k + 1) % actuator_line.size();
     actuator_line[aslot] = command;

@@ -41,7 +41,7 @@ TEST(PdController, MatchesTheClosedForm) {
   Sample s;
   pd.reset(s.x, 0.0);
   Vector tau(2);
-  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), ControlStatus::ok);
+  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   Vector expected = 100.0 * (s.r.q - s.x.q) + 10.0 * (s.r.qdot - s.x.qdot);
   EXPECT_TRUE(near(tau, expected, {1e-12}));
 }
@@ -56,7 +56,7 @@ TEST(PdController, GravityCompensationAddsTheModelsGravity) {
   Sample s;
   Vector tau(2), g(2);
   pd.reset(s.x, 0.0);
-  pd.update({0.0, s.x, s.r}, tau);
+  ASSERT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   arm()->gravity(s.x.q, g);
   Vector expected = 100.0 * (s.r.q - s.x.q) + 10.0 * (s.r.qdot - s.x.qdot) + g;
   EXPECT_TRUE(near(tau, expected, {1e-12}));
@@ -88,7 +88,7 @@ TEST(ComputedTorque, EqualsTheInverseDynamicsOfTheCommandedAcceleration) {
   Sample s;
   ct.reset(s.x, 0.0);
   Vector tau(2), expected(2);
-  ct.update({0.0, s.x, s.r}, tau);
+  ASSERT_EQ(ct.update({0.0, s.x, s.r}, tau), Status::ok);
   const Vector a = s.r.qddot + 400.0 * (s.r.q - s.x.q) + 40.0 * (s.r.qdot - s.x.qdot);
   Matrix M(2, 2);
   Vector h(2);
@@ -120,21 +120,21 @@ TEST(Controller, NonFiniteMeasurementHoldsTheLastFiniteCommand) {
   Sample s;
   pd.reset(s.x, 0.0);
   Vector good(2), tau(2);
-  ASSERT_EQ(pd.update({0.0, s.x, s.r}, good), ControlStatus::ok);
+  ASSERT_EQ(pd.update({0.0, s.x, s.r}, good), Status::ok);
   for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
     JointState broken = s.x;
     broken.q[1] = bad;
     tau.setConstant(123.0);
-    EXPECT_EQ(pd.update({0.001, broken, s.r}, tau), ControlStatus::input_not_finite);
+    EXPECT_EQ(pd.update({0.001, broken, s.r}, tau), Status::input_not_finite);
     EXPECT_TRUE(near(tau, good, {0.0}));
     Reference broken_ref = s.r;
     broken_ref.qdddot[0] = bad;
-    EXPECT_EQ(pd.update({0.001, s.x, broken_ref}, tau), ControlStatus::input_not_finite);
+    EXPECT_EQ(pd.update({0.001, s.x, broken_ref}, tau), Status::input_not_finite);
     EXPECT_TRUE(near(tau, good, {0.0}));
   }
   // it recovers as soon as the input is finite again
   s.x.q[0] += 0.1;
-  EXPECT_EQ(pd.update({0.002, s.x, s.r}, tau), ControlStatus::ok);
+  EXPECT_EQ(pd.update({0.002, s.x, s.r}, tau), Status::ok);
   EXPECT_FALSE(near(tau, good, {1e-6}));
 }
 
@@ -149,18 +149,52 @@ TEST(Controller, NonFiniteLawHoldsTheLastCommand) {
   pd.reset(s.x, 0.0);
   Vector tau(2);
   s.r.q = s.x.q;  // zero error: finite command 0
-  ASSERT_EQ(pd.update({0.0, s.x, s.r}, tau), ControlStatus::ok);
+  ASSERT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   s.r.q << 1e300, 0.0;
-  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), ControlStatus::output_not_finite);
+  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::output_not_finite);
   EXPECT_TRUE(tau.allFinite());
   EXPECT_TRUE(near(tau, Vector::Zero(2), {0.0}));
+}
+
+TEST(Controller, WrongSizesReturnSizeMismatchAndWriteNothingPastTheEnd) {
+  PdParams p;
+  p.kp = Vector::Constant(2, 100.0);
+  p.kd = Vector::Constant(2, 10.0);
+  PdController pd;
+  ASSERT_FALSE(pd.configure(p));
+  Sample s;
+  pd.reset(s.x, 0.0);
+  Vector good(2);
+  ASSERT_EQ(pd.update({0.0, s.x, s.r}, good), Status::ok);
+  // a tau of the wrong size, inside a larger buffer: not one element of the buffer is written
+  for (Eigen::Index size : {0, 1, 3}) {
+    Vector buffer = Vector::Constant(4, 7.0);
+    EXPECT_EQ(pd.update({0.001, s.x, s.r}, buffer.head(size)), Status::size_mismatch) << size;
+    EXPECT_TRUE(near(buffer, Vector::Constant(4, 7.0), {0.0})) << size;
+  }
+  // any input of the wrong size: the last finite command is held
+  const auto shorten = [](Vector& v) { v = Vector(v.head(1)); };
+  for (int which = 0; which < 6; ++which) {
+    JointState x = s.x;
+    Reference r = s.r;
+    Vector* inputs[] = {&x.q, &x.qdot, &r.q, &r.qdot, &r.qddot, &r.qdddot};
+    shorten(*inputs[which]);
+    Vector tau = Vector::Constant(2, 123.0);
+    EXPECT_EQ(pd.update({0.001, x, r}, tau), Status::size_mismatch) << which;
+    EXPECT_TRUE(near(tau, good, {0.0})) << which;
+  }
+  // and a longer one too
+  JointState longer(3);
+  Vector tau(2);
+  EXPECT_EQ(pd.update({0.001, longer, s.r}, tau), Status::size_mismatch);
+  EXPECT_TRUE(near(tau, good, {0.0}));
 }
 
 TEST(Controller, UpdateBeforeConfigureCommandsZero) {
   PdController pd;
   Sample s;
   Vector tau = Vector::Constant(2, 5.0);
-  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), ControlStatus::not_configured);
+  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::not_configured);
   EXPECT_TRUE(near(tau, Vector::Zero(2), {0.0}));
 }
 
@@ -171,7 +205,7 @@ TEST(ZeroTorque, CommandsZero) {
   Sample s;
   Vector tau = Vector::Constant(2, 5.0);
   z.reset(s.x, 0.0);
-  EXPECT_EQ(z.update({0.0, s.x, s.r}, tau), ControlStatus::ok);
+  EXPECT_EQ(z.update({0.0, s.x, s.r}, tau), Status::ok);
   EXPECT_TRUE(near(tau, Vector::Zero(2), {0.0}));
 }
 

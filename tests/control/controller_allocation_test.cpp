@@ -12,11 +12,12 @@
 namespace robosmc {
 namespace {
 
-/// Allocations made by `steps` reset+update calls of a configured controller.
+/// Allocations made by `steps` reset+update calls of a configured controller, with one
+/// non-finite measurement and one call of each wrongly sized argument half way.
 std::size_t allocations_in_loop(Controller& c, Eigen::Index n, int steps) {
-  JointState x(n);
-  Reference r(n);
-  Vector tau(n);
+  JointState x(n), wrong_x(n + 1);
+  Reference r(n), wrong_r(n + 1);
+  Vector tau(n), wrong_tau(n + 1);
   for (Eigen::Index i = 0; i < n; ++i) {
     x.q[i] = 0.1 * static_cast<double>(i + 1);
     r.q[i] = -0.05 * static_cast<double>(i);
@@ -28,11 +29,15 @@ std::size_t allocations_in_loop(Controller& c, Eigen::Index n, int steps) {
     r.q[0] = std::sin(t);
     r.qdot[0] = std::cos(t);
     x.q[0] += 1e-4;
-    c.update({t, x, r}, tau);
-    if (k == steps / 2) {  // the non-finite path too
+    // any status: the allocations are what is counted
+    (void)c.update({t, x, r}, tau);
+    if (k == steps / 2) {  // the non-finite and wrong-size paths too
       x.q[0] = std::nan("");
-      c.update({t, x, r}, tau);
+      EXPECT_EQ(c.update({t, x, r}, tau), Status::input_not_finite);
       x.q[0] = 0.1;
+      EXPECT_EQ(c.update({t, wrong_x, r}, tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t, x, wrong_r}, tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t, x, r}, wrong_tau), Status::size_mismatch);
     }
   }
   return scope.count();
@@ -46,10 +51,10 @@ class AllocatingController final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
     Vector e = in.reference.q - in.measured.q;  // a temporary vector: one allocation
     tau = e;
-    return ControlStatus::ok;
+    return Status::ok;
   }
 };
 

@@ -42,7 +42,8 @@ struct ClassicTsmc {
       e_prev = e;
       f_prev = f;
     } else {
-      psi = spo.update(q, ubar, qdot);
+      (void)spo.update(q, ubar, qdot);  // the controller ignores it too
+      psi = spo.psi_hat();
     }
     first = false;
     const double s = (e - e_prev) / h + f;
@@ -82,7 +83,7 @@ double compare_with_classic(const std::string& preset, FractionalMemory memory) 
     r.qddot[0] = -0.18 * std::sin(3.0 * t);
     x.q[0] = r.q[0] + 0.01 * std::cos(5.0 * t) + noise(rng);
     x.qdot[0] = 0.1 * std::sin(2.0 * t) + noise(rng);
-    c.update({t, x, r}, tau);
+    (void)c.update({t, x, r}, tau);
     const double expected = ref.update(x.q[0], x.qdot[0], r.q[0], r.qddot[0]);
     worst = std::max(worst, std::abs(tau[0] - expected) / std::max(1.0, std::abs(expected)));
   }
@@ -153,7 +154,7 @@ TEST(FfotsmcSpo, SaturatesAndTellsTheObserver) {
   Reference r(1);
   c.reset(x, 0.0);
   Vector tau(1);
-  EXPECT_EQ(c.update({0.0, x, r}, tau), ControlStatus::saturated);
+  EXPECT_EQ(c.update({0.0, x, r}, tau), Status::saturated);
   EXPECT_EQ(std::abs(tau[0]), 0.5);
 }
 
@@ -172,7 +173,7 @@ TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
     c.reset(x, 0.0);
     for (int k = 0; k < 300; ++k) {  // past the 0.5 s memory too
       x.q.setConstant(0.01 * std::sin(0.1 * k));
-      c.update({1e-3 * k, x, r}, tau);
+      (void)c.update({1e-3 * k, x, r}, tau);
       c.signals(sig_out);
     }
     EXPECT_EQ(scope.count(), 0u) << to_string(m);

@@ -26,7 +26,7 @@ TEST(FirstOrderSmc, LawByHand) {
   r.qddot = Vector{{2.0, -1.0}};
   c.reset(x, 0.0);
   Vector tau(2);
-  ASSERT_EQ(c.update({0.0, x, r}, tau), ControlStatus::ok);
+  ASSERT_EQ(c.update({0.0, x, r}, tau), Status::ok);
   EddaModel edda;
   Matrix M(2, 2);
   Vector h(2);

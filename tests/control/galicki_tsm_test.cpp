@@ -92,7 +92,7 @@ TEST(GalickiTsm, FirstStepMatchesTheLawByHand) {
     r.qdddot = Vector{{0.0, -1.0}};
     c->reset(x, 0.0);
     Vector tau(2);
-    ASSERT_EQ(c->update({0.0, x, r}, tau), ControlStatus::ok);
+    ASSERT_EQ(c->update({0.0, x, r}, tau), Status::ok);
 
     EddaModel edda;
     Vector qdd(2);
@@ -129,7 +129,7 @@ TEST(GalickiTsm, ImplicitTermIsBoundedInsideTheLayer) {
     Reference r(2);
     c->reset(x, 0.0);
     Vector tau(2), sig(c->signal_names().size());
-    c->update({0.0, x, r}, tau);
+    ASSERT_NE(c->update({0.0, x, r}, tau), Status::not_configured);
     c->signals(sig);
     const double K = c->robust_gain(), ur = sig[3];
     ASSERT_GT(K, 0.0);

@@ -32,7 +32,7 @@ TEST(InnerLoop, ClosedLoopAccelerationIsUMinusEta) {
   r.q = x.q + Vector{{2.0, -3.0, 5.0}};  // u = e
   Vector tau(3), qddot(3);
   c.reset(x, 0.0);
-  ASSERT_EQ(c.update({0.0, x, r}, tau), ControlStatus::ok);
+  ASSERT_EQ(c.update({0.0, x, r}, tau), Status::ok);
   plant.forward_dynamics(x.q, x.qdot, tau, qddot);
   // η = B⁻¹ F_s sgn(q̇): the static friction the design neglects
   Matrix B(3, 3);
@@ -48,7 +48,7 @@ TEST(InnerLoop, ClosedLoopAccelerationIsUMinusEta) {
   InnerLoopPdController c2;
   ASSERT_FALSE(c2.configure(exact, plant.clone()));
   c2.reset(x, 0.0);
-  c2.update({0.0, x, r}, tau);
+  ASSERT_EQ(c2.update({0.0, x, r}, tau), Status::ok);
   plant.forward_dynamics(x.q, x.qdot, tau, qddot);
   EXPECT_TRUE(near(qddot, Vector{{2.0, -3.0, 5.0}}, {1e-10}));
 }
@@ -66,7 +66,7 @@ TEST(InnerLoop, ScaleMismatchesTheNonlinearTerms) {
   r.q = x.q;  // u = 0: τ = n_hat only
   Vector tau(3), h(3);
   c.reset(x, 0.0);
-  c.update({0.0, x, r}, tau);
+  ASSERT_EQ(c.update({0.0, x, r}, tau), Status::ok);
   plant.bias(x.q, x.qdot, h);
   const Vector fv_qdot{{10.0, 20.0, -3.0}};
   EXPECT_TRUE(near(tau, 0.5 * (h + fv_qdot), {1e-10}));

@@ -130,7 +130,7 @@ Fig2Run run_fig2(const Fig2Options& o) {
   const long steps = std::lround(kEnd / kStep);
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * kStep;
-    if (k > 0) diff.update(s);
+    if (k > 0) (void)diff.update(s);
     const double rate = o.measured_rate ? sdot : diff.z(1);
     if (!started && t >= kT0 - 0.5 * kStep) {
       started = true;

@@ -76,7 +76,7 @@ TEST(DifferentiateCommand, WritesTheLibraryDifferentiatorsStatesForEachSample) {
     d.reset(f(0.0));
     EXPECT_EQ(rows[0], (std::vector<double>{0.0, f(0.0), 0.0, 0.0}));
     for (std::size_t k = 1; k < rows.size(); ++k) {
-      d.update(f(double(k) * h));
+      (void)d.update(f(double(k) * h));
       for (int i = 0; i <= 2; ++i) EXPECT_EQ(rows[k][std::size_t(i) + 1], d.z(i)) << k;
     }
     if (!explicit_euler) {

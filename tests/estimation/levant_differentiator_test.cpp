@@ -17,9 +17,9 @@
 namespace {
 
 using robosmc::DifferentiatorDiscretization;
-using robosmc::DifferentiatorStatus;
 using robosmc::LevantDifferentiator;
 using robosmc::LevantParams;
+using robosmc::Status;
 using robosmc::test::near;
 
 constexpr auto kImplicit = DifferentiatorDiscretization::implicit_euler;
@@ -76,7 +76,7 @@ std::vector<double> max_errors(LevantDifferentiator& d, F f, double t_from, doub
   const long steps = std::lround(t_end / tau);
   for (long k = 1; k <= steps; ++k) {
     const double t = double(k) * tau;
-    d.update(f(0, t) + (noise > 0.0 ? u(rng) : 0.0));
+    (void)d.update(f(0, t) + (noise > 0.0 ? u(rng) : 0.0));
     if (t < t_from) continue;
     for (int i = 0; i <= d.order(); ++i)
       e[std::size_t(i)] = std::max(e[std::size_t(i)], std::abs(d.z(i) - f(i, t)));
@@ -133,8 +133,8 @@ TEST(LevantParams, ValidationMessagesNameValueIndexAndRule) {
   LevantDifferentiator d;
   EXPECT_TRUE(d.configure(p));
   EXPECT_FALSE(d.configured());
-  d.update(1.0);
-  EXPECT_EQ(d.status(), DifferentiatorStatus::not_configured);
+  EXPECT_EQ(d.update(1.0), Status::not_configured);
+  EXPECT_EQ(d.status(), Status::not_configured);
   EXPECT_EQ(d.z(0), 0.0);
 }
 
@@ -154,7 +154,7 @@ TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
         d.reset(0.5, x0);
         const std::vector<double> before(d.state().begin(), d.state().end());
         const double f1 = 0.5 + sgn * jump;
-        d.update(f1);
+        (void)d.update(f1);
         const auto x1 = d.state();
         const double sigma = x1[0] - f1;
         // z_0 is stored as f + σ: x1_0 − f1 recovers σ up to the rounding of the sum
@@ -346,8 +346,8 @@ TEST(LevantDifferentiator, ImplicitDoesNotChatterExplicitOscillatesWithLTauCubed
     const long steps = std::lround(30.0 / tau);
     for (long k = 1; k <= steps; ++k) {
       const double t = double(k) * tau, fk = f(0, t);
-      imp.update(fk);
-      exp.update(fk);
+      (void)imp.update(fk);
+      (void)exp.update(fk);
       if (t < 20.0) continue;
       worst_implicit = std::max(worst_implicit, std::abs(imp.z(0) - fk));
       const double s = exp.z(0) - fk;
@@ -377,7 +377,7 @@ double convergence_time(std::vector<double> lambda, DifferentiatorDiscretization
   double last_bad = 0.0;
   for (long k = 1; k <= 60000; ++k) {
     const double t = double(k) * 1e-3;
-    d.update(std::sin(t));
+    (void)d.update(std::sin(t));
     for (int i = 0; i <= 2; ++i)
       if (std::abs(d.z(i) - dsin(i, t)) > 1e-2) last_bad = t;
   }
@@ -439,16 +439,17 @@ TEST(LevantDifferentiator, PerStepLipschitzEqualsTheConfiguredOneAndIsFrozenWith
     b.reset(0.1);
     for (int k = 1; k <= 3000; ++k) {
       const double t = k * 1e-3;
-      a.update(std::sin(t));
-      b.update(std::sin(t), 5.0);
+      (void)a.update(std::sin(t));
+      (void)b.update(std::sin(t), 5.0);
     }
     for (int i = 0; i <= 2; ++i) EXPECT_EQ(a.z(i), b.z(i));
     // an invalid L(t) falls back to the configured L and is counted
-    b.update(std::sin(3.001), -1.0);
-    a.update(std::sin(3.001), 1.0);
-    EXPECT_EQ(b.status(), DifferentiatorStatus::lipschitz_invalid);
+    EXPECT_EQ(b.update(std::sin(3.001), -1.0), Status::lipschitz_invalid);
+    EXPECT_EQ(a.update(std::sin(3.001), 1.0), Status::ok);
+    EXPECT_EQ(b.status(), Status::lipschitz_invalid);
     EXPECT_EQ(b.invalid_lipschitz(), 1u);
-    b.update(std::sin(3.002), std::numeric_limits<double>::infinity());
+    EXPECT_EQ(b.update(std::sin(3.002), std::numeric_limits<double>::infinity()),
+              Status::lipschitz_invalid);
     EXPECT_EQ(b.invalid_lipschitz(), 2u);
   }
   // L(t) large in the transient (as Galicki's (25) in its first instants): both stay finite and
@@ -459,7 +460,7 @@ TEST(LevantDifferentiator, PerStepLipschitzEqualsTheConfiguredOneAndIsFrozenWith
     double late = 0.0;
     for (long k = 1; k <= 40000; ++k) {
       const double t = double(k) * 1e-3;
-      d.update(std::sin(t), 1.1 + 1e6 * std::exp(-t));
+      (void)d.update(std::sin(t), 1.1 + 1e6 * std::exp(-t));
       if (t > 30.0) late = std::max(late, std::abs(d.z(2) + std::sin(t)));
     }
     EXPECT_EQ(d.non_finite_outputs(), 0u);
@@ -486,16 +487,16 @@ TEST(LevantDifferentiator, NonFiniteSampleHoldsTheStateAndIsCounted) {
   for (auto disc : {kImplicit, kExplicit}) {
     auto d = make(params(2, 1.1, 1e-3, disc));
     d.reset(0.0, std::vector<double>{1.0, 0.0});
-    for (int k = 1; k <= 100; ++k) d.update(std::sin(k * 1e-3));
+    for (int k = 1; k <= 100; ++k) (void)d.update(std::sin(k * 1e-3));
     const std::vector<double> held(d.state().begin(), d.state().end());
-    d.update(std::numeric_limits<double>::quiet_NaN());
-    EXPECT_EQ(d.status(), DifferentiatorStatus::input_not_finite);
-    d.update(std::numeric_limits<double>::infinity());
+    EXPECT_EQ(d.update(std::numeric_limits<double>::quiet_NaN()), Status::input_not_finite);
+    EXPECT_EQ(d.status(), Status::input_not_finite);
+    EXPECT_EQ(d.update(std::numeric_limits<double>::infinity()), Status::input_not_finite);
     EXPECT_EQ(d.non_finite_inputs(), 2u);
     EXPECT_EQ(d.steps(), 100u);
     for (std::size_t i = 0; i < held.size(); ++i) EXPECT_EQ(d.state()[i], held[i]);
-    d.update(std::sin(0.101));
-    EXPECT_EQ(d.status(), DifferentiatorStatus::ok);
+    EXPECT_EQ(d.update(std::sin(0.101)), Status::ok);
+    EXPECT_EQ(d.status(), Status::ok);
   }
 }
 
@@ -505,7 +506,7 @@ TEST(LevantDifferentiator, ResetSetsTheOutputsAndClearsTheCounters) {
       auto p = params(3, 2.0, 1e-2, disc);
       p.proper_discretization = proper;
       auto d = make(p);
-      d.update(std::numeric_limits<double>::quiet_NaN());
+      EXPECT_EQ(d.update(std::numeric_limits<double>::quiet_NaN()), Status::input_not_finite);
       d.reset(1.5, std::vector<double>{-0.5, 2.0});  // z_3 missing: 0
       EXPECT_EQ(d.non_finite_inputs(), 0u);
       EXPECT_TRUE(near(d.z(0), 1.5, {1e-15, 0}));
@@ -535,12 +536,12 @@ TEST(LevantDifferentiator, ResetAndUpdateDoNotAllocate) {
       d.reset(0.1, z0);
       joints.reset(q0, init);
       for (int k = 1; k <= 200; ++k) {
-        d.update(std::sin(k * 1e-3) * 100.0,
-                 k % 2 ? 1e3 : std::numeric_limits<double>::quiet_NaN());
+        (void)d.update(std::sin(k * 1e-3) * 100.0,
+                       k % 2 ? 1e3 : std::numeric_limits<double>::quiet_NaN());
         q.setConstant(std::cos(k * 1e-3));
-        joints.update(q);
+        (void)joints.update(q);
       }
-      d.update(std::numeric_limits<double>::quiet_NaN());
+      (void)d.update(std::numeric_limits<double>::quiet_NaN());
       EXPECT_EQ(scope.count(), 0u) << "n = " << n;
     }
   }
@@ -567,8 +568,8 @@ TEST(JointDifferentiators, EachJointIsTheScalarDifferentiator) {
     const double t = k * 1e-3;
     q << std::cos(t) - 1.785, std::sin(t) + 0.785;
     if (k == 250) q[1] = std::numeric_limits<double>::quiet_NaN();  // holds joint 1 only
-    joints.update(q, 50.0);
-    for (int j = 0; j < 2; ++j) scalar[std::size_t(j)].update(q[j], 50.0);
+    EXPECT_EQ(joints.update(q, 50.0), k == 250 ? Status::input_not_finite : Status::ok) << k;
+    for (int j = 0; j < 2; ++j) (void)scalar[std::size_t(j)].update(q[j], 50.0);
   }
   for (int i = 0; i <= 2; ++i)
     for (int j = 0; j < 2; ++j) EXPECT_EQ(joints.z(i)[j], scalar[std::size_t(j)].z(i));
@@ -578,3 +579,21 @@ TEST(JointDifferentiators, EachJointIsTheScalarDifferentiator) {
 }
 
 }  // namespace
+
+TEST(JointDifferentiators, AWrongSizeSampleIsRefusedAndHoldsEveryJoint) {
+  robosmc::JointDifferentiators joints;
+  EXPECT_EQ(joints.update(robosmc::Vector::Zero(2)), Status::not_configured);
+  ASSERT_FALSE(joints.configure(params(2, 1.1, 1e-3, kImplicit), 2));
+  joints.reset(robosmc::Vector::Constant(2, 0.5));
+  ASSERT_EQ(joints.update(robosmc::Vector::Constant(2, 0.6)), Status::ok);
+  const robosmc::Vector z0 = joints.z(0), z1 = joints.z(1);
+  for (Eigen::Index size : {0, 1, 3}) {
+    // the sample is never read: a short one would be read past its end
+    EXPECT_EQ(joints.update(robosmc::Vector::Constant(size, 9.0)), Status::size_mismatch) << size;
+    EXPECT_EQ(joints.status(), Status::size_mismatch);
+    EXPECT_EQ(joints.z(0), z0);
+    EXPECT_EQ(joints.z(1), z1);
+    EXPECT_EQ(joints.joint(0).steps(), 1u);
+  }
+  EXPECT_EQ(joints.update(robosmc::Vector::Constant(2, 0.7)), Status::ok);
+}

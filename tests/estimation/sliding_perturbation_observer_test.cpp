@@ -51,7 +51,8 @@ double rms_error(const SpoParams& p, double amplitude, double omega, double sett
     const double t = static_cast<double>(k) * h;
     const double x = -amplitude / (omega * omega) * std::sin(omega * t);
     const double v = -amplitude / omega * std::cos(omega * t);
-    const double psi_hat = spo.update(x, 0.0, v);
+    (void)spo.update(x, 0.0, v);  // the estimate's error is what is measured
+    const double psi_hat = spo.psi_hat();
     if (k > start) {
       const double err = psi_hat - amplitude * std::sin(omega * t);
       sum += err * err;
@@ -120,21 +121,21 @@ TEST(Spo, PsiHatRateIsMinusEtaSquaredG2Sat) {
   SpoParams p = stand_in(10.0, h, SpoMethod::exact, SpoFeed::hold);
   ASSERT_FALSE(spo.configure(p));
   spo.reset(1.0, 0.0, 0.0);
-  spo.update(0.0, 3.7);
+  EXPECT_EQ(spo.update(0.0, 3.7), Status::outside_layer);
   ASSERT_GT(spo.x1_error(), p.epsilon0);
   const double psi1 = spo.psi_hat();
-  spo.update(0.0, 3.7);
+  (void)spo.update(0.0, 3.7);
   EXPECT_TRUE(near(spo.psi_hat() - psi1, -p.eta * p.eta * p.g2 * h, {1e-9, 1e-12}));
 
   p.method = SpoMethod::explicit_euler;
   ASSERT_FALSE(spo.configure(p));
   spo.reset(0.0, 0.2, 0.5);
-  spo.update(0.0, -1.3);
+  (void)spo.update(0.0, -1.3);
   const double x_tilde = spo.x1_error();
   ASSERT_LT(std::abs(x_tilde), p.epsilon0);
   ASSERT_GT(std::abs(x_tilde), 0.0);
   const double psi2 = spo.psi_hat();
-  spo.update(0.0, -1.3);
+  (void)spo.update(0.0, -1.3);
   EXPECT_TRUE(near(spo.psi_hat() - psi2, -h * p.eta * p.eta * p.g2 * x_tilde / p.epsilon0,
                    {1e-9, 1e-9}));
 }
@@ -378,7 +379,7 @@ TEST(Spo, WholeSampleLayerStepEqualsTheExponentialToRounding) {
     const double x1 = unit(rng), x2 = 3.0 * unit(rng), psi = 100.0 * unit(rng);
     const double ubar = 50.0 * unit(rng), x1_next = x1 + x2 * h + 0.01 * unit(rng) * h;
     spo.reset(x1, x2, psi);
-    spo.update(x1_next, ubar, x2 + unit(rng));
+    (void)spo.update(x1_next, ubar, x2 + unit(rng));
     // the observer's own doubles: feed v, q and the scaled state z = (0, x2/a, psi/a²)
     const double a = p.g1 / p.epsilon0;
     const double v = x2, q = (x1_next - x1 - x2 * h) / (h * h);
@@ -425,7 +426,7 @@ TEST(Spo, LayerEntryPartWayEqualsTheDenseExponentialBitForBit) {
     const double x1 = unit(rng), x2 = 3.0 * unit(rng);
     const double x1a = x1 + 8.0 * eps * unit(rng), vlast = x2 + unit(rng);
     spo.reset(x1, x2, 100.0 * unit(rng));
-    spo.update(x1a, 50.0 * unit(rng), vlast);
+    (void)spo.update(x1a, 50.0 * unit(rng), vlast);
     if (std::abs(spo.x1_error()) < eps) continue;
     // sample 2, replayed here as the observer computes it
     const double ubar = 50.0 * unit(rng), x1_next = x1a + vlast * h + 0.01 * unit(rng) * h;
@@ -451,7 +452,7 @@ TEST(Spo, LayerEntryPartWayEqualsTheDenseExponentialBitForBit) {
         enters = true;
       }
     }
-    spo.update(x1_next, ubar, vlast);
+    (void)spo.update(x1_next, ubar, vlast);
     if (!enters || !(r - enter > 0.0)) continue;
     ++entered;
     const double t = enter;
@@ -475,10 +476,17 @@ TEST(Spo, NonFiniteInputHoldsTheEstimate) {
   SlidingPerturbationObserver spo;
   ASSERT_FALSE(spo.configure(SpoParams{}));
   spo.reset(0.0, 0.0, 0.25);
-  EXPECT_EQ(spo.update(std::nan(""), 0.0), 0.25);
-  EXPECT_EQ(spo.status(), SpoStatus::input_not_finite);
+  EXPECT_EQ(spo.update(std::nan(""), 0.0), Status::input_not_finite);
+  EXPECT_EQ(spo.psi_hat(), 0.25);
+  EXPECT_EQ(spo.status(), Status::input_not_finite);
   EXPECT_EQ(spo.non_finite_events(), 1u);
-  EXPECT_TRUE(std::isfinite(spo.update(0.0, std::numeric_limits<double>::infinity())));
+  EXPECT_EQ(spo.update(0.0, std::numeric_limits<double>::infinity()), Status::input_not_finite);
+  EXPECT_EQ(spo.psi_hat(), 0.25);
+  EXPECT_EQ(spo.non_finite_events(), 2u);
+  // before configure() nothing happens
+  SlidingPerturbationObserver unconfigured;
+  EXPECT_EQ(unconfigured.update(0.1, 0.0), Status::not_configured);
+  EXPECT_EQ(unconfigured.psi_hat(), 0.0);
 }
 
 TEST(Spo, UpdateDoesNotAllocate) {
@@ -490,7 +498,7 @@ TEST(Spo, UpdateDoesNotAllocate) {
     ASSERT_FALSE(spo.configure(p));
     test::AllocationScope scope;
     spo.reset(0.1);
-    for (int k = 0; k < 200; ++k) spo.update(0.1 * std::sin(0.01 * k), 0.5, 0.0);
+    for (int k = 0; k < 200; ++k) (void)spo.update(0.1 * std::sin(0.01 * k), 0.5, 0.0);
     EXPECT_EQ(scope.count(), 0u);
   }
 #else

@@ -15,10 +15,10 @@
 
 namespace {
 
-using robosmc::FractionalStatus;
 using robosmc::GlMemory;
 using robosmc::GlParams;
 using robosmc::GrunwaldLetnikov;
+using robosmc::Status;
 using robosmc::test::near;
 using robosmc::test::Tolerance;
 
@@ -145,13 +145,13 @@ TEST(GrunwaldLetnikov, PastTheFullMemoryItBecomesAWindowAndSaysSo) {
     const double f = 1.0 + std::cos(k * h);
     const double yf = full.update(f);
     EXPECT_EQ(yf, window.update(f));
-    EXPECT_EQ(full.status(), k < 101 ? FractionalStatus::ok : FractionalStatus::beyond_memory);
-    EXPECT_EQ(window.status(), FractionalStatus::ok);
+    EXPECT_EQ(full.status(), k < 101 ? Status::ok : Status::beyond_memory);
+    EXPECT_EQ(window.status(), Status::ok);
   }
   EXPECT_EQ(full.steps_beyond_memory(), 199u);
   EXPECT_EQ(window.steps_beyond_memory(), 0u);
   full.reset();
-  EXPECT_EQ(full.status(), FractionalStatus::ok);
+  EXPECT_EQ(full.status(), Status::ok);
   EXPECT_EQ(full.steps_beyond_memory(), 0u);
 }
 
@@ -168,7 +168,7 @@ TEST(GrunwaldLetnikov, NonFiniteInputUsesTheLastFiniteSample) {
     const double fb = bad ? last : f;
     last = fb;
     EXPECT_EQ(a.update(fa), b.update(fb));
-    EXPECT_EQ(a.status(), bad ? FractionalStatus::input_not_finite : FractionalStatus::ok);
+    EXPECT_EQ(a.status(), bad ? Status::input_not_finite : Status::ok);
   }
   EXPECT_EQ(a.non_finite_inputs(), 6u);
 }
@@ -177,7 +177,7 @@ TEST(GrunwaldLetnikov, OverflowHoldsTheLastFiniteValue) {
   GrunwaldLetnikov d = make(1.0, 1e-3, GlMemory::window(50));
   const double y0 = d.update(1.0);
   EXPECT_EQ(d.update(1e308), y0);  // (1e308 − 1) / 1e-3 overflows
-  EXPECT_EQ(d.status(), FractionalStatus::output_not_finite);
+  EXPECT_EQ(d.status(), Status::output_not_finite);
 }
 
 TEST(GrunwaldLetnikov, PeekIsTheNextUpdateWithoutPushing) {
@@ -221,7 +221,7 @@ TEST(GrunwaldLetnikov, ConfigureRejectsBadParametersWithAMessage) {
   EXPECT_NE(err->message.find("caputo"), std::string::npos) << err->message;
   EXPECT_FALSE(d.configured());
   EXPECT_EQ(d.update(1.0), 0.0);
-  EXPECT_EQ(d.status(), FractionalStatus::not_configured);
+  EXPECT_EQ(d.status(), Status::not_configured);
 }
 
 TEST(GrunwaldLetnikov, NoAllocationInResetAndUpdate) {

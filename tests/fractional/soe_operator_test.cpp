@@ -30,9 +30,9 @@
 
 namespace {
 
-using robosmc::FractionalStatus;
 using robosmc::SoeOperator;
 using robosmc::SoeParams;
+using robosmc::Status;
 using robosmc::test::near;
 
 SoeOperator make(double q, double h, double tol, std::size_t L, bool caputo = false) {
@@ -166,7 +166,7 @@ TEST(SoeOperator, WithinItsToleranceOfFullMemoryGlOverAMillionSteps) {
         EXPECT_TRUE(near(worst / top, 0.0, {tol, 0.0})) << "q " << q << " signal "
                                                          << static_cast<int>(s);
         EXPECT_LE(over_bound, 0.0) << "q " << q << " signal " << static_cast<int>(s);
-        EXPECT_EQ(fast.status(), FractionalStatus::ok);
+        EXPECT_EQ(fast.status(), Status::ok);
       }
     }
   }
@@ -216,7 +216,7 @@ TEST(SoeOperator, IntegerOrdersAreTheIntegerOperators) {
     prev2 = prev;
     prev = f;
   }
-  EXPECT_EQ(d1.status(), FractionalStatus::ok);  // no exponentials: no history limit
+  EXPECT_EQ(d1.status(), Status::ok);  // no exponentials: no history limit
 }
 
 TEST(SoeOperator, PastMaxHistoryItKeepsRunningAndSaysSo) {
@@ -224,12 +224,12 @@ TEST(SoeOperator, PastMaxHistoryItKeepsRunningAndSaysSo) {
   for (int k = 0; k < 3000; ++k) {
     const double y = d.update(1.0 + std::sin(0.01 * k));
     EXPECT_TRUE(std::isfinite(y));
-    EXPECT_EQ(d.status(), k <= 1000 ? FractionalStatus::ok : FractionalStatus::beyond_memory) << k;
+    EXPECT_EQ(d.status(), k <= 1000 ? Status::ok : Status::beyond_memory) << k;
   }
   EXPECT_EQ(d.steps_beyond_memory(), 1999u);
   EXPECT_EQ(d.error_bound(), std::numeric_limits<double>::infinity());
   d.reset();
-  EXPECT_EQ(d.status(), FractionalStatus::ok);
+  EXPECT_EQ(d.status(), Status::ok);
   EXPECT_EQ(d.error_bound(), 0.0);
 }
 
@@ -242,7 +242,7 @@ TEST(SoeOperator, NonFiniteInputUsesTheLastFiniteSample) {
     const double fb = bad ? last : f;
     last = fb;
     EXPECT_EQ(a.update(bad ? std::numeric_limits<double>::quiet_NaN() : f), b.update(fb));
-    EXPECT_EQ(a.status(), bad ? FractionalStatus::input_not_finite : FractionalStatus::ok);
+    EXPECT_EQ(a.status(), bad ? Status::input_not_finite : Status::ok);
   }
   EXPECT_EQ(a.non_finite_inputs(), 22u);
 }
@@ -299,7 +299,7 @@ TEST(SoeOperator, ConfigureRejectsBadParametersWithAMessage) {
   EXPECT_NE(err->message.find("(-1, 0)"), std::string::npos) << err->message;
   EXPECT_FALSE(d.configured());
   EXPECT_EQ(d.update(1.0), 0.0);
-  EXPECT_EQ(d.status(), FractionalStatus::not_configured);
+  EXPECT_EQ(d.status(), Status::not_configured);
 }
 
 TEST(SoeOperator, NoAllocationInResetUpdateAndPeek) {

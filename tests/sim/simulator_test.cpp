@@ -47,11 +47,11 @@ class Recorder final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override { seen_.clear(); }
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
     seen_.push_back(in.measured);
     last_q_ = in.measured.q[0];
     tau = ramp_ ? Vector(tau_ * in.t) : tau_;
-    return ControlStatus::ok;
+    return Status::ok;
   }
 
  private:
@@ -435,9 +435,9 @@ class AccelerationProbe final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
     tau = Vector::Constant(in.measured.dof(), 2.0 * std::cos(3.0 * in.t));
-    return ControlStatus::ok;
+    return Status::ok;
   }
 };
 

@@ -31,7 +31,7 @@ class ComputedTorqueController final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
   ComputedTorqueParams params_;

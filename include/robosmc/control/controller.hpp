@@ -8,20 +8,24 @@
 ///  - `reset(x0, t0)` prepares a run. Real-time safe: no allocation.
 ///  - `update(input, tau)` computes one command. Real-time safe: noexcept, no allocation, no
 ///    logging, bounded time. It never writes a non-finite command: on a non-finite input or output
-///    it holds the last finite command and says so in the returned status.
+///    it holds the last finite command and says so in the returned Status (core/status.hpp). It
+///    checks every size first: q, q̇, q_d and its three derivatives and tau must have dof()
+///    entries, otherwise it returns Status::size_mismatch without reading the inputs (a tau of
+///    size dof() then holds the last finite command; a tau of another size is not written).
 ///
 /// Usage:
 /// \code
 ///   robosmc::PdController pd;
 ///   if (auto err = pd.configure(params)) { /* report err->message */ }
 ///   pd.reset(x0, 0.0);
-///   robosmc::ControlStatus st = pd.update({t, measured, reference}, tau);  // every sample
+///   robosmc::Status st = pd.update({t, measured, reference}, tau);  // every sample
 /// \endcode
 
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "robosmc/core/status.hpp"
 #include "robosmc/core/types.hpp"
 
 namespace robosmc {
@@ -51,22 +55,31 @@ class Controller {
   }
 
   /// One control sample: writes the joint torque command into `tau` (size dof()).
-  /// Real-time safe. Non-finite inputs or outputs hold the last finite command.
-  ControlStatus update(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
+  /// Real-time safe. Wrong sizes return size_mismatch (see the file comment); non-finite inputs
+  /// or outputs hold the last finite command.
+  [[nodiscard]] Status update(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
     if (!configured()) {
       tau.setZero();
-      return ControlStatus::not_configured;
+      return Status::not_configured;
+    }
+    const Eigen::Index n = dof();
+    if (tau.size() != n) return Status::size_mismatch;
+    if (in.measured.q.size() != n || in.measured.qdot.size() != n || in.reference.q.size() != n ||
+        in.reference.qdot.size() != n || in.reference.qddot.size() != n ||
+        in.reference.qdddot.size() != n) {
+      tau = last_tau_;
+      return Status::size_mismatch;
     }
     if (!in.measured.q.allFinite() || !in.measured.qdot.allFinite() ||
         !in.reference.q.allFinite() || !in.reference.qdot.allFinite() ||
         !in.reference.qddot.allFinite() || !in.reference.qdddot.allFinite()) {
       tau = last_tau_;
-      return ControlStatus::input_not_finite;
+      return Status::input_not_finite;
     }
-    const ControlStatus status = compute(in, tau);
+    const Status status = compute(in, tau);
     if (!tau.allFinite()) {
       tau = last_tau_;
-      return ControlStatus::output_not_finite;
+      return Status::output_not_finite;
     }
     last_tau_ = tau;
     return status;
@@ -105,9 +118,9 @@ class Controller {
   /// Derived reset; called only when configured. Must not allocate.
   virtual void do_reset(const JointState& x0, double t0) noexcept = 0;
 
-  /// Derived control law with finite inputs. Must not allocate. May leave `tau` non-finite only
-  /// if the law itself broke down (the base class then holds the last command).
-  virtual ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept = 0;
+  /// Derived control law with finite inputs of size dof(). Must not allocate. May leave `tau`
+  /// non-finite only if the law itself broke down (the base class then holds the last command).
+  virtual Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept = 0;
 
  private:
   Eigen::Index dof_ = 0;

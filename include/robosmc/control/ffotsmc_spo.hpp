@@ -115,7 +115,7 @@ class FfotsmcSpoController final : public Controller {
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
   /// One fractional operator with the selected memory.

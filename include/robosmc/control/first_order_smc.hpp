@@ -41,7 +41,7 @@ class FirstOrderSmcController final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override { s_.setZero(); }
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
   FirstOrderSmcParams params_;

@@ -144,7 +144,7 @@ class GalickiTsmController final : public Controller {
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
   void model_acceleration(const Vector& q, const Vector& qdot, const Vector& tau,

@@ -41,10 +41,10 @@ class InnerLoopController : public Controller {
   MaybeError configure_inner_loop(const InnerLoopParams& params, std::unique_ptr<RobotModel> model,
                                   std::vector<std::string> signal_names = {});
   /// The outer law: writes u (size dof()). Must not allocate.
-  virtual ControlStatus acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept = 0;
+  virtual Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept = 0;
 
  private:
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept final;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept final;
 
   InnerLoopParams inner_;
   std::unique_ptr<RobotModel> model_;
@@ -74,7 +74,7 @@ class InnerLoopPdController final : public InnerLoopController {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
+  Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
 
  private:
   InnerLoopPdParams params_;

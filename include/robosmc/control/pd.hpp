@@ -38,7 +38,7 @@ class PdController final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
   PdParams params_;

@@ -185,7 +185,7 @@ class SuboptimalController final : public InnerLoopController {
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
-  ControlStatus acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
+  Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
 
  private:
   void start(double t) noexcept;  // at t0: design φ, initialise ξ_max

@@ -15,9 +15,9 @@ class ZeroTorqueController final : public Controller {
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}
-  ControlStatus compute(const ControlInput&, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput&, Eigen::Ref<Vector> tau) noexcept override {
     tau.setZero();
-    return ControlStatus::ok;
+    return Status::ok;
   }
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 /// \file
-/// Core value types shared by every layer: joint state, reference motion, controller status.
+/// Core value types shared by every layer: joint state, reference motion (statuses:
+/// core/status.hpp).
 
 #include <Eigen/Core>
-#include <cstdint>
-#include <string_view>
 
 namespace robosmc {
 
@@ -35,25 +34,5 @@ struct Reference {
         qdddot(Vector::Zero(n)) {}
   Eigen::Index dof() const noexcept { return q.size(); }
 };
-
-/// What a controller's update() reports. Ordered by severity.
-enum class ControlStatus : std::uint8_t {
-  ok = 0,
-  saturated,          ///< the controller clipped its own command to a limit it knows
-  input_not_finite,   ///< a measurement or reference was NaN/inf: the last finite command is held
-  output_not_finite,  ///< the law produced NaN/inf: the last finite command is held
-  not_configured,     ///< update() before a successful configure(): command is zero
-};
-
-constexpr std::string_view to_string(ControlStatus s) noexcept {
-  switch (s) {
-    case ControlStatus::ok: return "ok";
-    case ControlStatus::saturated: return "saturated";
-    case ControlStatus::input_not_finite: return "input_not_finite";
-    case ControlStatus::output_not_finite: return "output_not_finite";
-    case ControlStatus::not_configured: return "not_configured";
-  }
-  return "unknown";
-}
 
 }  // namespace robosmc

@@ -56,6 +56,12 @@
 /// throw or log; update() is noexcept, bounded, and never leaves a non-finite state (a non-finite
 /// sample or result holds the state and is counted).
 ///
+/// The shape of every estimator's update() (this one, JointDifferentiators,
+/// SlidingPerturbationObserver): `[[nodiscard]] Status update(new measurement(s), held inputs or
+/// per-step parameters) noexcept` — it advances one sample, returns what happened (the same value
+/// status() returns until the next update()), and the estimates are read from accessors
+/// (z(i) here, psi_hat() there).
+///
 /// Usage:
 /// \code
 ///   robosmc::LevantDifferentiator d;
@@ -63,7 +69,8 @@
 ///   p.lipschitz = 1.1; p.sample_time = 1e-3;
 ///   if (auto err = d.configure(p)) { /* err->message */ }
 ///   d.reset(f(0.0));
-///   for (int k = 1; k <= N; ++k) { d.update(f(k * 1e-3)); use(d.z(1), d.z(2)); }
+///   for (int k = 1; k <= N; ++k)
+///     if (d.update(f(k * 1e-3)) == robosmc::Status::ok) use(d.z(1), d.z(2));
 /// \endcode
 
 #include <cstdint>
@@ -73,36 +80,12 @@
 #include <vector>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/core/status.hpp"
 #include "robosmc/core/types.hpp"
 
 namespace robosmc {
 
 enum class DifferentiatorDiscretization : std::uint8_t { implicit_euler, explicit_euler };
-
-/// What the last update() did. Ordered by severity.
-enum class DifferentiatorStatus : std::uint8_t {
-  ok = 0,
-  lipschitz_invalid,  ///< the per-step L was <= 0 or infinite: the configured L was used
-  input_not_finite,   ///< the sample was NaN/inf: the state was held
-  output_not_finite,  ///< the step overflowed: the state was held
-  not_configured,     ///< update() before a successful configure(): nothing happened
-};
-
-constexpr std::string_view to_string(DifferentiatorStatus s) noexcept {
-  switch (s) {
-    case DifferentiatorStatus::ok:
-      return "ok";
-    case DifferentiatorStatus::lipschitz_invalid:
-      return "lipschitz_invalid";
-    case DifferentiatorStatus::input_not_finite:
-      return "input_not_finite";
-    case DifferentiatorStatus::output_not_finite:
-      return "output_not_finite";
-    case DifferentiatorStatus::not_configured:
-      return "not_configured";
-  }
-  return "unknown";
-}
 
 /// Highest order with a coefficient table (recursive gains up to λ_7 = 12).
 inline constexpr int kMaxLevantOrder = 7;
@@ -147,8 +130,11 @@ class LevantDifferentiator {
   void reset(double f0, std::span<const double> z_initial = {}) noexcept;
 
   /// One step τ with the sample f at the new instant. `lipschitz` = L(t) for this step (frozen
-  /// within it); NaN means the configured L. Real-time safe: noexcept, no allocation.
-  void update(double f, double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  /// within it); NaN means the configured L. Returns the step's status (also kept in status()):
+  /// ok, lipschitz_invalid, input_not_finite, output_not_finite or not_configured; the estimates
+  /// are read with z(). Real-time safe: noexcept, no allocation.
+  [[nodiscard]] Status update(double f,
+                              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
 
   /// Estimate of f^(i), 0 <= i <= order() (0 outside that range or before configure()).
   double z(int i) const noexcept;
@@ -160,7 +146,7 @@ class LevantDifferentiator {
   /// The coefficients in use, λ_0 … λ_n.
   std::span<const double> lambda() const noexcept { return {lambda_.data(), lambda_.size()}; }
 
-  DifferentiatorStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
   /// Implicit form: the last step ended in the sliding set (σ = 0, z_0 = f exactly).
   bool sliding() const noexcept { return sliding_; }
   /// z_0 − f of the last accepted sample (implicit: σ_{k+1}; explicit: z_{0,k+1} − f_{k+1}).
@@ -189,7 +175,7 @@ class LevantDifferentiator {
   double last_f_ = 0.0;
   double sigma_ = 0.0;
   bool sliding_ = false;
-  DifferentiatorStatus status_ = DifferentiatorStatus::not_configured;
+  Status status_ = Status::not_configured;
   std::uint64_t steps_ = 0;
   std::uint64_t non_finite_inputs_ = 0;
   std::uint64_t non_finite_outputs_ = 0;
@@ -208,9 +194,11 @@ class JointDifferentiators {
   void reset(const Vector& q0, std::span<const Vector> derivatives = {}) noexcept;
 
   /// One step with the sample q (size dof()); `lipschitz` as in LevantDifferentiator::update.
-  /// A non-finite q[j] holds joint j only. Real-time safe.
-  void update(const Vector& q,
-              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  /// A non-finite q[j] holds joint j only. Returns the most severe joint status (also kept in
+  /// status()); a q whose size is not dof() returns size_mismatch and holds every joint, reading
+  /// nothing from q. Real-time safe.
+  [[nodiscard]] Status update(const Vector& q,
+                              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
 
   /// Estimates of the i-th derivative of every joint, 0 <= i <= order() (zero vector otherwise).
   const Vector& z(int i) const noexcept;
@@ -218,7 +206,7 @@ class JointDifferentiators {
   Eigen::Index dof() const noexcept { return static_cast<Eigen::Index>(joints_.size()); }
   const LevantDifferentiator& joint(Eigen::Index j) const { return joints_[std::size_t(j)]; }
   /// The most severe status over the joints at the last update().
-  DifferentiatorStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
 
  private:
   void gather() noexcept;
@@ -226,7 +214,7 @@ class JointDifferentiators {
   std::vector<LevantDifferentiator> joints_;
   std::vector<Vector> estimates_;  // estimates_[i][j] = z_i of joint j
   Vector zero_;
-  DifferentiatorStatus status_ = DifferentiatorStatus::not_configured;
+  Status status_ = Status::not_configured;
 };
 
 }  // namespace robosmc

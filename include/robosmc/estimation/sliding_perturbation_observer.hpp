@@ -57,7 +57,9 @@
 ///   if (auto err = spo.configure(p)) { /* err->message */ }
 ///   spo.reset(x1_0, x2_0);
 ///   double psi_hat = spo.psi_hat();           // at t0
-///   psi_hat = spo.update(x1_k, ubar_prev);    // every sample k >= 1: ū held since t_{k−1}
+///   // every sample k >= 1, ū held since t_{k−1}:
+///   robosmc::Status st = spo.update(x1_k, ubar_prev);  // st: how the sample went
+///   psi_hat = spo.psi_hat();                           // always finite
 /// \endcode
 ///
 /// Real-time contract: configure() validates; reset() and update() never allocate, are noexcept
@@ -69,6 +71,7 @@
 #include <string_view>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/core/status.hpp"
 
 namespace robosmc {
 
@@ -103,15 +106,6 @@ double spo_error_gain(const SpoParams& p, double omega);
 /// −p(p² + a p + b)/(p³ + a p² + b p + η² b), a = g1/ε0, b = g2/ε0 (tends to (17) as a → ∞).
 double spo_layer_error_gain(const SpoParams& p, double omega);
 
-/// What the last update() did.
-enum class SpoStatus : std::uint8_t {
-  ok = 0,
-  outside_layer,      ///< |x̃1| >= ε0 at the sample: the estimate is switching, not tracking
-  input_not_finite,   ///< x1 or ū was NaN/inf: the state was not advanced
-  state_not_finite,   ///< the integration blew up: the last finite state is held
-  not_configured,
-};
-
 class SlidingPerturbationObserver {
  public:
   /// Validates and stores the parameters. Not real-time safe (the error message allocates).
@@ -121,9 +115,12 @@ class SlidingPerturbationObserver {
   void reset(double x1, double x2 = 0.0, double psi = 0.0) noexcept;
 
   /// Advances one sample with ū held since the previous sample; x1 (and, for the quadratic feed,
-  /// its velocity x1dot) is the measurement at the new sample. Returns Ψ̂ at the new sample.
-  /// Real-time safe: noexcept, no allocation.
-  double update(double x1, double ubar, double x1dot = 0.0) noexcept;
+  /// its velocity x1dot) is the measurement at the new sample. Returns the sample's status (also
+  /// kept in status()): ok, outside_layer, input_not_finite (the state is not advanced),
+  /// output_not_finite (the integration blew up: the last finite state is held) or
+  /// not_configured. Ψ̂ at the new sample is psi_hat(). Real-time safe: noexcept, no allocation.
+  /// (The update() shape shared by the estimators: levant_differentiator.hpp.)
+  [[nodiscard]] Status update(double x1, double ubar, double x1dot = 0.0) noexcept;
 
   double psi_hat() const noexcept { return psi_; }
   double x1_hat() const noexcept { return x1h_; }
@@ -131,7 +128,7 @@ class SlidingPerturbationObserver {
   double x3_hat() const noexcept { return params_.eta * x2h_ - psi_ / params_.eta; }
   /// x̃1 = x̂1 − x1 at the last sample.
   double x1_error() const noexcept { return x1h_ - x1_last_; }
-  SpoStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
   const SpoParams& params() const noexcept { return params_; }
   bool configured() const noexcept { return configured_; }
   std::uint64_t samples_outside_layer() const noexcept { return outside_; }
@@ -158,7 +155,7 @@ class SlidingPerturbationObserver {
   bool configured_ = false;
   double x1h_ = 0.0, x2h_ = 0.0, x3h_ = 0.0, psi_ = 0.0;  // x3h_ only for explicit Euler
   double x1_last_ = 0.0, v_last_ = 0.0;
-  SpoStatus status_ = SpoStatus::not_configured;
+  Status status_ = Status::not_configured;
   std::uint64_t outside_ = 0;
   std::uint64_t non_finite_ = 0;
 };

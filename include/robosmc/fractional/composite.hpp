@@ -35,12 +35,12 @@ class GlChain {
   /// D¹(D^{−α}(D¹ f))_k. Real-time safe. The status is the worst of the three operators'.
   double update(double sample) noexcept;
   double value() const noexcept { return value_; }
-  FractionalStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
 
  private:
   GrunwaldLetnikov first_, middle_, last_;
   double value_ = 0.0;
-  FractionalStatus status_ = FractionalStatus::not_configured;
+  Status status_ = Status::not_configured;
 };
 
 }  // namespace robosmc

@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "robosmc/core/error.hpp"
-#include "robosmc/fractional/status.hpp"
+#include "robosmc/core/status.hpp"
 
 namespace robosmc {
 
@@ -90,7 +90,7 @@ inline constexpr std::size_t kMaxGlSamples = 100'000'000;
 /// Past the full memory's maximum duration (more than capacity() samples since reset) the
 /// operator keeps working as a window of the last capacity() samples — the oldest sample is
 /// dropped at each step, nothing is allocated — and status() reports
-/// FractionalStatus::beyond_memory; steps_beyond_memory() counts those steps.
+/// Status::beyond_memory; steps_beyond_memory() counts those steps.
 /// A non-finite sample is replaced by the last finite one (by the reset value before any),
 /// status() reports input_not_finite and non_finite_inputs() counts it.
 class GrunwaldLetnikov {
@@ -113,7 +113,7 @@ class GrunwaldLetnikov {
 
   /// y_k of the last update() (0 after reset).
   double value() const noexcept { return value_; }
-  FractionalStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
   bool configured() const noexcept { return configured_; }
   const GlParams& params() const noexcept { return params_; }
 
@@ -138,7 +138,7 @@ class GrunwaldLetnikov {
   double initial_ = 0.0;
   double last_input_ = 0.0;
   double value_ = 0.0;
-  FractionalStatus status_ = FractionalStatus::not_configured;
+  Status status_ = Status::not_configured;
   std::uint64_t steps_ = 0;
   std::uint64_t beyond_ = 0;
   std::uint64_t non_finite_ = 0;

@@ -68,7 +68,7 @@
 #include <vector>
 
 #include "robosmc/core/error.hpp"
-#include "robosmc/fractional/status.hpp"
+#include "robosmc/core/status.hpp"
 
 namespace robosmc {
 
@@ -125,7 +125,7 @@ class SoeOperator {
   double peek(double sample) const noexcept;
 
   double value() const noexcept { return value_; }
-  FractionalStatus status() const noexcept { return status_; }
+  Status status() const noexcept { return status_; }
   bool configured() const noexcept { return configured_; }
   const SoeParams& params() const noexcept { return params_; }
 
@@ -172,7 +172,7 @@ class SoeOperator {
   double w_next_ = 0.0;
   double tail_weight_sum_ = 0.0;
   double g_max_ = 0.0;
-  FractionalStatus status_ = FractionalStatus::not_configured;
+  Status status_ = Status::not_configured;
   std::uint64_t steps_ = 0;
   std::uint64_t beyond_ = 0;
   std::uint64_t non_finite_ = 0;
