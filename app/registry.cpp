@@ -67,7 +67,7 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
   if (node.has("torque_limit")) {
     const Vector limit = node.vector("torque_limit", model->dof());
     if (auto err = require_positive("torque_limit", limit)) node.fail(*err);
-    model->set_torque_limit(limit);
+    if (auto err = model->set_torque_limit(limit)) node.fail(*err);
   }
   node.accept("torque_limit");
   return model;

@@ -27,11 +27,7 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
   const Eigen::Index n = ctx.dof;
   const std::string preset = node.string("preset", "FFOTSMCSPO");
   FfotsmcSpoParams p;
-  try {
-    p = FfotsmcSpoParams::preset(preset, n);
-  } catch (const std::invalid_argument& e) {
-    node.fail("preset", e.what());
-  }
+  if (auto err = FfotsmcSpoParams::preset(preset, n, p)) node.fail(*err);
   p.beta = node.vector("beta", n, p.beta);
   p.alpha = node.vector("alpha", n, p.alpha);
   p.r1 = node.vector("r1", n, p.r1);

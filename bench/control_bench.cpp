@@ -89,7 +89,9 @@ BENCHMARK(BM_ComputedTorque_Panda);
 
 /// FFOTSMCSPO with the registry's defaults on 7 joints at h = 2 ms (Wang 2020's 7-DOF case).
 void run_ffotsmc_spo(benchmark::State& state, FractionalMemory memory) {
-  FfotsmcSpoParams p = FfotsmcSpoParams::preset("FFOTSMCSPO", 7);
+  FfotsmcSpoParams p;
+  if (auto err = FfotsmcSpoParams::preset("FFOTSMCSPO", 7, p))
+    return state.SkipWithError(err->message.c_str());
   p.sample_time = 2e-3;
   p.memory = memory;
   FfotsmcSpoController c;

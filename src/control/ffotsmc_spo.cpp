@@ -2,8 +2,8 @@
 #include "robosmc/control/ffotsmc_spo.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "robosmc/fractional/composite.hpp"
 
@@ -39,7 +39,7 @@ std::string_view to_string(FractionalMemory m) noexcept {
   return "unknown";
 }
 
-bool FfotsmcSpoParams::apply_preset(std::string_view name) {
+MaybeError FfotsmcSpoParams::apply_preset(std::string_view name) {
   for (const auto& p : kPresets)
     if (p.name == name) {
       const Eigen::Index n = eta.size();
@@ -47,12 +47,16 @@ bool FfotsmcSpoParams::apply_preset(std::string_view name) {
       alpha = Vector::Constant(n, p.alpha);
       r1 = Vector::Constant(n, p.r1);
       r2 = Vector::Constant(n, p.r2);
-      return true;
+      return std::nullopt;
     }
-  return false;
+  std::string known;
+  for (auto k : kWangPresets) known += (known.empty() ? "" : ", ") + std::string(k);
+  return Error{"preset = '" + std::string(name) + "' must be one of " + known};
 }
 
-FfotsmcSpoParams FfotsmcSpoParams::preset(std::string_view name, Eigen::Index dof) {
+MaybeError FfotsmcSpoParams::preset(std::string_view name, Eigen::Index dof,
+                                    FfotsmcSpoParams& out) {
+  if (dof < 1) return Error{"dof = " + std::to_string(dof) + " must be >= 1"};
   FfotsmcSpoParams p;
   // Wang 2020, §4.1: λ1 = η = 10, k1 = 20, k2 = 0.35, k3 = 0.01
   p.lambda1 = Vector::Constant(dof, 10.0);
@@ -62,13 +66,9 @@ FfotsmcSpoParams FfotsmcSpoParams::preset(std::string_view name, Eigen::Index do
   p.k3 = Vector::Constant(dof, 0.01);
   p.m_o = Vector::Ones(dof);
   p.c_o = Vector::Zero(dof);
-  if (!p.apply_preset(name)) {
-    std::string known;
-    for (auto k : kWangPresets) known += (known.empty() ? "" : ", ") + std::string(k);
-    throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known +
-                                ")");
-  }
-  return p;
+  if (auto err = p.apply_preset(name)) return err;
+  out = std::move(p);
+  return std::nullopt;
 }
 
 SpoParams FfotsmcSpoParams::observer(Eigen::Index j) const {

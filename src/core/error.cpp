@@ -75,6 +75,14 @@ MaybeError require_nonnegative(std::string_view name, double v) {
   return Error{std::string(name) + " = " + format_number(v) + " must be >= 0 and finite"};
 }
 
+MaybeError require_limit(std::string_view name, const Vector& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!(v[i] > 0.0))
+      return Error{element(name, i) + " = " + format_number(v[i]) +
+                   " must be > 0 (+inf for no limit)"};
+  return std::nullopt;
+}
+
 MaybeError require_in(std::string_view name, const Vector& v, double lo, double hi, bool lo_open,
                       bool hi_open) {
   for (Eigen::Index i = 0; i < v.size(); ++i)

@@ -34,9 +34,12 @@ MaybeError EddaParams::validate() const {
 EddaModel::EddaModel(const EddaParams& params) : params_(params) {
   if (auto e = params.validate()) throw std::invalid_argument("edda: " + e->message);
   init_dof(2);
-  set_friction(params.viscous_friction.size() ? params.viscous_friction : Vector::Zero(2),
-               params.coulomb_friction.size() ? params.coulomb_friction : Vector::Zero(2));
-  if (params.torque_limit.size()) set_torque_limit(params.torque_limit);
+  // validate() has checked what the setters check
+  MaybeError err =
+      set_friction(params.viscous_friction.size() ? params.viscous_friction : Vector::Zero(2),
+                   params.coulomb_friction.size() ? params.coulomb_friction : Vector::Zero(2));
+  if (!err && params.torque_limit.size()) err = set_torque_limit(params.torque_limit);
+  if (err) throw std::invalid_argument("edda: " + err->message);
 }
 
 std::unique_ptr<RobotModel> EddaModel::clone() const { return std::make_unique<EddaModel>(*this); }

@@ -86,6 +86,15 @@ MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOpti
   }
   const int n = m->nv;
   init_dof(n);
+  // a value the setters reject (a negative damping, say): free what the destructor would, as it
+  // does not run for a constructor that throws
+  auto check = [&](MaybeError err) {
+    if (!err) return;
+    mj_deleteData(scratch_);
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw std::runtime_error("robot model '" + path_ + "': " + err->message);
+  };
 
   // friction: viscous = dof_damping, Coulomb = dof_frictionloss
   Vector viscous(n), coulomb(n);
@@ -93,7 +102,7 @@ MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOpti
     viscous[i] = m->dof_damping[i];
     coulomb[i] = m->dof_frictionloss[i];
   }
-  set_friction(viscous, coulomb);
+  check(set_friction(viscous, coulomb));
 
   // joint limits from jnt_range where jnt_limited (hinge/slide: qposadr = dofadr)
   Vector q_min = Vector::Constant(n, -kInf), q_max = Vector::Constant(n, kInf);
@@ -102,7 +111,7 @@ MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOpti
       q_min[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
       q_max[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
     }
-  set_joint_limits(q_min, q_max);
+  check(set_joint_limits(q_min, q_max));
 
   // torque limits from the limited actuators that drive a single joint; their forces add up
   Vector tau_max = Vector::Zero(n);
@@ -127,7 +136,7 @@ MujocoModel::MujocoModel(mjModel* model, std::string path, const MujocoModelOpti
   }
   for (int i = 0; i < n; ++i)
     if (limited[i] == 0 || unlimited[i] > 0) tau_max[i] = kInf;
-  set_torque_limit(tau_max);
+  check(set_torque_limit(tau_max));
 
   ee_site_ = options_.ee_site.empty() ? -1 : mj_name2id(m, mjOBJ_SITE, options_.ee_site.c_str());
   if (ee_site_ < 0 && !options_.ee_body.empty())
@@ -152,10 +161,10 @@ std::unique_ptr<RobotModel> MujocoModel::clone() const {
   mjModel* copy = mj_copyModel(nullptr, model_);
   if (!copy) throw std::runtime_error("robot model '" + path_ + "': mj_copyModel failed");
   std::unique_ptr<MujocoModel> c(new MujocoModel(copy, path_, options_));
-  // keep what the caller may have changed since loading
-  c->set_friction(viscous_friction(), coulomb_friction());
-  c->set_joint_limits(q_min(), q_max());
-  c->set_torque_limit(torque_limit());
+  // keep what the caller may have changed since loading (valid values: they are this model's)
+  (void)c->set_friction(viscous_friction(), coulomb_friction());
+  (void)c->set_joint_limits(q_min(), q_max());
+  (void)c->set_torque_limit(torque_limit());
   return c;
 }
 

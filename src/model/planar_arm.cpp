@@ -36,13 +36,7 @@ MaybeError PlanarArmParams::validate() const {
   auto nonneg = [](std::string_view name, const Vector& v) { return require_nonnegative(name, v); };
   auto finite = [](std::string_view name, const Vector& v) { return require_finite(name, v); };
   auto any = [](std::string_view, const Vector&) -> MaybeError { return std::nullopt; };
-  auto positive_or_inf = [](std::string_view name, const Vector& v) -> MaybeError {
-    for (Eigen::Index i = 0; i < v.size(); ++i)
-      if (!(v[i] > 0.0))
-        return Error{std::string(name) + '[' + std::to_string(i) + "] = " + format_number(v[i]) +
-                     " must be > 0 (+inf for no limit)"};
-    return std::nullopt;
-  };
+  auto limit = [](std::string_view name, const Vector& v) { return require_limit(name, v); };
   if (auto e = first_error(
           require_positive("lengths", lengths), require_size("masses", masses, n),
           require_positive("masses", masses), optional_vector("com", com, n, finite),
@@ -51,7 +45,7 @@ MaybeError PlanarArmParams::validate() const {
           optional_vector("viscous_friction", viscous_friction, n, nonneg),
           optional_vector("coulomb_friction", coulomb_friction, n, nonneg),
           optional_vector("q_min", q_min, n, any), optional_vector("q_max", q_max, n, any),
-          optional_vector("torque_limit", torque_limit, n, positive_or_inf)))
+          optional_vector("torque_limit", torque_limit, n, limit)))
     return e;
   if (!gravity_direction.allFinite() || !(gravity_direction.norm() > 0.0))
     return Error{"gravity_direction = (" + format_number(gravity_direction.x()) + ", " +
@@ -95,10 +89,12 @@ PlanarArm::PlanarArm(const PlanarArmParams& params) : params_(params), n_(params
       for (Eigen::Index k = std::max(a, b); k < n_; ++k) P_(a, b) += m[k] * r(k, a) * r(k, b);
   }
 
-  set_friction(or_default(params.viscous_friction, Vector::Zero(n_)),
-               or_default(params.coulomb_friction, Vector::Zero(n_)));
-  if (params.q_min.size()) set_joint_limits(params.q_min, params.q_max);
-  if (params.torque_limit.size()) set_torque_limit(params.torque_limit);
+  // validate() has checked what the setters check
+  MaybeError err = set_friction(or_default(params.viscous_friction, Vector::Zero(n_)),
+                                or_default(params.coulomb_friction, Vector::Zero(n_)));
+  if (!err && params.q_min.size()) err = set_joint_limits(params.q_min, params.q_max);
+  if (!err && params.torque_limit.size()) err = set_torque_limit(params.torque_limit);
+  if (err) throw std::invalid_argument("planar_arm: " + err->message);
 
   phi_ = cos_ = sin_ = omega_ = y_ = angles_q_ = Vector::Zero(n_);
 }

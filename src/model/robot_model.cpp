@@ -1,7 +1,8 @@
 #include "robosmc/model/robot_model.hpp"
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace robosmc {
 
@@ -33,13 +34,15 @@ void RobotModel::friction(const Vector& qdot, Eigen::Ref<Vector> f) const noexce
   }
 }
 
-void RobotModel::set_friction(const Vector& viscous, const Vector& coulomb) {
-  if (viscous.size() != dof_ || coulomb.size() != dof_)
-    throw std::invalid_argument("friction vectors must have one value per joint");
-  if ((viscous.array() < 0.0).any() || (coulomb.array() < 0.0).any())
-    throw std::invalid_argument("friction coefficients must be >= 0");
+MaybeError RobotModel::set_friction(const Vector& viscous, const Vector& coulomb) {
+  if (auto err = first_error(require_size("viscous_friction", viscous, dof_),
+                             require_size("coulomb_friction", coulomb, dof_),
+                             require_nonnegative("viscous_friction", viscous),
+                             require_nonnegative("coulomb_friction", coulomb)))
+    return err;
   viscous_ = viscous;
   coulomb_ = coulomb;
+  return std::nullopt;
 }
 
 namespace {
@@ -114,17 +117,30 @@ Eigen::Vector3d RobotModel::end_effector_position(const Vector&) {
   return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
-void RobotModel::set_joint_limits(const Vector& q_min, const Vector& q_max) {
-  if (q_min.size() != dof_ || q_max.size() != dof_)
-    throw std::invalid_argument("joint limits must have one value per joint");
+MaybeError RobotModel::set_joint_limits(const Vector& q_min, const Vector& q_max) {
+  if (auto err =
+          first_error(require_size("q_min", q_min, dof_), require_size("q_max", q_max, dof_)))
+    return err;
+  for (Eigen::Index i = 0; i < dof_; ++i) {
+    const std::string index = "[" + std::to_string(i) + "] = ";
+    for (const auto& [name, v] : {std::pair{"q_min", q_min[i]}, std::pair{"q_max", q_max[i]}})
+      if (std::isnan(v))
+        return Error{name + index + format_number(v) + " must be a number (+-inf for no limit)"};
+    if (!(q_min[i] <= q_max[i]))
+      return Error{"q_min" + index + format_number(q_min[i]) + " must be <= q_max" + index +
+                   format_number(q_max[i])};
+  }
   q_min_ = q_min;
   q_max_ = q_max;
+  return std::nullopt;
 }
 
-void RobotModel::set_torque_limit(const Vector& tau_max) {
-  if (tau_max.size() != dof_) throw std::invalid_argument("torque limit must have one value per joint");
-  if ((tau_max.array() <= 0.0).any()) throw std::invalid_argument("torque limits must be > 0");
+MaybeError RobotModel::set_torque_limit(const Vector& tau_max) {
+  if (auto err = first_error(require_size("torque_limit", tau_max, dof_),
+                             require_limit("torque_limit", tau_max)))
+    return err;
   tau_max_ = tau_max;
+  return std::nullopt;
 }
 
 }  // namespace robosmc

@@ -197,6 +197,15 @@ TEST_F(RunCommand, UnknownControllerPlantAndKey) {
   expect_bad(edit("seed: 3", "seed: 3\nsead: 4"), {"unknown key 'sead'"});
 }
 
+TEST_F(RunCommand, UnknownPreset) {
+  std::string text = test::read_file(ROBOSMC_SOURCE_DIR "/scenarios/wang2020/siso_axis.yaml");
+  const std::string from = "preset: SMCSPO,";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "preset: PID,");
+  expect_bad(text, {"scenario.yaml", "line 26", "controllers[0]",
+                    "preset = 'PID' must be one of SMCSPO, TSMCSPO, FOSMCSPO"});
+}
+
 TEST_F(RunCommand, ModelFileMissingOrUnparsable) {
   const std::string mujoco = edit(
       "  type: planar_arm\n  lengths: [1.0, 0.8]\n  masses: [2.0, 1.5]\n  torque_limit: [150, 60]\n"

@@ -20,6 +20,13 @@ using test::near;
 double sig(double x, double r) { return x == 0.0 ? 0.0 : std::copysign(std::pow(std::abs(x), r), x); }
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
+// Table 1's preset `name` on n joints (a known name)
+FfotsmcSpoParams table1(std::string_view name, Eigen::Index n) {
+  FfotsmcSpoParams p;
+  EXPECT_FALSE(FfotsmcSpoParams::preset(name, n, p)) << name;
+  return p;
+}
+
 // The classic SMC (r = 1) / TSMC with an SPO, written directly with backward differences:
 // s = ∇e/h + λ sig(e)^r1, ū = [−k1 s − k2 sig(s)^r2 − ∇(λ sig(e)^r1)/h − Ψ̂ + ẍ_d − k3 sgn s]/η,
 // τ = M_o η ū + C_o ẋ (the derivative is 0 at the first sample).
@@ -60,7 +67,7 @@ struct ClassicTsmc {
 // drives both with the same pseudo-random measurements and references; returns the worst |Δτ|
 // relative to |τ|
 double compare_with_classic(const std::string& preset, FractionalMemory memory) {
-  FfotsmcSpoParams p = FfotsmcSpoParams::preset(preset, 1);
+  FfotsmcSpoParams p = table1(preset, 1);
   p.m_o[0] = 6.7;
   p.c_o[0] = 2400.0;
   p.memory = memory;
@@ -108,35 +115,55 @@ TEST(FfotsmcSpo, FractionalPresetsDifferFromTheClassicLaw) {
 }
 
 TEST(FfotsmcSpo, PresetsFollowTable1) {
-  const auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 2);
+  const auto p = table1("FFOTSMCSPO", 2);
   EXPECT_EQ(p.beta[1], 0.9);
   EXPECT_EQ(p.alpha[0], 0.7);
   EXPECT_EQ(p.r1[0], 0.9);
   EXPECT_EQ(p.r2[1], 0.9);
-  const auto q = FfotsmcSpoParams::preset("FOSMCSPO", 1);
+  const auto q = table1("FOSMCSPO", 1);
   EXPECT_EQ(q.beta[0], 1.0);
   EXPECT_EQ(q.alpha[0], 0.7);
   EXPECT_EQ(q.r1[0], 1.0);
-  EXPECT_THROW(FfotsmcSpoParams::preset("PID", 1), std::invalid_argument);
-  for (auto name : kWangPresets) EXPECT_FALSE(FfotsmcSpoParams::preset(name, 3).validate(3));
+  for (auto name : kWangPresets) EXPECT_FALSE(table1(name, 3).validate(3));
+}
+
+TEST(FfotsmcSpo, AnUnknownPresetIsAnErrorNamingValueAndRule) {
+  FfotsmcSpoParams p = table1("SMCSPO", 2);
+  const FfotsmcSpoParams before = p;
+  auto err = FfotsmcSpoParams::preset("PID", 2, p);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message,
+            "preset = 'PID' must be one of SMCSPO, TSMCSPO, FOSMCSPO, FOTSMCSPO, FFOTSMCSPO");
+  EXPECT_EQ(p.beta, before.beta);  // left unchanged
+  EXPECT_EQ(p.eta, before.eta);
+  err = FfotsmcSpoParams::preset("SMCSPO", 0, p);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message, "dof = 0 must be >= 1");
+  // apply_preset: the same message, nothing changed
+  err = p.apply_preset("smcspo");
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message.substr(0, 35), "preset = 'smcspo' must be one of SM");
+  EXPECT_EQ(p.beta, before.beta);
+  EXPECT_FALSE(p.apply_preset("FFOTSMCSPO"));
+  EXPECT_EQ(p.beta, Vector::Constant(2, 0.9));
 }
 
 TEST(FfotsmcSpo, ValidationNamesFieldJointAndRule) {
-  auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  auto p = table1("FFOTSMCSPO", 3);
   p.beta[2] = 0.5;
   auto err = p.validate(3);
   ASSERT_TRUE(err);
   EXPECT_NE(err->message.find("beta[2]"), std::string::npos) << err->message;
   EXPECT_NE(err->message.find("(0.5, 1]"), std::string::npos) << err->message;
-  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p = table1("FFOTSMCSPO", 3);
   p.r2[1] = 1.2;
   ASSERT_TRUE(p.validate(3));
   EXPECT_NE(p.validate(3)->message.find("r2[1]"), std::string::npos);
-  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p = table1("FFOTSMCSPO", 3);
   p.k3[0] = 0.0;
   ASSERT_TRUE(p.validate(3));
   EXPECT_NE(p.validate(3)->message.find("k3[0]"), std::string::npos);
-  p = FfotsmcSpoParams::preset("FFOTSMCSPO", 3);
+  p = table1("FFOTSMCSPO", 3);
   p.g1 = Vector::Constant(3, 0.05);  // g1/ε0 = 50 < η² = 100
   ASSERT_TRUE(p.validate(3));
   EXPECT_NE(p.validate(3)->message.find("observer of joint 0: g1/epsilon0 = 50 must be > eta^2"),
@@ -145,7 +172,7 @@ TEST(FfotsmcSpo, ValidationNamesFieldJointAndRule) {
 }
 
 TEST(FfotsmcSpo, SaturatesAndTellsTheObserver) {
-  auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 1);
+  auto p = table1("FFOTSMCSPO", 1);
   p.torque_limit = Vector::Constant(1, 0.5);
   FfotsmcSpoController c;
   ASSERT_FALSE(c.configure(p));
@@ -161,7 +188,7 @@ TEST(FfotsmcSpo, SaturatesAndTellsTheObserver) {
 TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
 #ifdef ROBOSMC_ALLOC_COUNTER
   for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast}) {
-    auto p = FfotsmcSpoParams::preset("FFOTSMCSPO", 7);
+    auto p = table1("FFOTSMCSPO", 7);
     p.memory = m;
     p.memory_duration = 0.5;
     FfotsmcSpoController c;
@@ -194,7 +221,7 @@ namespace {
 // of §4.1 with the exact M_o = m, C_o = c it is d/m = (10/6.7) sin 10t, whatever the law does;
 // and the SPO's estimate tracks it with the rms error NOTES.md quotes for these gains (≈ 0.104).
 TEST(FfotsmcSpo, TruthSignalIsThePerturbationTheObserverEstimates) {
-  FfotsmcSpoParams p = FfotsmcSpoParams::preset("FFOTSMCSPO", 1);
+  FfotsmcSpoParams p = table1("FFOTSMCSPO", 1);
   p.m_o[0] = 6.7;
   p.c_o[0] = 2400.0;
   FfotsmcSpoController c;

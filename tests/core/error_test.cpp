@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace robosmc {
 namespace {
 
@@ -18,6 +20,11 @@ TEST(Error, MessagesNameValueIndexAndRule) {
   EXPECT_FALSE(require_in("beta", 1.0, 0.5, 1.0, true, false));
   EXPECT_TRUE(require_in("beta", 0.5, 0.5, 1.0, true, false));
 
+  err = require_limit("tau", Vector{{1.0, std::numeric_limits<double>::infinity(), 0.0}});
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message, "tau[2] = 0 must be > 0 (+inf for no limit)");
+  EXPECT_FALSE(require_limit("tau", Vector::Constant(2, std::numeric_limits<double>::infinity())));
+
   err = require_size("kd", v, 2);
   ASSERT_TRUE(err);
   EXPECT_EQ(err->message, "kd has 3 values, expected 2");
@@ -29,6 +36,7 @@ TEST(Error, NanIsNeverAccepted) {
   EXPECT_TRUE(require_nonnegative("k", v));
   EXPECT_TRUE(require_finite("k", v));
   EXPECT_TRUE(require_in("k", v, 0.0, 1.0, false, false));
+  EXPECT_TRUE(require_limit("k", v));
 }
 
 TEST(Error, FirstErrorReturnsTheEarliestFailure) {

@@ -98,7 +98,7 @@ TEST_P(MujocoRobot, CoriolisAndGravityFollowFromTheEnergies) {
 
 TEST_P(MujocoRobot, EnergyConservedWithoutFrictionAndTorque) {
   const Eigen::Index n = model->dof();
-  model->set_friction(Vector::Zero(n), Vector::Zero(n));
+  ASSERT_FALSE(model->set_friction(Vector::Zero(n), Vector::Zero(n)));
   std::mt19937 rng(test::test_seed() + 4);
   const Vector q0 = test::random_configuration(rng, *model);
   const Vector qd0 = test::random_vector(rng, n, 1.0);
@@ -141,7 +141,7 @@ TEST_P(MujocoRobot, QueriesDoNotAllocate) {
 
 TEST_P(MujocoRobot, CloneIsIndependentAndEqual) {
   const Eigen::Index n = model->dof();
-  model->set_torque_limit(Vector::Constant(n, 5.0));
+  ASSERT_FALSE(model->set_torque_limit(Vector::Constant(n, 5.0)));
   auto copy = model->clone();
   EXPECT_EQ(copy->name(), model->name());
   EXPECT_EQ(copy->torque_limit(), model->torque_limit());

@@ -1,6 +1,6 @@
 // RobotModel's default forward dynamics: for n <= 3 it solves M q̈ = τ − h − f without Eigen's
 // dynamic LLT but must give its numbers bit for bit, on positive definite M and on the
-// non-positive-definite M where Eigen stops the factorization early.
+// non-positive-definite M where Eigen stops the factorization early. The setters' errors.
 #include "robosmc/model/robot_model.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <random>
 
 namespace robosmc {
@@ -53,6 +54,59 @@ TEST(RobotModel, SmallForwardDynamicsEqualsEigenLltBitForBit) {
     }
     EXPECT_GT(indefinite, 100) << "n = " << n;  // the early stop was exercised
   }
+}
+
+/// The message of a setter's error ("" when it accepted).
+std::string message(const MaybeError& err) { return err ? err->message : ""; }
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(RobotModel, SetFrictionNamesValueIndexAndRule) {
+  FixedModel model(3);
+  const Vector ok = Vector::Constant(3, 0.5);
+  EXPECT_EQ(message(model.set_friction(ok, Vector{{0.0, 1.0, -1.0}})),
+            "coulomb_friction[2] = -1 must be >= 0 and finite");
+  EXPECT_EQ(message(model.set_friction(Vector{{0.0, std::nan(""), 1.0}}, ok)),
+            "viscous_friction[1] = nan must be >= 0 and finite");
+  EXPECT_EQ(message(model.set_friction(Vector::Zero(2), ok)),
+            "viscous_friction has 2 values, expected 3");
+  EXPECT_EQ(message(model.set_friction(ok, Vector::Zero(4))),
+            "coulomb_friction has 4 values, expected 3");
+  // nothing changed by the refused calls; an accepted one sets both
+  EXPECT_EQ(model.viscous_friction(), Vector::Zero(3));
+  EXPECT_EQ(model.coulomb_friction(), Vector::Zero(3));
+  EXPECT_FALSE(model.set_friction(ok, 2.0 * ok));
+  EXPECT_EQ(model.coulomb_friction(), 2.0 * ok);
+}
+
+TEST(RobotModel, SetJointLimitsNamesValueIndexAndRule) {
+  FixedModel model(2);
+  EXPECT_EQ(message(model.set_joint_limits(Vector{{-1.0, 2.0}}, Vector{{1.0, 1.5}})),
+            "q_min[1] = 2 must be <= q_max[1] = 1.5");
+  EXPECT_EQ(message(model.set_joint_limits(Vector{{-1.0, 0.0}}, Vector{{std::nan(""), 1.0}})),
+            "q_max[0] = nan must be a number (+-inf for no limit)");
+  EXPECT_EQ(message(model.set_joint_limits(Vector::Zero(3), Vector::Zero(2))),
+            "q_min has 3 values, expected 2");
+  EXPECT_EQ(message(model.set_joint_limits(Vector::Zero(2), Vector::Zero(1))),
+            "q_max has 1 values, expected 2");
+  EXPECT_EQ(model.q_min(), Vector::Constant(2, -kInf));  // unchanged
+  EXPECT_FALSE(model.set_joint_limits(Vector{{-kInf, -1.0}}, Vector{{kInf, -1.0}}));
+  EXPECT_EQ(model.q_max(), (Vector{{kInf, -1.0}}));
+}
+
+TEST(RobotModel, SetTorqueLimitNamesValueIndexAndRule) {
+  FixedModel model(3);
+  EXPECT_EQ(message(model.set_torque_limit(Vector{{1.0, 0.0, 2.0}})),
+            "torque_limit[1] = 0 must be > 0 (+inf for no limit)");
+  EXPECT_EQ(message(model.set_torque_limit(Vector{{1.0, 1.0, std::nan("")}})),
+            "torque_limit[2] = nan must be > 0 (+inf for no limit)");
+  EXPECT_EQ(message(model.set_torque_limit(Vector{{-3.0, 1.0, 1.0}})),
+            "torque_limit[0] = -3 must be > 0 (+inf for no limit)");
+  EXPECT_EQ(message(model.set_torque_limit(Vector::Ones(2))),
+            "torque_limit has 2 values, expected 3");
+  EXPECT_EQ(model.torque_limit(), Vector::Constant(3, kInf));  // unchanged
+  EXPECT_FALSE(model.set_torque_limit(Vector{{kInf, 5.0, 1.0}}));
+  EXPECT_EQ(model.torque_limit()[1], 5.0);
 }
 
 }  // namespace

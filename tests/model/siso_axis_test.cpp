@@ -29,6 +29,16 @@ TEST(SisoAxis, RejectsBadParameters) {
   ASSERT_TRUE(p.validate());
   EXPECT_NE(p.validate()->message.find("mass"), std::string::npos);
   EXPECT_THROW(SisoAxis{p}, std::invalid_argument);
+  p = SisoAxisParams{};
+  p.torque_limit = -2.5;
+  ASSERT_TRUE(p.validate());
+  EXPECT_EQ(p.validate()->message, "torque_limit = -2.5 must be > 0 (+inf for no limit)");
+  try {  // the constructor's exception carries the same message
+    SisoAxis axis(p);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), p.validate()->message);
+  }
 }
 
 }  // namespace

@@ -24,7 +24,8 @@
 ///
 /// Usage:
 /// \code
-///   auto p = robosmc::FfotsmcSpoParams::preset("FFOTSMCSPO", 1);  // the SISO gains of §4.1
+///   robosmc::FfotsmcSpoParams p;
+///   if (auto err = robosmc::FfotsmcSpoParams::preset("FFOTSMCSPO", 1, p)) { /* err->message */ }
 ///   p.m_o = robosmc::Vector::Constant(1, 6.7); p.c_o = robosmc::Vector::Constant(1, 2400.0);
 ///   robosmc::FfotsmcSpoController c;
 ///   if (auto err = c.configure(p)) { /* err->message */ }
@@ -83,12 +84,14 @@ struct FfotsmcSpoParams {
   double memory_duration = 40.0;  ///< history the full and fast memories are sized for [s]
   double fast_tolerance = 1e-6;   ///< relative error of the fast operator [-]
 
-  /// Table 1's β, α, r1, r2 for `name` (one of kWangPresets) with the §4.1 gains λ1 = η = 10,
-  /// k1 = 20, k2 = 0.35, k3 = 0.01, M_o = 1, C_o = 0 on every joint. Throws std::invalid_argument
-  /// for an unknown name.
-  static FfotsmcSpoParams preset(std::string_view name, Eigen::Index dof);
-  /// Sets β, α, r1, r2 of preset `name`, leaving the gains. Returns false for an unknown name.
-  bool apply_preset(std::string_view name);
+  /// Writes into `out` Table 1's β, α, r1, r2 for `name` (one of kWangPresets) with the §4.1
+  /// gains λ1 = η = 10, k1 = 20, k2 = 0.35, k3 = 0.01, M_o = 1, C_o = 0 on each of `dof` joints
+  /// (the other fields their defaults). An unknown name or dof < 1 is an error naming the value
+  /// and the rule (for a name, the known ones); `out` is then unchanged.
+  static MaybeError preset(std::string_view name, Eigen::Index dof, FfotsmcSpoParams& out);
+  /// Sets β, α, r1, r2 of preset `name` (one per joint of `eta`), leaving the gains. An unknown
+  /// name is an error as in preset(); nothing changes then.
+  MaybeError apply_preset(std::string_view name);
 
   /// The observer parameters of joint j (stand-ins filled in).
   SpoParams observer(Eigen::Index j) const;

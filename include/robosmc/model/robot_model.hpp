@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 
+#include "robosmc/core/error.hpp"
 #include "robosmc/core/types.hpp"
 
 namespace robosmc {
@@ -44,8 +45,9 @@ class RobotModel {
   void friction(const Vector& qdot, Eigen::Ref<Vector> f) const noexcept;
   const Vector& viscous_friction() const noexcept { return viscous_; }  ///< F_v [N·m·s/rad]
   const Vector& coulomb_friction() const noexcept { return coulomb_; }  ///< F_c [N·m]
-  /// Sets F_v and F_c (sizes must be dof()); non-negative values.
-  void set_friction(const Vector& viscous, const Vector& coulomb);
+  /// Sets F_v and F_c: dof() values each, >= 0 and finite. On error (named
+  /// "viscous_friction[i] = v must be ..." / "coulomb_friction[i] = ...") nothing changes.
+  MaybeError set_friction(const Vector& viscous, const Vector& coulomb);
 
   /// Forward dynamics q̈ = M⁻¹(τ − C q̇ − g − friction).
   virtual void forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
@@ -67,8 +69,11 @@ class RobotModel {
   const Vector& q_min() const noexcept { return q_min_; }
   const Vector& q_max() const noexcept { return q_max_; }
   const Vector& torque_limit() const noexcept { return tau_max_; }
-  void set_joint_limits(const Vector& q_min, const Vector& q_max);
-  void set_torque_limit(const Vector& tau_max);
+  /// Sets the joint limits: dof() values each, not NaN (±inf: none), q_min[i] <= q_max[i]. On
+  /// error nothing changes.
+  MaybeError set_joint_limits(const Vector& q_min, const Vector& q_max);
+  /// Sets the torque limits: dof() values, > 0 (+inf: none). On error nothing changes.
+  MaybeError set_torque_limit(const Vector& tau_max);
 
  protected:
   /// Called once by the derived constructor: sizes the workspace and the default limits.
