@@ -20,6 +20,7 @@
 #include "app/run_command.hpp"
 #include "app/scenario.hpp"
 #include "app/yaml_node.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/estimation/diagonal_identification.hpp"
 
 namespace robosmc::app {
@@ -197,7 +198,7 @@ constexpr double kSkip = 2.0;       // s of start-up transient left out of the f
 
 // Wraps the excitation controller; logs the measured q̇ it was given (what an experimenter
 // records) and, as a simulation-only truth signal, the true q̈ (to check the difference against).
-class ExcitationProbe final : public Controller {
+class ExcitationProbe final : public Controller, public TruthSignalSource {
  public:
   explicit ExcitationProbe(Controller& inner) : inner_(inner) {
     const Eigen::Index n = inner.dof();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "robosmc/control/truth_signals.hpp"
+
 namespace robosmc {
 namespace {
 
@@ -156,7 +158,10 @@ RunResult Simulator::run(Controller& controller) {
   for (Eigen::Index i = 1; i <= n; ++i)
     for (const char* c : {"q_", "qd_", "e_", "tau_"}) result.log.columns.push_back(c + std::to_string(i));
   for (const auto& s : signal_names) result.log.columns.push_back(s);
-  const auto& truth_names = controller.truth_signal_names();
+  // simulation-only signals, when the controller defines some: looked up once per run
+  static const std::vector<std::string> kNoTruthSignals;
+  const auto* truth_source = dynamic_cast<const TruthSignalSource*>(&controller);
+  const auto& truth_names = truth_source ? truth_source->truth_signal_names() : kNoTruthSignals;
   for (const auto& s : truth_names) result.log.columns.push_back(s);
   if (has_task)
     for (const char* c : {"ee_err_x", "ee_err_y", "ee_err_z"}) result.log.columns.push_back(c);
@@ -250,7 +255,7 @@ RunResult Simulator::run(Controller& controller) {
     for (auto& p : accel_perturbations_) p.on_sample(t, rng_);
     if (truth.size()) {  // simulation-only signals from the true state and acceleration
       plant_->acceleration(t, tau, external, qddot);
-      controller.truth_signals(x, qddot, tau, truth);
+      truth_source->truth_signals(x, qddot, tau, truth);
       for (Eigen::Index j = 0; j < truth.size(); ++j) log(k, truth_column + j) = truth[j];
     }
     plant_->advance(t, tau, external);

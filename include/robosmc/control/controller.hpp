@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The one interface every controller in robosmc implements.
+/// The one interface every controller in robosmc implements. It carries only what a real robot
+/// can give; simulation-only signals from the true state are control/truth_signals.hpp.
 ///
 /// Lifecycle (the real-time contract of DESIGN.md):
 ///  - `configure(params, ...)` is specific to each controller (it takes that controller's plain
@@ -91,19 +92,6 @@ class Controller {
   /// Writes the current values of signal_names() into `out` (same order). Real-time safe.
   virtual void signals(Eigen::Ref<Vector> out) const noexcept { out.setZero(); }
 
-  /// Simulation only: names of signals the controller defines from the plant's TRUE state, which a
-  /// real controller never sees (e.g. Wang 2020's true perturbation psi_i, to plot against its
-  /// estimate). Fixed at configure; empty by default.
-  const std::vector<std::string>& truth_signal_names() const noexcept { return truth_names_; }
-
-  /// Simulation only: the values of truth_signal_names() given the true state x, the true
-  /// acceleration q̈ and the applied torque τ at this sample. No allocation.
-  virtual void truth_signals(const JointState& x, const Vector& qddot, const Vector& tau,
-                             Eigen::Ref<Vector> out) const noexcept {
-    (void)x, (void)qddot, (void)tau;
-    out.setZero();
-  }
-
  protected:
   /// Called by the derived configure(): sizes the held command. May allocate.
   void set_dof(Eigen::Index n, std::vector<std::string> signal_names = {}) {
@@ -111,9 +99,6 @@ class Controller {
     last_tau_ = Vector::Zero(n);
     signal_names_ = std::move(signal_names);
   }
-
-  /// Called by a derived configure() that defines truth signals. May allocate.
-  void set_truth_signal_names(std::vector<std::string> names) { truth_names_ = std::move(names); }
 
   /// Derived reset; called only when configured. Must not allocate.
   virtual void do_reset(const JointState& x0, double t0) noexcept = 0;
@@ -126,7 +111,6 @@ class Controller {
   Eigen::Index dof_ = 0;
   Vector last_tau_;
   std::vector<std::string> signal_names_;
-  std::vector<std::string> truth_names_;
 };
 
 }  // namespace robosmc

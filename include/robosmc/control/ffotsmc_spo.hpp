@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/sliding_perturbation_observer.hpp"
 #include "robosmc/fractional/grunwald_letnikov.hpp"
@@ -101,7 +102,7 @@ struct FfotsmcSpoParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
-class FfotsmcSpoController final : public Controller {
+class FfotsmcSpoController final : public Controller, public TruthSignalSource {
  public:
   /// Validates, configures the operators and observers, sizes every buffer. Not real-time safe.
   MaybeError configure(const FfotsmcSpoParams& params);

@@ -51,6 +51,7 @@
 #include <Eigen/Cholesky>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
 #include "robosmc/model/robot_model.hpp"
@@ -119,7 +120,7 @@ struct GalickiTsmParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
-class GalickiTsmController final : public Controller {
+class GalickiTsmController final : public Controller, public TruthSignalSource {
  public:
   /// `model` (required): the nominal model for M̂'s bounds, F̂ and the exact q̈. Not RT safe.
   MaybeError configure(const GalickiTsmParams& params, std::unique_ptr<RobotModel> model);

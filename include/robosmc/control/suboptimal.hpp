@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "robosmc/control/inner_loop.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
 
@@ -155,7 +156,7 @@ struct SuboptimalParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
-class SuboptimalController final : public InnerLoopController {
+class SuboptimalController final : public InnerLoopController, public TruthSignalSource {
  public:
   explicit SuboptimalController(SuboptimalVariant variant) : variant_(variant) {}
   /// `model` (required) gives B and n̂; `sample_time` is the control period h [s] (> 0) used for

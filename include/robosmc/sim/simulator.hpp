@@ -8,7 +8,8 @@
 ///   4. actuate     τ_k = saturate(u_{k−a})                (actuation delay a samples, torque limits)
 ///   5. log         t_k, q, q_d, e = q_d − q, τ_k, controller signals; metrics
 ///   6. perturb     random perturbations draw their value held over [t_k, t_{k+1}); the true
-///                  q̈(t_k) then feeds the controller's simulation-only truth signals, if any
+///                  q̈(t_k) then feeds the controller's simulation-only truth signals, if it is a
+///                  TruthSignalSource (control/truth_signals.hpp; found once per run)
 ///   7. integrate   x(t_{k+1}) from x(t_k) with τ_k held (RK4 at h/k or MuJoCo's integrator)
 ///   8. check       non-finite or runaway state ends the run with status `diverged`
 ///
