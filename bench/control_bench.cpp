@@ -42,7 +42,7 @@ void time_updates(benchmark::State& state, Controller& c) {
     r.qdot[0] = 0.3 * std::cos(t);
     x.q[0] = 0.29 * std::sin(t);
     const auto start = std::chrono::steady_clock::now();
-    const ControlStatus status = c.update({t, x, r}, tau);
+    const Status status = c.update({t, x, r}, tau);
     const auto stop = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(tau.data());
@@ -89,7 +89,9 @@ BENCHMARK(BM_ComputedTorque_Panda);
 
 /// FFOTSMCSPO with the registry's defaults on 7 joints at h = 2 ms (Wang 2020's 7-DOF case).
 void run_ffotsmc_spo(benchmark::State& state, FractionalMemory memory) {
-  FfotsmcSpoParams p = FfotsmcSpoParams::preset("FFOTSMCSPO", 7);
+  FfotsmcSpoParams p;
+  if (auto err = FfotsmcSpoParams::preset("FFOTSMCSPO", 7, p))
+    return state.SkipWithError(err->message.c_str());
   p.sample_time = 2e-3;
   p.memory = memory;
   FfotsmcSpoController c;

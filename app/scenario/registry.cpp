@@ -111,7 +111,7 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
   keys.back().read(node, k, model->dof());
   if (k.torque_limit.size() > 0) {
     if (auto err = require_positive("torque_limit", k.torque_limit)) node.fail(*err);
-    model->set_torque_limit(k.torque_limit);
+    if (auto err = model->set_torque_limit(k.torque_limit)) node.fail(*err);
   }
   return model;
 }

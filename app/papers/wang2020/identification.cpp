@@ -13,6 +13,7 @@
 #include "app/papers/wang2020/wang2020.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/estimation/diagonal_identification.hpp"
 
 namespace robosmc::app {
@@ -26,7 +27,7 @@ constexpr double kSkip = 2.0;       // s of start-up transient left out of the f
 
 // Wraps the excitation controller; logs the measured q̇ it was given (what an experimenter
 // records) and, as a simulation-only truth signal, the true q̈ (to check the difference against).
-class ExcitationProbe final : public Controller {
+class ExcitationProbe final : public Controller, public TruthSignalSource {
  public:
   explicit ExcitationProbe(Controller& inner) : inner_(inner) {
     const Eigen::Index n = inner.dof();
@@ -51,7 +52,7 @@ class ExcitationProbe final : public Controller {
     inner_.reset(x0, t0);
     qdot_.setZero();
   }
-  ControlStatus compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
+  Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override {
     qdot_ = in.measured.qdot;
     return inner_.update(in, tau);
   }

@@ -77,11 +77,7 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
   const Eigen::Index n = ctx.dof;
   const std::string preset = node.string("preset", "FFOTSMCSPO");
   FfotsmcSpoParams p;
-  try {
-    p = FfotsmcSpoParams::preset(preset, n);
-  } catch (const std::invalid_argument& e) {
-    node.fail("preset", e.what());
-  }
+  if (auto err = FfotsmcSpoParams::preset(preset, n, p)) node.fail(*err);
   read_keys(node, ffotsmc_spo_keys(), p, n);
   p.sample_time = ctx.sample_time;
   auto c = std::make_unique<FfotsmcSpoController>();
@@ -92,8 +88,9 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
 std::vector<KeyDoc> ffotsmc_spo_docs() {
   std::vector<KeyDoc> docs = {{"preset", "FFOTSMCSPO", "", "one of " + preset_words() +
                                                             "; sets beta, alpha, r1, r2"}};
-  for (auto& d : describe_keys(ffotsmc_spo_keys(), FfotsmcSpoParams::preset("FFOTSMCSPO", 1)))
-    docs.push_back(std::move(d));
+  FfotsmcSpoParams defaults;
+  (void)FfotsmcSpoParams::preset("FFOTSMCSPO", 1, defaults);  // a known preset: cannot fail
+  for (auto& d : describe_keys(ffotsmc_spo_keys(), defaults)) docs.push_back(std::move(d));
   return docs;
 }
 

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "robosmc/control/inner_loop.hpp"
+#include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
 
@@ -155,7 +156,7 @@ struct SuboptimalParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
-class SuboptimalController final : public InnerLoopController {
+class SuboptimalController final : public InnerLoopController, public TruthSignalSource {
  public:
   explicit SuboptimalController(SuboptimalVariant variant) : variant_(variant) {}
   /// `model` (required) gives B and n̂; `sample_time` is the control period h [s] (> 0) used for
@@ -185,7 +186,7 @@ class SuboptimalController final : public InnerLoopController {
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
-  ControlStatus acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
+  Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
 
  private:
   void start(double t) noexcept;  // at t0: design φ, initialise ξ_max
