@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "app/cli/commands.hpp"
 #include "app/bench/bench.hpp"
+#include "app/cli/commands.hpp"
 
 namespace robosmc::app {
 

@@ -18,8 +18,9 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
                   "run only this scenario (file stem, e.g. edda); repeatable");
   cmd->add_option("--scenarios", options->scenario_dir,
                   "a folder of scenario files instead of the bundled scenarios/compare");
-  cmd->add_flag("--no-report", [options](std::int64_t) { options->report = false; },
-                "skip the figures and report.html");
+  cmd->add_flag(
+      "--no-report", [options](std::int64_t) { options->report = false; },
+      "skip the figures and report.html");
   cmd->callback([options, &exit_code] { exit_code = run_compare(*options, std::cout, std::cerr); });
 }
 

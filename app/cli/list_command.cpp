@@ -39,7 +39,8 @@ void print_list(std::ostream& out) {
       description = std::string("(does not parse: ") + e.what() + ")";
     }
     out << "  " << std::filesystem::relative(f, scenarios_dir).string() << '\n';
-    if (!description.empty()) out << "      " << description.substr(0, description.find('\n')) << '\n';
+    if (!description.empty())
+      out << "      " << description.substr(0, description.find('\n')) << '\n';
   }
 }
 
@@ -61,8 +62,8 @@ int print_keys(const std::string& type, std::ostream& out, std::ostream& err) {
     auto row = [&](const std::string& a, const std::string& b, const std::string& c,
                    const std::string& d) {
       out << "  " << std::left << std::setw(static_cast<int>(w_name + 2)) << a
-          << std::setw(static_cast<int>(w_value + 2)) << b << std::setw(static_cast<int>(w_unit + 2))
-          << c << d << '\n';
+          << std::setw(static_cast<int>(w_value + 2)) << b
+          << std::setw(static_cast<int>(w_unit + 2)) << c << d << '\n';
     };
     row("key", "default", "unit", "rule");
     for (const auto& k : keys) row(k.name, k.value, k.unit.empty() ? "-" : k.unit, k.rule);
@@ -89,8 +90,9 @@ int print_keys(const std::string& type, std::ostream& out, std::ostream& err) {
 void add_list_command(CLI::App& cli, int& exit_code) {
   auto type = std::make_shared<std::string>();
   auto* cmd = cli.add_subcommand(
-      "list", "List the controllers, plants and bundled scenarios; with TYPE, every key of that "
-              "controller or plant with its default, unit and rule");
+      "list",
+      "List the controllers, plants and bundled scenarios; with TYPE, every key of that "
+      "controller or plant with its default, unit and rule");
   cmd->add_option("type", *type, "a controller or plant type, e.g. pd or planar_arm");
   cmd->callback([type, &exit_code] {
     if (type->empty()) {

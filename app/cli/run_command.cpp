@@ -17,7 +17,8 @@ void add_run_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("--set", opts->overrides,
                   "Override a scenario value: key.path=value (repeatable), e.g. "
                   "controllers.pd.kp=[50,50]");
-  cmd->callback([opts, &exit_code] { exit_code = run_scenario(registry(), *opts, std::cout, std::cerr); });
+  cmd->callback(
+      [opts, &exit_code] { exit_code = run_scenario(registry(), *opts, std::cout, std::cerr); });
 }
 
 }  // namespace robosmc::app

@@ -19,8 +19,7 @@ const Registry& registry() {
 
 const std::vector<Reproduction>& reproductions() {
   static const std::vector<Reproduction> papers = {
-      {"wang2020",
-       "FFOTSMC family with the SPO: SISO axis (§4.1) and 7-DOF arm Table 2 (§4.2)",
+      {"wang2020", "FFOTSMC family with the SPO: SISO axis (§4.1) and 7-DOF arm Table 2 (§4.2)",
        reproduce_wang2020},
       {"galicki2015",
        "Galicki 2015 experiments 1-3 on EDDA (STAND-IN theta), first-order SMC baseline, "

@@ -30,8 +30,9 @@ fs::path bundled_data_dir() {
     if (fs::is_directory(dir / "scenarios", ec)) return dir;
     tried += (tried.empty() ? "" : ", ") + dir.string();
   }
-  throw std::runtime_error("cannot find robosmc's bundled scenarios (no scenarios/ in " + tried +
-                           "; set ROBOSMC_DATA_DIR to the folder that holds scenarios/ and robots/)");
+  throw std::runtime_error(
+      "cannot find robosmc's bundled scenarios (no scenarios/ in " + tried +
+      "; set ROBOSMC_DATA_DIR to the folder that holds scenarios/ and robots/)");
 }
 
 std::string bundled_path(const std::string& relative) {

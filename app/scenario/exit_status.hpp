@@ -6,7 +6,7 @@
 namespace robosmc::app {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;    ///< a run failed (e.g. a controller diverged in a check)
-inline constexpr int kExitBadInput = 2;   ///< bad scenario file, value or argument
+inline constexpr int kExitFailure = 1;   ///< a run failed (e.g. a controller diverged in a check)
+inline constexpr int kExitBadInput = 2;  ///< bad scenario file, value or argument
 
 }  // namespace robosmc::app

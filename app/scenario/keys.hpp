@@ -107,8 +107,8 @@ Key<P> joint_key(std::string name, Vector P::*member, std::string unit, std::str
 
 /// A word naming one enumerator.
 template <typename P, typename E>
-Key<P> enum_key(std::string name, E P::*member,
-                std::vector<std::pair<std::string_view, E>> words, std::string rule = "") {
+Key<P> enum_key(std::string name, E P::*member, std::vector<std::pair<std::string_view, E>> words,
+                std::string rule = "") {
   std::string known;
   for (std::size_t i = 0; i < words.size(); ++i)
     known += std::string(i ? ", " : "") + std::string(words[i].first);

@@ -34,9 +34,12 @@ std::string resolve(const std::string& file, const std::string& base_dir) {
 const std::vector<Key<PlanarArmParams>>& planar_arm_keys() {
   using P = PlanarArmParams;
   static const std::vector<Key<P>> keys = {
-      required(Key<P>{"lengths", "m", "> 0; one per link, sets the dof",
-                      [](const YamlNode& node, P& p, Eigen::Index) { p.lengths = node.list("lengths"); },
-                      {}}),
+      required(
+          Key<P>{"lengths",
+                 "m",
+                 "> 0; one per link, sets the dof",
+                 [](const YamlNode& node, P& p, Eigen::Index) { p.lengths = node.list("lengths"); },
+                 {}}),
       required(joint_key("masses", &P::masses, "kg", "> 0")),
       joint_key("com", &P::com, "m", ">= 0, joint to centre of mass", "half the length"),
       joint_key("inertia", &P::inertia, "kg m^2", ">= 0, about the centre of mass", "m l^2/12"),
@@ -172,17 +175,16 @@ Registry Registry::builtin() {
                   planar_arm, false,
                   [] { return describe_keys(planar_arm_keys(), PlanarArmParams{}); }});
   r.add(PlantType{"mujoco", "any MJCF or URDF model, simulated by MuJoCo (file: path)",
-                  mujoco_model, true, [] { return describe_keys(mujoco_keys(), MujocoPlantKeys{}); }});
+                  mujoco_model, true,
+                  [] { return describe_keys(mujoco_keys(), MujocoPlantKeys{}); }});
   r.add(ControllerType{"zero_torque", "tau = 0 (for validating a plant model)", zero_torque,
                        [] { return std::vector<KeyDoc>{}; }});
   r.add(ControllerType{"pd", "joint PD, optional gravity compensation from the nominal model", pd,
                        [] { return describe_keys(pd_keys(), PdParams::defaults(1)); }});
-  r.add(ControllerType{"computed_torque",
-                       "inverse dynamics of the nominal model with PD on the acceleration",
-                       computed_torque, [] {
-                         return describe_keys(computed_torque_keys(),
-                                              ComputedTorqueParams::defaults(1));
-                       }});
+  r.add(ControllerType{
+      "computed_torque", "inverse dynamics of the nominal model with PD on the acceleration",
+      computed_torque,
+      [] { return describe_keys(computed_torque_keys(), ComputedTorqueParams::defaults(1)); }});
   return r;
 }
 
@@ -190,7 +192,8 @@ const PlantType& Registry::plant_type(const YamlNode& node) const {
   return find_type(plants_, node, "plant");
 }
 
-std::unique_ptr<Plant> Registry::make_plant(const YamlNode& node, const std::string& base_dir) const {
+std::unique_ptr<Plant> Registry::make_plant(const YamlNode& node,
+                                            const std::string& base_dir) const {
   const PlantType& type = plant_type(node);
   auto model = type.model(node, base_dir);
   if (type.mujoco) {
@@ -246,11 +249,13 @@ std::unique_ptr<Trajectory> make_trajectory(const YamlNode& node, const Vector& 
     p.times.assign(times.data(), times.data() + times.size());
     const auto points = node.rows("points", n);
     p.points = Matrix(n, static_cast<Eigen::Index>(points.size()));
-    for (std::size_t k = 0; k < points.size(); ++k) p.points.col(static_cast<Eigen::Index>(k)) = points[k];
+    for (std::size_t k = 0; k < points.size(); ++k)
+      p.points.col(static_cast<Eigen::Index>(k)) = points[k];
     if (node.has("velocities")) {
       const auto v = node.rows("velocities", n);
       p.velocities = Matrix(n, static_cast<Eigen::Index>(v.size()));
-      for (std::size_t k = 0; k < v.size(); ++k) p.velocities.col(static_cast<Eigen::Index>(k)) = v[k];
+      for (std::size_t k = 0; k < v.size(); ++k)
+        p.velocities.col(static_cast<Eigen::Index>(k)) = v[k];
     }
     node.accept("velocities");
     if (auto err = p.validate()) node.fail(*err);
@@ -261,7 +266,7 @@ std::unique_ptr<Trajectory> make_trajectory(const YamlNode& node, const Vector& 
 }
 
 std::unique_ptr<Controller> Registry::make_controller(const YamlNode& node,
-                                                     const ControllerContext& context) const {
+                                                      const ControllerContext& context) const {
   const ControllerType& type = find_type(controllers_, node, "controller");
   node.accept("name");
   node.accept("model");  // read by the scenario loader for the nominal model

@@ -9,7 +9,8 @@
 
 namespace robosmc::app {
 
-/// Adds the paper's types to `registry`: plant comau_smart3, controllers inner_loop_pd, ssosm and issosm (registration.cpp).
+/// Adds the paper's types to `registry`: plant comau_smart3, controllers inner_loop_pd, ssosm and
+/// issosm (registration.cpp).
 void register_ferrara2015(Registry& registry);
 
 /// `robosmc reproduce ferrara2015` into `out_dir` (reproduce.cpp); returns an exit status.

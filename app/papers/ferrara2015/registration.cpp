@@ -21,14 +21,16 @@ const std::vector<Key<ComauKeys>>& comau_keys() {
   auto arm = [](std::string name, Vector ComauSmart3Params::*member, std::string unit,
                 std::string rule) {
     Key<ComauSmart3Params> k = joint_key(name, member, std::move(unit), std::move(rule));
-    return Key<P>{k.name, k.unit, k.rule,
-                  [read = k.read](const YamlNode& node, P& p, Eigen::Index n) { read(node, p.arm, n); },
-                  [show = k.show](const P& p) { return show(p.arm); }};
+    return Key<P>{
+        k.name, k.unit, k.rule,
+        [read = k.read](const YamlNode& node, P& p, Eigen::Index n) { read(node, p.arm, n); },
+        [show = k.show](const P& p) { return show(p.arm); }};
   };
   static const std::vector<Key<P>> keys = {
       arm("lengths", &ComauSmart3Params::lengths, "m", "> 0 (STAND-IN: Smart SiX geometry)"),
       arm("masses", &ComauSmart3Params::masses, "kg", "> 0 (STAND-IN)"),
-      arm("armature", &ComauSmart3Params::armature, "kg m^2", ">= 0, reflected rotor inertia (STAND-IN)"),
+      arm("armature", &ComauSmart3Params::armature, "kg m^2",
+          ">= 0, reflected rotor inertia (STAND-IN)"),
       arm("viscous_friction", &ComauSmart3Params::viscous_friction, "N m s/rad", ">= 0 (STAND-IN)"),
       arm("coulomb_friction", &ComauSmart3Params::coulomb_friction, "N m", ">= 0 (STAND-IN)"),
       Key<P>{"gravity", "m/s^2", ">= 0, in the vertical plane along the paper's -y",
@@ -54,22 +56,24 @@ std::unique_ptr<RobotModel> comau_smart3(const YamlNode& node, const std::string
 template <typename P>
 std::vector<Key<P>> inner_loop_keys() {
   auto flag = [](std::string name, bool InnerLoopParams::*member, std::string rule) {
-    return Key<P>{name, "", std::move(rule),
-                  [name, member](const YamlNode& node, P& p, Eigen::Index) {
-                    p.inner_loop.*member = node.boolean(name, p.inner_loop.*member);
-                  },
-                  [member](const P& p) { return std::string(p.inner_loop.*member ? "true" : "false"); }};
+    return Key<P>{
+        name, "", std::move(rule),
+        [name, member](const YamlNode& node, P& p, Eigen::Index) {
+          p.inner_loop.*member = node.boolean(name, p.inner_loop.*member);
+        },
+        [member](const P& p) { return std::string(p.inner_loop.*member ? "true" : "false"); }};
   };
-  return {flag("nhat_coriolis_gravity", &InnerLoopParams::coriolis_gravity,
-               "n_hat includes C(q, q') q' + g(q), eq. (33)"),
-          flag("nhat_viscous_friction", &InnerLoopParams::viscous_friction, "n_hat includes F_v q'"),
-          flag("nhat_static_friction", &InnerLoopParams::static_friction,
-               "n_hat includes F_s sgn(q') (left out, as in the paper)"),
-          Key<P>{"nhat_scale", "-", "finite, n_hat = nhat_scale x (the terms above)",
-                 [](const YamlNode& node, P& p, Eigen::Index) {
-                   p.inner_loop.scale = node.number("nhat_scale", p.inner_loop.scale);
-                 },
-                 [](const P& p) { return key_text(p.inner_loop.scale); }}};
+  return {
+      flag("nhat_coriolis_gravity", &InnerLoopParams::coriolis_gravity,
+           "n_hat includes C(q, q') q' + g(q), eq. (33)"),
+      flag("nhat_viscous_friction", &InnerLoopParams::viscous_friction, "n_hat includes F_v q'"),
+      flag("nhat_static_friction", &InnerLoopParams::static_friction,
+           "n_hat includes F_s sgn(q') (left out, as in the paper)"),
+      Key<P>{"nhat_scale", "-", "finite, n_hat = nhat_scale x (the terms above)",
+             [](const YamlNode& node, P& p, Eigen::Index) {
+               p.inner_loop.scale = node.number("nhat_scale", p.inner_loop.scale);
+             },
+             [](const P& p) { return key_text(p.inner_loop.scale); }}};
 }
 
 template <typename P>
@@ -147,26 +151,26 @@ std::vector<KeyDoc> suboptimal_docs() {
 }  // namespace
 
 void register_ferrara2015(Registry& registry) {
-  registry.add(PlantType
-      {"comau_smart3",
-       "COMAU SMART3-S2, 3 vertical-plane joints, STAND-IN parameters (Ferrara 2015; RK4)",
-       comau_smart3, false, [] { return describe_keys(comau_keys(), ComauKeys{}); }});
-  registry.add(ControllerType
-      {"inner_loop_pd", "PD on the inverse-dynamics inner loop tau = B u + n_hat (Ferrara 2015)",
-       inner_loop_pd,
-       [] { return describe_keys(inner_loop_pd_keys(), InnerLoopPdParams::defaults(1)); }});
-  registry.add(ControllerType
-      {"ssosm", "Suboptimal 2-sliding mode on the inner loop, u = int w (Ferrara 2015, Sec. II-B)",
-       [](const YamlNode& node, const ControllerContext& ctx) {
-         return suboptimal(node, ctx, SuboptimalVariant::plain);
-       },
-       suboptimal_docs});
-  registry.add(ControllerType
-      {"issosm", "Integral Suboptimal 2-SM, Sigma = s - phi (Ferrara 2015, Sec. III)",
-       [](const YamlNode& node, const ControllerContext& ctx) {
-         return suboptimal(node, ctx, SuboptimalVariant::integral);
-       },
-       suboptimal_docs});
+  registry.add(
+      PlantType{"comau_smart3",
+                "COMAU SMART3-S2, 3 vertical-plane joints, STAND-IN parameters (Ferrara 2015; RK4)",
+                comau_smart3, false, [] { return describe_keys(comau_keys(), ComauKeys{}); }});
+  registry.add(ControllerType{
+      "inner_loop_pd", "PD on the inverse-dynamics inner loop tau = B u + n_hat (Ferrara 2015)",
+      inner_loop_pd,
+      [] { return describe_keys(inner_loop_pd_keys(), InnerLoopPdParams::defaults(1)); }});
+  registry.add(ControllerType{
+      "ssosm", "Suboptimal 2-sliding mode on the inner loop, u = int w (Ferrara 2015, Sec. II-B)",
+      [](const YamlNode& node, const ControllerContext& ctx) {
+        return suboptimal(node, ctx, SuboptimalVariant::plain);
+      },
+      suboptimal_docs});
+  registry.add(ControllerType{"issosm",
+                              "Integral Suboptimal 2-SM, Sigma = s - phi (Ferrara 2015, Sec. III)",
+                              [](const YamlNode& node, const ControllerContext& ctx) {
+                                return suboptimal(node, ctx, SuboptimalVariant::integral);
+                              },
+                              suboptimal_docs});
 }
 
 }  // namespace robosmc::app

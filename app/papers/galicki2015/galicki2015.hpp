@@ -9,7 +9,8 @@
 
 namespace robosmc::app {
 
-/// Adds the paper's types to `registry`: plant edda, controllers galicki_tsm and first_order_smc (registration.cpp).
+/// Adds the paper's types to `registry`: plant edda, controllers galicki_tsm and first_order_smc
+/// (registration.cpp).
 void register_galicki2015(Registry& registry);
 
 /// `robosmc reproduce galicki2015` into `out_dir` (reproduce.cpp); returns an exit status.

@@ -77,9 +77,9 @@ const std::vector<Key<GalickiTsmParams>>& galicki_tsm_keys() {
                {{"exact", DerivativeSource::exact},
                 {"differentiator", DerivativeSource::differentiator}},
                "q' and q'' measured, or from the eq. (25) differentiator"),
-      enum_key("differentiator_gains", &P::differentiator_gains,
-               {{"printed", DifferentiatorGains::printed},
-                {"standard", DifferentiatorGains::standard}}),
+      enum_key(
+          "differentiator_gains", &P::differentiator_gains,
+          {{"printed", DifferentiatorGains::printed}, {"standard", DifferentiatorGains::standard}}),
       enum_key("differentiator_discretization", &P::differentiator_discretization,
                {{"implicit", DifferentiatorDiscretization::implicit_euler},
                 {"explicit", DifferentiatorDiscretization::explicit_euler}}),
@@ -123,16 +123,16 @@ void register_galicki2015(Registry& registry) {
                          "Galicki 2015's EDDA 2-DOF arm (analytic, RK4; theta is a STAND-IN, "
                          "NOTES.md §2)",
                          edda, false, [] { return describe_keys(edda_keys(), EddaParams{}); }});
-  registry.add(ControllerType
-      {"galicki_tsm",
-       "Galicki 2015 continuous finite-time TSM, eq. (12)-(17), (25)-(26): literal or implicit "
-       "u_r, exact derivatives or the Levant differentiator",
-       galicki_tsm, [] { return describe_keys(galicki_tsm_keys(), GalickiTsmParams{}); }});
-  registry.add(ControllerType
-      {"first_order_smc",
-       "textbook discontinuous SMC: s = e' + Lambda e, tau = M(qdd_d - Lambda e') + h - K sign(s)",
-       first_order_smc,
-       [] { return describe_keys(first_order_smc_keys(), FirstOrderSmcParams{}); }});
+  registry.add(ControllerType{
+      "galicki_tsm",
+      "Galicki 2015 continuous finite-time TSM, eq. (12)-(17), (25)-(26): literal or implicit "
+      "u_r, exact derivatives or the Levant differentiator",
+      galicki_tsm, [] { return describe_keys(galicki_tsm_keys(), GalickiTsmParams{}); }});
+  registry.add(ControllerType{
+      "first_order_smc",
+      "textbook discontinuous SMC: s = e' + Lambda e, tau = M(qdd_d - Lambda e') + h - K sign(s)",
+      first_order_smc,
+      [] { return describe_keys(first_order_smc_keys(), FirstOrderSmcParams{}); }});
 }
 
 }  // namespace robosmc::app

@@ -57,17 +57,19 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
       enum_key("spo_method", &P::spo_method,
                {{"exact", SpoMethod::exact}, {"explicit_euler", SpoMethod::explicit_euler}},
                "the SPO's discretization"),
-      enum_key("spo_feed", &P::spo_feed,
-               {{"hold", SpoFeed::hold}, {"linear", SpoFeed::linear},
-                {"quadratic", SpoFeed::quadratic}},
-               "the SPO's input between samples"),
+      enum_key(
+          "spo_feed", &P::spo_feed,
+          {{"hold", SpoFeed::hold}, {"linear", SpoFeed::linear}, {"quadratic", SpoFeed::quadratic}},
+          "the SPO's input between samples"),
       integer_key("spo_substeps", &P::spo_substeps, "", ">= 1, SPO steps per sample"),
       enum_key("memory", &P::memory,
-               {{"window", FractionalMemory::window}, {"full", FractionalMemory::full},
+               {{"window", FractionalMemory::window},
+                {"full", FractionalMemory::full},
                 {"fast", FractionalMemory::fast}},
                "the fractional operators' memory: the paper's (35) window, full GL, SOE"),
       integer_key("window_terms", &P::window_terms, "samples", ">= 1, N of the window", 1L),
-      number_key("memory_duration", &P::memory_duration, "s", "> 0, history full/fast are sized for"),
+      number_key("memory_duration", &P::memory_duration, "s",
+                 "> 0, history full/fast are sized for"),
       number_key("fast_tolerance", &P::fast_tolerance, "-", "> 0, relative error of fast"),
   };
   return keys;
@@ -86,8 +88,8 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
 }
 
 std::vector<KeyDoc> ffotsmc_spo_docs() {
-  std::vector<KeyDoc> docs = {{"preset", "FFOTSMCSPO", "", "one of " + preset_words() +
-                                                            "; sets beta, alpha, r1, r2"}};
+  std::vector<KeyDoc> docs = {
+      {"preset", "FFOTSMCSPO", "", "one of " + preset_words() + "; sets beta, alpha, r1, r2"}};
   FfotsmcSpoParams defaults;
   (void)FfotsmcSpoParams::preset("FFOTSMCSPO", 1, defaults);  // a known preset: cannot fail
   for (auto& d : describe_keys(ffotsmc_spo_keys(), defaults)) docs.push_back(std::move(d));
@@ -97,15 +99,14 @@ std::vector<KeyDoc> ffotsmc_spo_docs() {
 }  // namespace
 
 void register_wang2020(Registry& registry) {
-  registry.add(PlantType{"siso_axis",
-                         "Wang 2020 eq. (36): m x'' + c x' = tau + d, one axis (analytic, RK4)",
-                         siso_axis, false,
-                         [] { return describe_keys(siso_axis_keys(), SisoAxisParams{}); }});
-  registry.add(ControllerType
-      {"ffotsmc_spo",
-       "Wang 2020 eq. (27) with the SPO; preset SMCSPO | TSMCSPO | FOSMCSPO | FOTSMCSPO | "
-       "FFOTSMCSPO (default)",
-       ffotsmc_spo, ffotsmc_spo_docs});
+  registry.add(PlantType{
+      "siso_axis", "Wang 2020 eq. (36): m x'' + c x' = tau + d, one axis (analytic, RK4)",
+      siso_axis, false, [] { return describe_keys(siso_axis_keys(), SisoAxisParams{}); }});
+  registry.add(ControllerType{
+      "ffotsmc_spo",
+      "Wang 2020 eq. (27) with the SPO; preset SMCSPO | TSMCSPO | FOSMCSPO | FOTSMCSPO | "
+      "FFOTSMCSPO (default)",
+      ffotsmc_spo, ffotsmc_spo_docs});
 }
 
 }  // namespace robosmc::app

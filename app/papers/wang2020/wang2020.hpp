@@ -9,7 +9,8 @@
 
 namespace robosmc::app {
 
-/// Adds the paper's types to `registry`: plant siso_axis, controller ffotsmc_spo (registration.cpp).
+/// Adds the paper's types to `registry`: plant siso_axis, controller ffotsmc_spo
+/// (registration.cpp).
 void register_wang2020(Registry& registry);
 
 /// `robosmc reproduce wang2020` into `out_dir` (reproduce.cpp); returns an exit status.

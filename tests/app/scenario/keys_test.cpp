@@ -121,14 +121,15 @@ TEST(Keys, EveryDocumentedControllerKeyIsReadWithItsDocumentedDefault) {
 TEST(Keys, EveryDocumentedPlantKeyIsReadWithItsDocumentedDefault) {
   const std::map<std::string, std::string> base = {
       {"planar_arm", "{type: planar_arm, lengths: [1, 1], masses: [1, 1]}"},
-      {"mujoco", "{type: mujoco, file: " + std::string(ROBOSMC_SOURCE_DIR) + "/robots/planar2.xml}"}};
+      {"mujoco",
+       "{type: mujoco, file: " + std::string(ROBOSMC_SOURCE_DIR) + "/robots/planar2.xml}"}};
   for (const auto& type : registry().plants()) {
     ASSERT_TRUE(type.keys) << type.type << " has no key table";
     for (const KeyDoc& k : type.keys()) {
       if (!is_value(k.value)) continue;
       SCOPED_TRACE(type.type + "." + k.name + " = " + k.value);
-      YAML::Node node = YAML::Load(base.count(type.type) ? base.at(type.type)
-                                                         : "{type: " + type.type + "}");
+      YAML::Node node =
+          YAML::Load(base.count(type.type) ? base.at(type.type) : "{type: " + type.type + "}");
       node[k.name] = YAML::Load(k.value);
       const YamlNode plant(node, "plant", "test");
       EXPECT_NO_THROW((void)registry().make_plant(plant, ""));

@@ -32,8 +32,8 @@ TEST(Registry, CatalogAddsEveryPapersTypesAfterTheBuiltinOnes) {
   ASSERT_GT(all.controllers().size(), builtin.controllers().size());
   for (std::size_t i = 0; i < builtin.controllers().size(); ++i)
     EXPECT_EQ(all.controllers()[i].type, builtin.controllers()[i].type);
-  for (const char* type : {"ffotsmc_spo", "galicki_tsm", "first_order_smc", "inner_loop_pd",
-                           "ssosm", "issosm"})
+  for (const char* type :
+       {"ffotsmc_spo", "galicki_tsm", "first_order_smc", "inner_loop_pd", "ssosm", "issosm"})
     EXPECT_TRUE(has_type(all.controllers(), type)) << type;
   for (const char* type : {"siso_axis", "edda", "comau_smart3"})
     EXPECT_TRUE(has_type(all.plants(), type)) << type;
