@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 
-
 namespace robosmc::app {
 namespace {
 
@@ -33,7 +32,7 @@ PerturbationParams perturbation(const YamlNode& node, Eigen::Index n) {
   p.phase = node.vector("phase", n, Vector());
   p.stiffness = node.vector("stiffness", n, Vector());
   p.damping = node.vector("damping", n, Vector());
-  p.bandwidth = node.number("bandwidth", 0.0);
+  p.bandwidth = node.number("bandwidth", p.bandwidth);
   p.start_time = node.number("start_time", p.start_time);
   p.end_time = node.number("end_time", p.end_time);
   if (auto err = p.validate(n)) node.fail(*err);
@@ -47,12 +46,12 @@ SensorParams sensors(const YamlNode& node, Eigen::Index n) {
   s.position_noise_bound = node.vector("position_noise_bound", n, Vector());
   s.velocity_noise_std = node.vector("velocity_noise_std", n, Vector());
   s.velocity_noise_bound = node.vector("velocity_noise_bound", n, Vector());
-  s.position_quantum = node.number("position_quantum", 0.0);
-  s.velocity_quantum = node.number("velocity_quantum", 0.0);
+  s.position_quantum = node.number("position_quantum", s.position_quantum);
+  s.velocity_quantum = node.number("velocity_quantum", s.velocity_quantum);
   s.velocity = node.enumeration("velocity", s.velocity,
                                 {{"state", VelocitySource::state},
                                  {"backward_difference", VelocitySource::backward_difference}});
-  s.delay = static_cast<int>(node.integer("delay", 0));
+  s.delay = static_cast<int>(node.integer("delay", s.delay));
   if (auto err = s.validate(n)) node.fail(*err);
   node.reject_unknown_keys();
   return s;
@@ -67,7 +66,8 @@ std::vector<FigureGroup> figure_groups(const YamlNode& root, const std::set<std:
     group.name = g.string("name");
     if (group.name.empty() ||
         group.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
-      g.fail("name", "'" + group.name + "' must be lower-case letters, digits or '_' (it names files)");
+      g.fail("name",
+             "'" + group.name + "' must be lower-case letters, digits or '_' (it names files)");
     if (!seen.insert(group.name).second)
       g.fail("name", "duplicate figure group name '" + group.name + "'");
     group.title = g.string("title", group.name);
@@ -158,14 +158,14 @@ Scenario load_scenario(const std::string& path, const Registry& registry,
   SimulationParams sim;
   sim.sample_time = root.number("sample_time");
   sim.duration = root.number("duration");
-  sim.substeps = static_cast<int>(root.integer("substeps", 0));
-  const long seed = root.integer("seed", 1);
+  sim.substeps = static_cast<int>(root.integer("substeps", sim.substeps));
+  const long seed = root.integer("seed", static_cast<long>(sim.seed));
   if (seed < 0) root.fail("seed", "expected a non-negative whole number");
   sim.seed = static_cast<std::uint64_t>(seed);
   if (root.has("sensors")) sim.sensors = sensors(root.child("sensors"), n);
   root.accept("sensors");
-  sim.actuation_delay = static_cast<int>(root.integer("actuation_delay", 0));
-  sim.saturate = root.boolean("saturate", true);
+  sim.actuation_delay = static_cast<int>(root.integer("actuation_delay", sim.actuation_delay));
+  sim.saturate = root.boolean("saturate", sim.saturate);
   for (const auto& d : root.sequence("torque_disturbances", false))
     sim.torque_disturbances.push_back(perturbation(d, n));
   for (const auto& a : root.sequence("acceleration_perturbations", false))

@@ -29,6 +29,8 @@ std::unique_ptr<RobotModel> siso_axis(const YamlNode& node, const std::string&) 
   return std::make_unique<SisoAxis>(p);
 }
 
+constexpr const char* kDefaultPreset = "FFOTSMCSPO";  // the paper's proposed law
+
 std::string preset_words() {
   std::string words;
   for (auto k : kWangPresets) words += (words.empty() ? "" : ", ") + std::string(k);
@@ -77,7 +79,7 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
 
 std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerContext& ctx) {
   const Eigen::Index n = ctx.dof;
-  const std::string preset = node.string("preset", "FFOTSMCSPO");
+  const std::string preset = node.string("preset", kDefaultPreset);
   FfotsmcSpoParams p;
   if (auto err = FfotsmcSpoParams::preset(preset, n, p)) node.fail(*err);
   read_keys(node, ffotsmc_spo_keys(), p, n);
@@ -89,9 +91,9 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
 
 std::vector<KeyDoc> ffotsmc_spo_docs() {
   std::vector<KeyDoc> docs = {
-      {"preset", "FFOTSMCSPO", "", "one of " + preset_words() + "; sets beta, alpha, r1, r2"}};
+      {"preset", kDefaultPreset, "", "one of " + preset_words() + "; sets beta, alpha, r1, r2"}};
   FfotsmcSpoParams defaults;
-  (void)FfotsmcSpoParams::preset("FFOTSMCSPO", 1, defaults);  // a known preset: cannot fail
+  (void)FfotsmcSpoParams::preset(kDefaultPreset, 1, defaults);  // a known preset: cannot fail
   for (auto& d : describe_keys(ffotsmc_spo_keys(), defaults)) docs.push_back(std::move(d));
   return docs;
 }
