@@ -11,26 +11,16 @@
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/sim_fixtures.hpp"
 #include "support/tolerance.hpp"
 
 namespace robosmc {
 namespace {
 
+using test::hold;
+using test::make;
 using test::near;
-
-/// One horizontal rod (no gravity): q̈ = τ / J with J = m l²/3.
-std::unique_ptr<RobotModel> rod(double torque_limit = INFINITY) {
-  PlanarArmParams p = PlanarArmParams::uniform(1, 1.0, 3.0);  // J = 1 kg·m²
-  p.gravity = 0.0;
-  p.torque_limit = Vector::Constant(1, torque_limit);
-  return std::make_unique<PlanarArm>(p);
-}
-
-std::unique_ptr<Trajectory> hold(Eigen::Index n, double q = 0.0) {
-  ConstantParams c;
-  c.q = Vector::Constant(n, q);
-  return std::make_unique<ConstantTrajectory>(c);
-}
+using test::rod;
 
 /// Commands a fixed torque; records what it measured.
 class Recorder final : public Controller {
@@ -59,17 +49,6 @@ class Recorder final : public Controller {
   bool ramp_ = false;
   double last_q_ = 0.0;
 };
-
-Simulator make(SimulationParams p, std::unique_ptr<RobotModel> model,
-               std::unique_ptr<Trajectory> traj = nullptr, JointState x0 = JointState()) {
-  const Eigen::Index n = model->dof();
-  if (x0.dof() == 0) x0 = JointState(n);
-  if (!traj) traj = hold(n);
-  Simulator sim;
-  auto err = sim.configure(p, std::make_unique<AnalyticPlant>(std::move(model)), std::move(traj), x0);
-  EXPECT_FALSE(err) << err->message;
-  return sim;
-}
 
 TEST(Simulator, ZeroOrderHoldOfAConstantTorqueIsExact) {
   SimulationParams p;
