@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,12 +16,15 @@
 #include <vector>
 
 #include "app/bench/sim_loops.hpp"
+#include "app/output/output_folder.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
 
 namespace robosmc::app {
 namespace {
+
+namespace fs = std::filesystem;
 
 using Clock = std::chrono::steady_clock;
 
@@ -359,10 +361,10 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
 
 int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
               nlohmann::json* result) {
-  std::ofstream file;  // opened first: a bad path fails before a minute of measuring
-  if (!options.json_file.empty()) {
-    file.open(options.json_file);
-    if (!file) {
+  if (!options.json_file.empty()) {  // checked first: a bad path fails before a minute of measuring
+    const fs::path target = fs::absolute(options.json_file);
+    std::error_code ec;
+    if (!fs::is_directory(target.parent_path(), ec) || fs::is_directory(target, ec)) {
       err << "robosmc bench: cannot write " << options.json_file << '\n';
       return kExitBadInput;
     }
@@ -402,11 +404,11 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
   j["targets"] = targets;
   j["targets_met"] = met;
   print_table(j, out);
-  if (file.is_open()) {
-    file << j.dump(2) << '\n';
-    file.close();
-    if (!file) {
-      err << "robosmc bench: cannot write " << options.json_file << '\n';
+  if (!options.json_file.empty()) {
+    try {  // whole or not at all
+      write_file_atomic(options.json_file, j.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      err << "robosmc bench: cannot write " << options.json_file << ": " << e.what() << '\n';
       return kExitBadInput;
     }
   }

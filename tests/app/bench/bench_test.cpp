@@ -35,6 +35,10 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
   ASSERT_EQ(run_bench(options, out, err, &result), kExitOk) << err.str();
   EXPECT_TRUE(err.str().empty()) << err.str();
 
+  // written whole through a temporary file and a rename: the folder holds the JSON alone
+  std::vector<fs::path> written;
+  for (const auto& entry : fs::directory_iterator(scratch.path())) written.push_back(entry.path());
+  ASSERT_EQ(written, std::vector<fs::path>{file});
   std::ifstream in(file);
   ASSERT_TRUE(in.good());
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -85,6 +89,17 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
   for (const char* word :
        {"galicki_tsm", "memory: fast (SOE)", "bare s", "comau_smart3", "preemption", "targets: "})
     EXPECT_NE(table.find(word), std::string::npos) << word << " missing from\n" << table;
+}
+
+TEST(BenchCommand, JsonPathThatIsAFolderIsBadInputAndLeavesItAlone) {
+  const test::ScratchDir scratch("bench_test");
+  BenchOptions options;
+  options.quick = true;
+  options.json_file = scratch.path().string();
+  std::ostringstream out, err;
+  EXPECT_EQ(run_bench(options, out, err), kExitBadInput);
+  EXPECT_TRUE(out.str().empty()) << "measured before checking the path";
+  EXPECT_TRUE(fs::is_directory(scratch.path()));
 }
 
 TEST(BenchCommand, UnwritableJsonIsBadInput) {
