@@ -12,6 +12,7 @@
 #include "app/cli/commands.hpp"
 #include "app/output/signal_csv.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
+#include "robosmc/core/error.hpp"  // format_number
 
 namespace robosmc::app {
 namespace {

@@ -12,6 +12,7 @@
 #include "app/output/signal_csv.hpp"
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "robosmc/fractional/soe_operator.hpp"
+#include "robosmc/core/error.hpp"  // format_number
 
 namespace robosmc::app {
 

@@ -67,17 +67,18 @@ int print_keys(const std::string& type, std::ostream& out, std::ostream& err) {
     };
     row("key", "default", "unit", "rule");
     for (const auto& k : keys) row(k.name, k.value, k.unit.empty() ? "-" : k.unit, k.rule);
-    out << "  (a per-joint value is a list with one number per joint, or one number for all)\n";
+    if (std::any_of(keys.begin(), keys.end(), [](const KeyDoc& k) { return k.per_joint; }))
+      out << "  (a per-joint value is a list with one number per joint, or one number for all)\n";
   };
   for (const auto& c : registry().controllers())
     if (c.type == type) {
-      table("controller " + c.type, c.description, c.keys());
+      table("controller " + c.type, c.description, c.keys ? c.keys() : std::vector<KeyDoc>{});
       out << "  (also: name, and model: a plant node for the controller's own nominal model)\n";
       return kExitOk;
     }
   for (const auto& p : registry().plants())
     if (p.type == type) {
-      table("plant " + p.type, p.description, p.keys());
+      table("plant " + p.type, p.description, p.keys ? p.keys() : std::vector<KeyDoc>{});
       return kExitOk;
     }
   std::string known;

@@ -33,7 +33,7 @@ const RunResult* ScenarioRuns::find(std::string_view controller) const {
   return nullptr;
 }
 
-ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder) {
+ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder, bool keep_logs) {
   ScenarioRuns out;
   out.scenario = sc.name;
   out.plant = sc.plant_name;
@@ -41,8 +41,10 @@ ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder) {
   out.sample_time = sc.simulator.params().sample_time;
   out.duration = sc.simulator.params().duration;
   for (auto& [name, controller] : sc.controllers) {
-    out.runs.push_back({name, sc.simulator.run(*controller)});
-    if (folder) folder->add(name, out.runs.back().result);
+    ControllerRun& run = out.runs.emplace_back(ControllerRun{name, sc.simulator.run(*controller)});
+    run.samples = run.result.log.data.rows();
+    if (folder) folder->add(name, run.result);
+    if (!keep_logs) run.result.log = RunLog{};
   }
   return out;
 }
@@ -60,11 +62,11 @@ void print_summary_table(const ScenarioRuns& s, std::ostream& out) {
                      {"energy", 13, Align::right},
                      {"sat %", 10, Align::right}});
   table.header(out);
-  for (const auto& [controller, r] : s.runs) {
+  for (const auto& [controller, r, run_samples] : s.runs) {
     const Metrics& m = r.metrics;
     const long saturated =
         r.saturated_samples.size() ? std::max(0, r.saturated_samples.maxCoeff()) : 0;
-    const double samples = std::max<double>(1.0, static_cast<double>(r.log.data.rows()));
+    const double samples = std::max<double>(1.0, static_cast<double>(run_samples));
     table.row(out, {controller, std::string(to_string(r.status)), cell(m.rms_norm),
                     cell(max_of(m.mae)), cell(max_of(m.max_abs)), cell(max_of(m.final_abs)),
                     cell(max_of(m.chattering)), cell(m.control_energy),
@@ -92,7 +94,7 @@ int run_scenario(const Registry& registry, const RunOptions& options, std::ostre
   }
   ScenarioRuns runs;
   try {
-    runs = run_controllers(sc, &*folder);
+    runs = run_controllers(sc, &*folder, options.keep_logs);
     if (options.annotate) options.annotate(folder->summary());
     folder->finish();
   } catch (const std::exception& e) {

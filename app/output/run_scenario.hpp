@@ -25,14 +25,18 @@ struct RunOptions {
   std::vector<std::string> controllers;
   std::vector<std::string> overrides;
   bool quiet = false;  ///< no table on stdout
+  /// Keep each run's time series in the ScenarioRuns handed back; otherwise a run's log is
+  /// dropped once its CSV is written, so a scenario holds one log at a time.
+  bool keep_logs = false;
   /// Called with summary.json's document before it is written, e.g. to add a paper's values.
   std::function<void(nlohmann::json& summary)> annotate;
 };
 
 /// One controller's run of a scenario.
 struct ControllerRun {
-  std::string controller;  ///< its name in the scenario
-  RunResult result;
+  std::string controller;    ///< its name in the scenario
+  RunResult result;          ///< its log empty unless the caller kept the logs
+  Eigen::Index samples = 0;  ///< samples run (the log's rows, also when the log was dropped)
 };
 
 /// The runs of one scenario, in the scenario's order, with what the tables print about it.
@@ -50,7 +54,9 @@ struct ScenarioRuns {
 
 /// Runs every controller of `scenario`, in order. With a folder, adds each run to it (its CSV
 /// and summary entry); the caller may add to the summary and then calls folder->finish().
-ScenarioRuns run_controllers(Scenario& scenario, OutputFolder* folder = nullptr);
+/// Without `keep_logs`, each run's log is dropped after it was written.
+ScenarioRuns run_controllers(Scenario& scenario, OutputFolder* folder = nullptr,
+                             bool keep_logs = true);
 
 /// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs.
 /// Returns the exit status (2 for bad input, with one message on `err`). `runs` receives the

@@ -1,9 +1,9 @@
 #include "app/output/signal_csv.hpp"
+#include "robosmc/core/error.hpp"  // format_number
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <istream>
 #include <limits>
 #include <optional>
@@ -38,12 +38,6 @@ bool split2(std::string_view line, std::string_view& a, std::string_view& b) {
 }
 
 }  // namespace
-
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
 
 bool read_samples(std::istream& in, double& step, std::string_view step_name,
                   std::vector<CsvSample>& rows, std::string& message) {

@@ -24,7 +24,5 @@ struct CsvSample {
 bool read_samples(std::istream& in, double& step, std::string_view step_name,
                   std::vector<CsvSample>& rows, std::string& message);
 
-/// A number for messages (12 significant digits).
-std::string format_number(double v);
 
 }  // namespace robosmc::app

@@ -153,6 +153,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
     run.out_dir = (fs::path(options.out_dir) / stem).string();
     run.quiet = true;
     ScenarioRuns runs;
+    run.keep_logs = true;  // max |tau| is read from each run's log
     if (const int rc = run_scenario(registry(), run, out, err, &runs); rc != 0) return rc;
     scenarios.push_back({{"scenario", runs.scenario},
                          {"file", fs::path(file).filename().string()},
@@ -160,7 +161,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
                          {"sample_time", runs.sample_time},
                          {"duration", runs.duration},
                          {"output", stem}});
-    for (const auto& [controller, r] : runs.runs) {
+    for (const auto& [controller, r, run_samples] : runs.runs) {
       CompareEntry e;
       e.scenario = runs.scenario;
       e.plant = runs.plant;
@@ -170,7 +171,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
       e.mae_max = max_of(r.metrics.mae);
       e.chattering_max = max_of(r.metrics.chattering);
       e.max_abs_tau = max_abs_torque(r.log);
-      const auto samples = static_cast<double>(r.log.data.rows());
+      const auto samples = static_cast<double>(run_samples);
       e.saturated_share =
           samples > 0 ? max_of(r.saturated_samples.cast<double>()) / samples : kNaN;
       entries.push_back(e);

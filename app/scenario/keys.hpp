@@ -29,9 +29,10 @@ namespace robosmc::app {
 /// One key as `robosmc list TYPE` prints it.
 struct KeyDoc {
   std::string name;
-  std::string value;  ///< the default, as YAML would spell it ("required" when there is none)
-  std::string unit;   ///< empty for a dimensionless number or a word
-  std::string rule;   ///< e.g. "> 0", "in (0.5, 1]", "one of exact, explicit_euler"
+  std::string value;       ///< the default, as YAML would spell it ("required" when there is none)
+  std::string unit;        ///< empty for a dimensionless number or a word
+  std::string rule;        ///< e.g. "> 0", "in (0.5, 1]", "one of exact, explicit_euler"
+  bool per_joint = false;  ///< a list of one value per joint, or one number for every joint
 };
 
 template <typename P>
@@ -43,6 +44,7 @@ struct Key {
   std::function<void(const YamlNode& node, P& p, Eigen::Index n)> read;
   /// `p`'s value of the key as text.
   std::function<std::string(const P& p)> show;
+  bool per_joint = false;
 };
 
 /// A YAML spelling of a number (shortest round-trip form) and of a per-joint vector: one number
@@ -98,11 +100,14 @@ Key<P> bool_key(std::string name, bool P::*member, std::string rule) {
 template <typename P>
 Key<P> joint_key(std::string name, Vector P::*member, std::string unit, std::string rule,
                  std::string empty = "none") {
-  return {name, std::move(unit), std::move(rule),
+  return {name,
+          std::move(unit),
+          std::move(rule),
           [name, member](const YamlNode& node, P& p, Eigen::Index n) {
             p.*member = node.vector(name, n, p.*member);
           },
-          [member, empty](const P& p) { return key_text(p.*member, empty); }};
+          [member, empty](const P& p) { return key_text(p.*member, empty); },
+          true};
 }
 
 /// A word naming one enumerator.
@@ -145,7 +150,8 @@ void read_keys(const YamlNode& node, const std::vector<Key<P>>& keys, P& p, Eige
 template <typename P>
 std::vector<KeyDoc> describe_keys(const std::vector<Key<P>>& keys, const P& defaults) {
   std::vector<KeyDoc> docs;
-  for (const Key<P>& k : keys) docs.push_back({k.name, k.show(defaults), k.unit, k.rule});
+  for (const Key<P>& k : keys)
+    docs.push_back({k.name, k.show(defaults), k.unit, k.rule, k.per_joint});
   return docs;
 }
 

@@ -74,7 +74,8 @@ std::unique_ptr<RobotModel> planar_arm(const YamlNode& node, const std::string&)
   return std::make_unique<PlanarArm>(p);
 }
 
-// the keys of a `mujoco` plant; torque_limit is read once the model's dof is known
+// the keys of a `mujoco` plant; torque_limit is read after the others, once the model's dof is
+// known
 struct MujocoPlantKeys {
   std::string file;
   MujocoModelOptions options;
@@ -102,8 +103,13 @@ const std::vector<Key<MujocoPlantKeys>>& mujoco_keys() {
 
 std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string& base_dir) {
   MujocoPlantKeys k;
-  const auto& keys = mujoco_keys();
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i) keys[i].read(node, k, 0);
+  const Key<MujocoPlantKeys>* torque_limit = nullptr;
+  for (const auto& key : mujoco_keys()) {
+    if (key.name == "torque_limit")
+      torque_limit = &key;
+    else
+      key.read(node, k, 0);
+  }
   const std::string file = resolve(k.file, base_dir);
   std::unique_ptr<MujocoModel> model;
   try {
@@ -111,7 +117,7 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
   } catch (const std::exception& e) {
     node.fail("file", e.what());
   }
-  keys.back().read(node, k, model->dof());
+  torque_limit->read(node, k, model->dof());
   if (k.torque_limit.size() > 0) {
     if (auto err = require_positive("torque_limit", k.torque_limit)) node.fail(*err);
     if (auto err = model->set_torque_limit(k.torque_limit)) node.fail(*err);

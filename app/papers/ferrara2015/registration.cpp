@@ -24,7 +24,7 @@ const std::vector<Key<ComauKeys>>& comau_keys() {
     return Key<P>{
         k.name, k.unit, k.rule,
         [read = k.read](const YamlNode& node, P& p, Eigen::Index n) { read(node, p.arm, n); },
-        [show = k.show](const P& p) { return show(p.arm); }};
+        [show = k.show](const P& p) { return show(p.arm); }, k.per_joint};
   };
   static const std::vector<Key<P>> keys = {
       arm("lengths", &ComauSmart3Params::lengths, "m", "> 0 (STAND-IN: Smart SiX geometry)"),

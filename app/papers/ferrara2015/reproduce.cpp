@@ -122,8 +122,8 @@ std::map<std::string, Stats> run_all(const std::string& file, int seeds,
     Scenario sc = load_scenario(scenario_path(file), registry(), o);
     if (seed == 1 && !out_dir.empty()) folder.emplace(out_dir, sc);
     OutputFolder* to = seed == 1 && folder ? &*folder : nullptr;  // the first seed's runs
-    for (const auto& [name, result] : run_controllers(sc, to).runs)
-      stats[name].runs.push_back(measure(result));
+    for (const ControllerRun& run : run_controllers(sc, to).runs)
+      stats[run.controller].runs.push_back(measure(run.result));
   }
   if (!folder) return stats;
   for (auto& run : folder->summary()["runs"]) {

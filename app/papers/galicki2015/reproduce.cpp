@@ -88,8 +88,8 @@ std::vector<Row> run_file(const std::string& file, const std::vector<std::string
   std::optional<OutputFolder> folder;
   if (!out_dir.empty()) folder.emplace(out_dir, sc);
   std::vector<Row> rows;
-  for (const auto& [name, result] : run_controllers(sc, folder ? &*folder : nullptr).runs)
-    rows.push_back(evaluate(name, result));
+  for (const ControllerRun& run : run_controllers(sc, folder ? &*folder : nullptr).runs)
+    rows.push_back(evaluate(run.controller, run.result));
   if (folder) folder->finish();
   return rows;
 }

@@ -178,11 +178,11 @@ void memory_section(const ScenarioRuns& s, std::ostream& out) {
 void chatter_section(const ScenarioRuns& s, std::ostream& out) {
   out << "(d) chattering index (total variation of tau per second, N m/s) / share of samples at the\n"
          "    torque limit (%), per joint\n";
-  for (const auto& [name, r] : s.runs) {
+  for (const auto& [name, r, samples] : s.runs) {
     // the name, then per joint chattering / saturated share
     std::vector<Column> columns = {{"", 23, Align::left, " "}};
     std::vector<std::string> cells = {name};
-    const double n = std::max(1.0, static_cast<double>(r.log.data.rows()));
+    const double n = std::max(1.0, static_cast<double>(samples));
     for (Eigen::Index j = 0; j < r.saturated_samples.size(); ++j) {
       columns.push_back({"", 8, Align::right, "/"});
       columns.push_back({"", 5});
@@ -236,8 +236,8 @@ int perturbed_runs(const std::string& scenario, const ScenarioRuns& arm,
       err << e.what() << '\n';
       return kExitBadInput;
     }
-    for (const auto& [name, result] : run_controllers(sc).runs)
-      ens[name].push_back(metric_row(result.metrics));
+    for (const ControllerRun& run : run_controllers(sc, nullptr, false).runs)  // metrics only
+      ens[run.controller].push_back(metric_row(run.result.metrics));
   }
   return kExitOk;
 }

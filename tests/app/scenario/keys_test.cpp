@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <map>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "app/papers/catalog.hpp"
 #include "app/scenario/keys.hpp"
@@ -102,40 +106,111 @@ bool is_value(const std::string& text) {
   }
 }
 
-TEST(Keys, EveryDocumentedControllerKeyIsReadWithItsDocumentedDefault) {
+// The torques of 200 samples of a controller on a fixed, smooth input sequence (2 joints).
+std::vector<Vector> torques(const YAML::Node& node) {
   auto model = [] { return std::make_unique<PlanarArm>(PlanarArmParams::uniform(2, 0.5, 2.0)); };
+  const ControllerContext ctx{2, 1e-3, model};
+  auto c = registry().make_controller(YamlNode(node, "c", "test"), ctx);
+  JointState x(2);
+  Reference r(2);
+  c->reset(x, 0.0);
+  std::vector<Vector> out;
+  Vector tau(2);
+  for (int k = 0; k < 200; ++k) {
+    const double t = 1e-3 * k;
+    x.q << 0.1 * std::sin(3.0 * t), -0.05 * std::cos(2.0 * t);
+    x.qdot << 0.3 * std::cos(3.0 * t), 0.1 * std::sin(2.0 * t);
+    r.q << 0.2 * std::sin(t), 0.1;
+    r.qdot << 0.2 * std::cos(t), 0.0;
+    r.qddot << -0.2 * std::sin(t), 0.0;
+    r.qdddot << -0.2 * std::cos(t), 0.0;
+    (void)c->update({t, x, r}, tau);  // the status is compared through the torques
+    out.push_back(tau);
+  }
+  return out;
+}
+
+YAML::Node controller_node(const std::string& type) {
+  YAML::Node node;
+  node["type"] = type;
+  return node;
+}
+
+// Writing a key with the default `robosmc list TYPE` prints must change nothing: the same
+// torques, bit for bit, as leaving the key out.
+TEST(Keys, EveryDocumentedControllerDefaultIsTheDefault) {
+  int compared = 0;
   for (const auto& type : registry().controllers()) {
     ASSERT_TRUE(type.keys) << type.type << " has no key table";
+    const std::vector<Vector> defaults = torques(controller_node(type.type));
     for (const KeyDoc& k : type.keys()) {
       if (!is_value(k.value)) continue;
       SCOPED_TRACE(type.type + "." + k.name + " = " + k.value);
-      YAML::Node node;
-      node["type"] = type.type;
+      YAML::Node node = controller_node(type.type);
       node[k.name] = YAML::Load(k.value);
-      ControllerContext ctx{2, 1e-3, model};
-      EXPECT_NO_THROW((void)registry().make_controller(YamlNode(node, "c", "test"), ctx));
+      std::vector<Vector> written;
+      ASSERT_NO_THROW(written = torques(node));
+      EXPECT_EQ(written, defaults);
+      ++compared;
     }
+  }
+  EXPECT_GT(compared, 60);  // most keys have a value as their default
+}
+
+// The comparison above can fail: a value other than the default changes the torques.
+TEST(Keys, AnotherValueThanTheDefaultChangesTheTorques) {
+  for (const auto& [type, key, value] : std::vector<std::tuple<std::string, std::string, double>>{
+           {"pd", "kp", 150.0}, {"ffotsmc_spo", "k3", 0.02}, {"galicki_tsm", "Lambda", 12.0}}) {
+    SCOPED_TRACE(type + "." + key);
+    YAML::Node node = controller_node(type);
+    node[key] = value;
+    EXPECT_NE(torques(node), torques(controller_node(type)));
   }
 }
 
-TEST(Keys, EveryDocumentedPlantKeyIsReadWithItsDocumentedDefault) {
+// The forward dynamics of a plant's model at a few states (n joints).
+std::vector<Vector> dynamics(const YAML::Node& node) {
+  const YamlNode plant(node, "plant", "test");
+  auto model = registry().plant_type(plant).model(plant, "");
+  plant.reject_unknown_keys();  // as the loader does: every documented key is a known one
+  const Eigen::Index n = model->dof();
+  std::vector<Vector> out;
+  Vector qddot(n);
+  for (int k = 0; k < 5; ++k) {
+    const Vector q = Vector::LinSpaced(n, -0.3, 0.4) * (k + 1);
+    const Vector qdot = Vector::Constant(n, 0.2 * (k - 2));
+    const Vector tau = Vector::Constant(n, 1.0 + k);
+    model->forward_dynamics(q, qdot, tau, qddot);
+    out.push_back(qddot);
+  }
+  out.push_back(model->torque_limit());
+  return out;
+}
+
+TEST(Keys, EveryDocumentedPlantDefaultIsTheDefault) {
   const std::map<std::string, std::string> base = {
       {"planar_arm", "{type: planar_arm, lengths: [1, 1], masses: [1, 1]}"},
       {"mujoco",
        "{type: mujoco, file: " + std::string(ROBOSMC_SOURCE_DIR) + "/robots/planar2.xml}"}};
+  auto base_node = [&base](const std::string& type) {
+    return YAML::Load(base.count(type) ? base.at(type) : "{type: " + type + "}");
+  };
+  int compared = 0;
   for (const auto& type : registry().plants()) {
     ASSERT_TRUE(type.keys) << type.type << " has no key table";
+    const std::vector<Vector> defaults = dynamics(base_node(type.type));
     for (const KeyDoc& k : type.keys()) {
       if (!is_value(k.value)) continue;
       SCOPED_TRACE(type.type + "." + k.name + " = " + k.value);
-      YAML::Node node =
-          YAML::Load(base.count(type.type) ? base.at(type.type) : "{type: " + type.type + "}");
+      YAML::Node node = base_node(type.type);
       node[k.name] = YAML::Load(k.value);
-      const YamlNode plant(node, "plant", "test");
-      EXPECT_NO_THROW((void)registry().make_plant(plant, ""));
-      EXPECT_NO_THROW(plant.reject_unknown_keys());
+      std::vector<Vector> written;
+      ASSERT_NO_THROW(written = dynamics(node));
+      EXPECT_EQ(written, defaults);
+      ++compared;
     }
   }
+  EXPECT_GE(compared, 20);  // of the 31 plant keys, those whose default is a value
 }
 
 }  // namespace
