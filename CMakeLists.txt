@@ -40,7 +40,7 @@ if(ROBOSMC_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- the library: layers fractional, model, estimation, control, sim --------------------------
+# --- the library: layers core, stats, fractional, model, estimation, control, sim ------------
 add_library(robosmc_lib)
 add_library(robosmc::robosmc ALIAS robosmc_lib)
 set_target_properties(robosmc_lib PROPERTIES OUTPUT_NAME robosmc EXPORT_NAME robosmc
@@ -53,7 +53,7 @@ target_link_libraries(robosmc_lib PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco
                       $<BUILD_INTERFACE:robosmc_warnings>)
 target_compile_features(robosmc_lib PUBLIC cxx_std_20)
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/robosmc/version.hpp @ONLY)
-foreach(layer core fractional model estimation control sim)
+foreach(layer core stats fractional model estimation control sim)
   add_subdirectory(src/${layer})
 endforeach()
 

@@ -4,14 +4,14 @@
 # error listing every include against the direction.
 #
 # library layers (include/robosmc/<layer>/, src/<layer>/): a layer uses only the ones before it
-#   core -> fractional -> model -> estimation -> control -> sim, and never the app;
+#   core -> stats -> fractional -> model -> estimation -> control -> sim, and never the app;
 # app rooms (app/<room>/): a room uses itself, the library and the rooms listed for it.
 cmake_minimum_required(VERSION 3.22)
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers.cmake: pass -DROOT=<source tree>")
 endif()
 
-set(library_layers core fractional model estimation control sim)
+set(library_layers core stats fractional model estimation control sim)
 set(room_scenario "")
 set(room_output scenario)
 set(room_report output scenario)
