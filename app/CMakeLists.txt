@@ -2,9 +2,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(Threads REQUIRED)
 
 # The robosmc tool in rooms, each a static library that links only the rooms it may use
-# (app/README.md): cli -> {papers, bench} -> {report -> output -> scenario} -> the library.
+# (app/README.md): cli -> {papers, bench} -> {report -> campaign -> output -> scenario} -> the
+# library.
 # cmake/check_layers.cmake enforces the same direction on every #include.
 function(robosmc_app_room name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -35,12 +37,17 @@ add_custom_target(robosmc_git_info
   COMMENT "Reading the git commit")
 add_dependencies(robosmc_app_output robosmc_git_info)
 
+find_package(SQLite3 REQUIRED)
+robosmc_app_room(campaign)
+target_link_libraries(robosmc_app_campaign PUBLIC robosmc_app_output PRIVATE SQLite::SQLite3
+                      Threads::Threads)
+
 robosmc_app_room(report)
-target_link_libraries(robosmc_app_report PUBLIC robosmc_app_output)
+target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)
 
 robosmc_app_room(papers)
-target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_report robosmc_app_output
-                      robosmc_app_scenario)
+target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_report robosmc_app_campaign
+                      robosmc_app_output robosmc_app_scenario)
 
 robosmc_app_room(bench)
 target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco)

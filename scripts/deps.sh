@@ -9,6 +9,7 @@ ROBOSMC_PACKAGES=(
   libcli11-dev         # command line
   nlohmann-json3-dev   # summary.json
   libssl-dev           # SHA-256 of scenario files in the manifest
+  libsqlite3-dev       # campaign records (robosmc campaign)
   libgtest-dev         # tests
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures (robosmc plot, robosmc report)

@@ -19,5 +19,6 @@ void add_plot_command(CLI::App& cli, int& exit_code);
 void add_report_command(CLI::App& cli, int& exit_code);
 void add_compare_command(CLI::App& cli, int& exit_code);
 void add_bench_command(CLI::App& cli, int& exit_code);
+void add_campaign_command(CLI::App& cli, int& exit_code);
 
 }  // namespace robosmc::app

@@ -13,7 +13,6 @@
 
 namespace robosmc::app {
 
-const char* git_commit();  // generated at build time (cmake/git_info.cmake)
 
 namespace {
 

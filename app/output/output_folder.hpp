@@ -17,6 +17,9 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// The log as CSV with a header row (full double precision).
 std::string to_csv(const RunLog& log);
 
+/// The git commit the binary was built from ("…-dirty" with local changes; "unknown").
+const char* git_commit();
+
 /// The manifest: version, commit, scenario sha256, seed, compiler, build type, MuJoCo version.
 nlohmann::json manifest(const Scenario& scenario);
 

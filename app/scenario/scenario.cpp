@@ -112,9 +112,13 @@ std::string sha256_hex(const std::string& bytes) {
 
 Scenario load_scenario(const std::string& path, const Registry& registry,
                        const LoadOptions& options) {
+  return load_scenario_text(read_file(path), path, registry, options);
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& path,
+                            const Registry& registry, const LoadOptions& options) {
   Scenario sc;
   sc.file = path;
-  const std::string text = read_file(path);
   sc.sha256 = sha256_hex(text);
   sc.text = text;
   sc.overrides = options.overrides;
@@ -159,9 +163,7 @@ Scenario load_scenario(const std::string& path, const Registry& registry,
   sim.sample_time = root.number("sample_time");
   sim.duration = root.number("duration");
   sim.substeps = static_cast<int>(root.integer("substeps", sim.substeps));
-  const long seed = root.integer("seed", static_cast<long>(sim.seed));
-  if (seed < 0) root.fail("seed", "expected a non-negative whole number");
-  sim.seed = static_cast<std::uint64_t>(seed);
+  sim.seed = root.unsigned_integer("seed", sim.seed);
   if (root.has("sensors")) sim.sensors = sensors(root.child("sensors"), n);
   root.accept("sensors");
   sim.actuation_delay = static_cast<int>(root.integer("actuation_delay", sim.actuation_delay));

@@ -58,6 +58,11 @@ struct LoadOptions {
 Scenario load_scenario(const std::string& path, const Registry& registry,
                        const LoadOptions& options = {});
 
+/// The same from the file's bytes: `path` names it in messages and anchors relative paths (a
+/// campaign's run loads its edited copy of a scenario this way, as if it were the file).
+Scenario load_scenario_text(const std::string& text, const std::string& path,
+                            const Registry& registry, const LoadOptions& options = {});
+
 /// Hex SHA-256 of a byte string.
 std::string sha256_hex(const std::string& bytes);
 

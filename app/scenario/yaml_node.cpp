@@ -1,6 +1,8 @@
 #include "app/scenario/yaml_node.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace robosmc::app {
@@ -28,6 +30,12 @@ double to_number(const YAML::Node& n, bool& ok) {
 }
 
 }  // namespace
+
+std::optional<double> number_of(const YAML::Node& node) {
+  bool ok = false;
+  const double v = to_number(node, ok);
+  return ok ? std::optional<double>(v) : std::nullopt;
+}
 
 YamlNode::YamlNode(YAML::Node node, std::string path, std::string file)
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)),
@@ -122,6 +130,19 @@ long YamlNode::integer(const std::string& key) const {
 long YamlNode::integer(const std::string& key, long fallback) const {
   used_->insert(key);
   return has(key) ? integer(key) : fallback;
+}
+
+std::uint64_t YamlNode::unsigned_integer(const std::string& key, std::uint64_t fallback) const {
+  used_->insert(key);
+  if (!has(key)) return fallback;
+  const YAML::Node n = get(key);
+  const std::string s = n.IsScalar() ? n.Scalar() : std::string();
+  if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
+    fail(key, "expected a whole number >= 0");
+  errno = 0;
+  const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+  if (errno == ERANGE) fail(key, "expected a whole number below 2^64");
+  return v;
 }
 
 bool YamlNode::boolean(const std::string& key, bool fallback) const {

@@ -6,7 +6,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -45,6 +47,8 @@ class YamlNode {
   double number(const std::string& key, double fallback) const;
   long integer(const std::string& key) const;
   long integer(const std::string& key, long fallback) const;
+  /// A whole number >= 0 read exactly (all 64 bits, e.g. a seed; integer() goes through double).
+  std::uint64_t unsigned_integer(const std::string& key, std::uint64_t fallback) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
@@ -94,6 +98,9 @@ class YamlNode {
   std::string file_;
   std::shared_ptr<std::set<std::string>> used_;
 };
+
+/// The number a YAML scalar spells (".inf" and "-.inf" included), or nullopt.
+std::optional<double> number_of(const YAML::Node& node);
 
 /// Applies a `--set key=value` override to a scenario tree. `key` is a dotted path; a segment
 /// that addresses a list is an index or, for a list of maps, the `name` of an element

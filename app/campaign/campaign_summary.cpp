@@ -1,0 +1,296 @@
+#include "app/campaign/campaign_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <ostream>
+#include <set>
+
+#include "app/output/table.hpp"
+#include "robosmc/stats/ensemble.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace st = robosmc::stats;
+
+// A bootstrap interval of fewer runs says little (the percentile bootstrap of n < 10 covers far
+// less than its level): below this the mean is given without one.
+constexpr std::size_t kMinRunsForInterval = 10;
+using json = nlohmann::ordered_json;
+
+// The metrics summarised, as (name in the records, joint, name in summary.json): the run's
+// aggregates (docs/campaigns.md) and each joint's MAE.
+struct KeyMetric {
+  std::string metric;
+  int joint;
+  std::string name;
+};
+
+std::vector<KeyMetric> key_metrics(const CampaignRecords& records) {
+  std::vector<KeyMetric> out;
+  const auto names = records.metric_names();
+  auto has = [&names](const std::string& m) {
+    return std::any_of(names.begin(), names.end(), [&m](const auto& n) { return n.first == m; });
+  };
+  for (const char* m : {"rms_norm", "max_abs", "mae", "chattering", "control_energy", "saturation",
+                        "mae_task", "settling_time"})
+    if (has(m)) out.push_back({m, 0, m});
+  for (const auto& [name, joints] : names)
+    if (name == "mae")
+      for (int j : joints)
+        if (j > 0) out.push_back({"mae", j, "mae_" + std::to_string(j)});
+  return out;
+}
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json interval(const st::Interval& i) { return json::array({number(i.low), number(i.high)}); }
+
+json summary_json(const st::Summary& s) {
+  return {{"count", s.count},   {"finite", s.finite}, {"mean", number(s.mean)},
+          {"sd", number(s.sd)}, {"median", number(s.median)}, {"p05", number(s.p05)},
+          {"p95", number(s.p95)}, {"min", number(s.min)}, {"max", number(s.max)},
+          {"mean_ci", interval(s.mean_ci)}};
+}
+
+json proportion_json(const st::Proportion& p) {
+  return {{"successes", p.successes}, {"trials", p.trials}, {"share", number(p.share)},
+          {"ci", interval(p.ci)}};
+}
+
+std::vector<double> subset(const std::vector<double>& v, const std::vector<std::size_t>& rows) {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (std::size_t r : rows) out.push_back(v[r]);
+  return out;
+}
+
+// A controller's statistics over the runs `rows` (indices into the run-ordered vectors).
+json controller_block(const std::vector<std::string>& statuses,
+                      const std::map<std::string, std::vector<double>>& values,
+                      const std::vector<KeyMetric>& metrics, const std::vector<std::size_t>& rows,
+                      const std::vector<std::uint64_t>& run_ids, const st::BootstrapOptions& opt,
+                      bool list_runs) {
+  std::map<std::string, std::size_t> counts;
+  std::size_t trials = 0, failed = 0;
+  json failed_runs = json::array();
+  for (std::size_t r : rows) {
+    const std::string& s = statuses[r];
+    if (s == "invalid") continue;  // the draw's scenario, not the controller
+    ++trials;
+    if (s != "ok") {
+      ++failed;
+      ++counts[s];
+      if (list_runs && failed_runs.size() < 1000) failed_runs.push_back(run_ids[r]);
+    }
+  }
+  json block;
+  block["runs"] = trials;
+  const st::Proportion share = st::wilson(failed, trials, opt.level);
+  json failures = {{"failed", failed}, {"runs", trials}, {"share", number(share.share)},
+                   {"ci", interval(share.ci)}};
+  for (const char* kind : {"diverged", "nonfinite", "bound_exceeded", "error"})
+    failures[kind] = counts[kind];
+  if (list_runs) {
+    failures["run_ids"] = failed_runs;
+    failures["run_ids_complete"] = failed_runs.size() == failed;
+  }
+  block["failures"] = failures;
+  json m;
+  for (const KeyMetric& k : metrics) {
+    st::Summary summary = st::summarize(subset(values.at(k.name), rows), opt);
+    if (summary.finite < kMinRunsForInterval) summary.mean_ci = {};  // too few to resample
+    m[k.name] = summary_json(summary);
+  }
+  block["metrics"] = m;
+  return block;
+}
+
+// Groups of runs per value of a dimension: labels as they are, numbers in five quantile bins.
+std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
+    const std::vector<DimensionValue>& values) {
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
+  bool labelled = !values.empty();
+  for (const DimensionValue& v : values) labelled = labelled && !v.label.empty();
+  if (labelled) {
+    std::map<std::string, std::size_t> where;
+    for (std::size_t r = 0; r < values.size(); ++r) {
+      auto [it, fresh] = where.try_emplace(values[r].label, out.size());
+      if (fresh) out.push_back({values[r].label, {}});
+      out[it->second].second.push_back(r);
+    }
+    return out;
+  }
+  std::vector<double> finite;
+  for (const DimensionValue& v : values)
+    if (std::isfinite(v.value)) finite.push_back(v.value);
+  std::sort(finite.begin(), finite.end());
+  if (finite.size() < 10) return out;  // too few draws to bin
+  constexpr int bins = 5;
+  std::vector<double> edges;
+  for (int b = 0; b <= bins; ++b) edges.push_back(st::percentile_sorted(finite, 100.0 * b / bins));
+  for (int b = 0; b < bins; ++b) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%s[%.4g, %.4g%s", b == 0 ? "" : "", edges[b], edges[b + 1],
+                  b + 1 == bins ? "]" : ")");
+    out.push_back({label, {}});
+  }
+  for (std::size_t r = 0; r < values.size(); ++r) {
+    if (!std::isfinite(values[r].value)) continue;
+    int b = 0;
+    while (b + 1 < bins && values[r].value >= edges[b + 1]) ++b;
+    out[b].second.push_back(r);
+  }
+  return out;
+}
+
+std::string cell(const json& summary) {
+  if (summary.is_null() || summary["mean"].is_null()) return "-";
+  const auto& ci = summary["mean_ci"];
+  if (ci[0].is_null()) {  // too few runs for an interval: 3 digits and the count
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g (%zu runs)", summary["mean"].get<double>(),
+                  summary["finite"].get<std::size_t>());
+    return buf;
+  }
+  return st::format_estimate(summary["mean"].get<double>(),
+                             {ci[0].is_null() ? NAN : ci[0].get<double>(),
+                              ci[1].is_null() ? NAN : ci[1].get<double>()});
+}
+
+st::Proportion proportion_of(const json& p) {
+  st::Proportion out;
+  out.successes = p.contains("failed") ? p["failed"] : p["successes"];
+  out.trials = p.contains("runs") ? p["runs"] : p["trials"];
+  out.share = p["share"].is_null() ? NAN : p["share"].get<double>();
+  out.ci = {p["ci"][0].is_null() ? NAN : p["ci"][0].get<double>(),
+            p["ci"][1].is_null() ? NAN : p["ci"][1].get<double>()};
+  return out;
+}
+
+}  // namespace
+
+json campaign_statistics(const CampaignRecords& records) {
+  st::BootstrapOptions opt;
+  opt.resamples = std::stoi(records.meta("bootstrap_resamples"));
+  opt.level = std::stod(records.meta("confidence_level"));
+  opt.seed = 1;
+  const std::vector<std::string> controllers = records.controllers();
+  const std::vector<KeyMetric> metrics = key_metrics(records);
+  const std::vector<std::uint64_t> run_ids = records.run_indices();
+  std::vector<std::size_t> all(run_ids.size());
+  for (std::size_t r = 0; r < all.size(); ++r) all[r] = r;
+
+  json doc;
+  doc["campaign"] = {{"name", records.meta("name")},
+                     {"file", records.meta("file")},
+                     {"sha256", records.meta("sha256")},
+                     {"scenario", records.meta("scenario_file")},
+                     {"runs_planned", std::stoull(records.meta("runs"))},
+                     {"records", run_ids.size()},
+                     {"records_sha256", records.digest()},
+                     {"error_bound", std::stod(records.meta("error_bound"))}};
+  doc["statistics"] = {{"confidence_level", opt.level},
+                       {"bootstrap_resamples", opt.resamples},
+                       {"mean_ci", "percentile bootstrap of the mean over the finite runs"},
+                       {"share_ci", "Wilson score interval"},
+                       {"aggregates", "joint 0 of a per-joint metric: max over joints (errors, "
+                                      "settling), sum (chattering), mean (saturation)"}};
+  json invalid = json::array();
+  {
+    const std::vector<std::string> status = controllers.empty() ? std::vector<std::string>{}
+                                                                : records.statuses(controllers[0]);
+    for (std::size_t r = 0; r < status.size(); ++r)
+      if (status[r] == "invalid" && invalid.size() < 1000) invalid.push_back(run_ids[r]);
+  }
+  doc["invalid_runs"] = invalid;
+
+  // one controller's values at a time, dropped after its block (memory: one metric column per
+  // controller at once, never a run's time series)
+  std::map<std::string, std::map<std::string, std::vector<double>>> values;
+  std::map<std::string, std::vector<std::string>> statuses;
+  json by_controller = json::object();
+  for (const std::string& c : controllers) {
+    statuses[c] = records.statuses(c);
+    for (const KeyMetric& k : metrics) values[c][k.name] = records.metric(c, k.metric, k.joint);
+    by_controller[c] = controller_block(statuses[c], values[c], metrics, all, run_ids, opt, true);
+  }
+  doc["controllers"] = by_controller;
+
+  json dims = json::array();
+  const std::vector<std::string> keys = records.dimension_keys();
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    const auto g = groups(records.dimension_values(static_cast<int>(j)));
+    if (g.size() < 2) continue;
+    json d = {{"key", keys[j]}, {"values", json::array()}};
+    for (const auto& [label, rows] : g) {
+      json v = {{"label", label}, {"runs", rows.size()}, {"controllers", json::object()}};
+      for (const std::string& c : controllers)
+        v["controllers"][c] = controller_block(statuses[c], values[c], metrics, rows, run_ids, opt, false);
+      d["values"].push_back(v);
+    }
+    dims.push_back(d);
+  }
+  doc["by_dimension"] = dims;
+
+  json pairs = json::array();
+  for (std::size_t a = 0; a < controllers.size(); ++a)
+    for (std::size_t b = a + 1; b < controllers.size(); ++b)
+      for (const char* m : {"rms_norm", "max_abs", "control_energy", "chattering"}) {
+        if (!values[controllers[a]].count(m)) continue;
+        const st::PairedComparison p = st::compare_paired(values[controllers[a]][m],
+                                                          values[controllers[b]][m], true, opt);
+        pairs.push_back({{"a", controllers[a]},
+                         {"b", controllers[b]},
+                         {"metric", m},
+                         {"pairs", p.pairs},
+                         {"a_better", p.a_better},
+                         {"ties", p.ties},
+                         {"b_better", p.b_better},
+                         {"unpaired", p.unpaired},
+                         {"a_wins", proportion_json(p.a_wins)},
+                         {"mean_difference_ci", interval(p.mean_difference_ci)}});
+      }
+  doc["comparisons"] = pairs;
+  return doc;
+}
+
+void print_campaign_table(const json& s, std::ostream& out) {
+  const json& c = s["campaign"];
+  const int level = static_cast<int>(std::lround(100.0 * s["statistics"]["confidence_level"].get<double>()));
+  out << "campaign " << c["name"].get<std::string>() << ": " << c["records"].get<std::size_t>() << " of "
+      << c["runs_planned"].get<std::uint64_t>() << " runs recorded; mean [" << level
+      << " % CI] over the finite runs\n";
+  const Table table({{"controller", 22},
+                     {"failed", 22, Align::right},
+                     {"rms|e| rad", 30, Align::right},
+                     {"max|e| rad", 30, Align::right},
+                     {"energy", 30, Align::right},
+                     {"sat share", 24, Align::right}});
+  table.header(out);
+  for (const auto& [name, block] : s["controllers"].items()) {
+    const json& m = block["metrics"];
+    auto get = [&m](const char* k) { return m.contains(k) ? cell(m[k]) : std::string("-"); };
+    table.row(out, {name, st::format_share(proportion_of(block["failures"])), get("rms_norm"),
+                    get("max_abs"), get("control_energy"), get("saturation")});
+  }
+  if (!s["comparisons"].empty()) {
+    out << "paired by draw: the share of draws in which the first has the lower value\n";
+    for (const json& p : s["comparisons"])
+      out << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ", "
+          << p["metric"].get<std::string>() << ": " << st::format_share(proportion_of(p["a_wins"]))
+          << " of " << p["pairs"].get<std::size_t>() << "\n";
+  }
+  for (const json& d : s["by_dimension"]) {
+    out << "by " << d["key"].get<std::string>() << " (rms|e| rad, mean [CI]):\n";
+    for (const json& v : d["values"]) {
+      out << "  " << v["label"].get<std::string>() << ":";
+      for (const auto& [name, block] : v["controllers"].items())
+        out << "  " << name << " " << cell(block["metrics"].value("rms_norm", json()));
+      out << '\n';
+    }
+  }
+}
+
+}  // namespace robosmc::app
