@@ -71,6 +71,9 @@ MaybeError SimulationParams::validate(Eigen::Index dof) const {
   for (std::size_t i = 0; i < acceleration_perturbations.size(); ++i)
     if (auto err = acceleration_perturbations[i].validate(dof))
       return with_context(err, "acceleration_perturbations[" + std::to_string(i) + "]: ");
+  for (std::size_t i = 0; i < faults.size(); ++i)
+    if (auto err = faults[i].validate(dof))
+      return with_context(err, "faults[" + std::to_string(i) + "]: ");
   return std::nullopt;
 }
 
@@ -110,6 +113,9 @@ MaybeError Simulator::configure(const SimulationParams& params, std::unique_ptr<
   for (std::size_t i = 0; i < params.acceleration_perturbations.size(); ++i)
     if (auto err = accel_perturbations_[i].configure(params.acceleration_perturbations[i], n))
       return err;
+  faults_.assign(params.faults.size(), Fault{});
+  for (std::size_t i = 0; i < params.faults.size(); ++i)
+    if (auto err = faults_[i].configure(params.faults[i], n, params.sample_time)) return err;
 
   params_ = params;
   substeps_ = k;
@@ -143,6 +149,25 @@ void Simulator::sense(const JointState& x, JointState& y) noexcept {
     y.qdot[i] = quantize(v, s.velocity_quantum);
     previous_position_[i] = y.q[i];
   }
+}
+
+Simulator::SampleFaults Simulator::inject_faults(Eigen::Index k, JointState& y,
+                                                 const JointState& received,
+                                                 long& injected) noexcept {
+  SampleFaults at;
+  for (auto& f : faults_) {
+    f.on_sample(k, fault_rng_);  // every fault draws (or not) whatever the others do
+    if (!f.active()) continue;
+    at.missing = at.missing || f.kind() == FaultKind::sensor_missing;
+    at.late = at.late || f.kind() == FaultKind::late_sample;
+  }
+  if (at.missing) {  // no reading arrives: nothing to corrupt
+    ++injected;
+    return at;
+  }
+  for (auto& f : faults_)
+    if (f.active()) injected += f.corrupt(y, received);
+  return at;
 }
 
 RunResult Simulator::run(Controller& controller) {
@@ -188,18 +213,25 @@ RunResult Simulator::run(Controller& controller) {
   JointState measured(n);
   std::vector<JointState> sensor_line(params_.sensors.delay + 1, JointState(n));
   std::vector<Vector> actuator_line(params_.actuation_delay + 1, Vector::Zero(n));
+  JointState received = x0_;  // what the controller received at its last update
   Vector command = Vector::Zero(n), tau = Vector::Zero(n), e = Vector::Zero(n);
+  Vector issued = Vector::Zero(n);        // the command entering the actuation line
+  Vector late_command = Vector::Zero(n);  // a late command, issued at the next sample
+  bool late_pending = false;
   Vector signals = Vector::Zero(static_cast<Eigen::Index>(signal_names.size()));
   Vector truth = Vector::Zero(static_cast<Eigen::Index>(truth_names.size()));
   Vector qddot = Vector::Zero(n);
   const Vector& tau_max = plant_->model().torque_limit();
   External external(*this);
 
-  // start of the run: one seed, the plant, the perturbations, the controller
+  // start of the run: one seed (and the faults' own generator), the plant, the perturbations,
+  // the faults, the controller
   rng_.seed(params_.seed);
+  fault_rng_.seed(splitmix64(params_.seed ^ kFaultSeedMix));
   plant_->reset(x0_);
   for (auto& p : torque_perturbations_) p.reset(x0_);
   for (auto& p : accel_perturbations_) p.reset(x0_);
+  for (auto& f : faults_) f.reset();
   previous_position_ = x0_.q;
   for (auto& y : sensor_line) y = x0_;
   controller.reset(x0_, 0.0);
@@ -214,20 +246,42 @@ RunResult Simulator::run(Controller& controller) {
     const std::size_t read = static_cast<std::size_t>(k + 1) % sensor_line.size();
     sense(x, sensor_line[slot]);
     measured = sensor_line[read];  // written `delay` samples ago
-    // control, then actuation delay and saturation
-    const Status status = controller.update({t, measured, ref}, command);
-    if (status == Status::input_not_finite) ++result.input_not_finite;
-    if (status == Status::output_not_finite) ++result.output_not_finite;
+    // faults on the reading the controller receives (or no reading at all)
+    const SampleFaults faulted = inject_faults(k, measured, received, result.faults_injected);
+    // control, unless the measurement is missing
+    if (!faulted.missing) {
+      const Status status = controller.update({t, measured, ref}, command);
+      if (status == Status::input_not_finite) ++result.input_not_finite;
+      if (status == Status::output_not_finite) ++result.output_not_finite;
+      received = measured;
+    }
+    // the command issued: a late one from the last sample, else this sample's unless it is
+    // missing or late (the last one is held)
+    const bool new_command = !faulted.missing;
+    if (late_pending) {
+      issued = late_command;
+      late_pending = false;
+    } else if (new_command && !faulted.late) {
+      issued = command;
+    }
+    if (new_command && faulted.late) {
+      late_command = command;
+      late_pending = true;
+      ++result.faults_injected;
+    }
+    // actuation delay, saturation, actuator faults
     const std::size_t aslot = static_cast<std::size_t>(k) % actuator_line.size();
     const std::size_t aread = static_cast<std::size_t>(k + 1) % actuator_line.size();
-    actuator_line[aslot] = command;
-    tau = actuator_line[aread];  // commanded `actuation_delay` samples ago
+    actuator_line[aslot] = issued;
+    tau = actuator_line[aread];  // issued `actuation_delay` samples ago
     if (params_.saturate)
       for (Eigen::Index i = 0; i < n; ++i)
         if (std::abs(tau[i]) >= tau_max[i]) {
           tau[i] = std::copysign(tau_max[i], tau[i]);
           ++result.saturated_samples[i];
         }
+    for (const auto& f : faults_)
+      if (f.active()) result.faults_injected += f.reduce(tau);
     // log and metrics on the true state
     e = ref.q - x.q;
     log(k, 0) = t;

@@ -4,18 +4,25 @@
 ///
 ///   1. reference   r_k = trajectory(t_k)
 ///   2. sense       y_k = quantize(x(t_k) + noise)         (then delayed by `sensors.delay` samples)
-///   3. control     u_k = controller.update(t_k, y_{k−d}, r_k)
-///   4. actuate     τ_k = saturate(u_{k−a})                (actuation delay a samples, torque limits)
-///   5. log         t_k, q, q_d, e = q_d − q, τ_k, controller signals; metrics
-///   6. perturb     random perturbations draw their value held over [t_k, t_{k+1}); the true
+///   3. fault       the faults acting at k (sim/faults.hpp) corrupt the delayed reading y_{k−d} the
+///                  controller receives, or drop it (sensor_missing: no control step at k)
+///   4. control     u_k = controller.update(t_k, y_{k−d}, r_k)
+///   5. actuate     the command entering the actuation delay line is c_k = u_k, or c_{k−1} (held)
+///                  at a missing or late sample, or u_{k−1} at the sample after a late one;
+///                  τ_k = saturate(c_{k−a}) (actuation delay a samples, torque limits), then scaled
+///                  by (1 − fraction) on the joints of an acting actuator_loss
+///   6. log         t_k, q, q_d, e = q_d − q, τ_k, controller signals; metrics
+///   7. perturb     random perturbations draw their value held over [t_k, t_{k+1}); the true
 ///                  q̈(t_k) then feeds the controller's simulation-only truth signals, if it is a
 ///                  TruthSignalSource (control/truth_signals.hpp; found once per run)
-///   7. integrate   x(t_{k+1}) from x(t_k) with τ_k held (RK4 at h/k or MuJoCo's integrator)
-///   8. check       non-finite or runaway state ends the run with status `diverged`
+///   8. integrate   x(t_{k+1}) from x(t_k) with τ_k held (RK4 at h/k or MuJoCo's integrator)
+///   9. check       non-finite or runaway state ends the run with status `diverged`
 ///
-/// All randomness (sensor noise, random perturbations) comes from one std::mt19937_64 seeded with
-/// `seed` at the start of every run: the same seed gives the same run, and every controller of a
-/// scenario sees the same noise sequence.
+/// All randomness of the conditions (sensor noise, random perturbations) comes from one
+/// std::mt19937_64 seeded with `seed` at the start of every run: the same seed gives the same run,
+/// and every controller of a scenario sees the same noise sequence. The faults' draws come from a
+/// second generator seeded from the same `seed` (sim/faults.hpp), so adding a fault changes no
+/// noise sequence, and a run without faults is what it was before faults existed.
 
 #include <cstdint>
 #include <limits>
@@ -28,6 +35,7 @@
 
 #include "robosmc/control/controller.hpp"
 #include "robosmc/core/error.hpp"
+#include "robosmc/sim/faults.hpp"
 #include "robosmc/sim/metrics.hpp"
 #include "robosmc/sim/perturbation.hpp"
 #include "robosmc/sim/plant.hpp"
@@ -64,6 +72,7 @@ struct SimulationParams {
   bool saturate = true;       ///< clip τ to the plant model's torque limits
   std::vector<PerturbationParams> torque_disturbances;         ///< d(t, x) [N·m]
   std::vector<PerturbationParams> acceleration_perturbations;  ///< added to q̈ [rad/s²]
+  std::vector<FaultParams> faults;  ///< injected faults, acting in list order (sim/faults.hpp)
   double runaway_position = 1e3;  ///< |q_i| beyond this [rad] means diverged
   double runaway_velocity = 1e5;  ///< |q̇_i| beyond this [rad/s] means diverged
   MetricsOptions metrics;
@@ -92,6 +101,7 @@ struct RunResult {
   Eigen::VectorXi saturated_samples;  ///< samples at the torque limit, per joint
   long input_not_finite = 0;          ///< samples where the controller held its command (input)
   long output_not_finite = 0;         ///< samples where the controller held its command (law)
+  long faults_injected = 0;  ///< (sample, joint) pairs the faults corrupted (sim/faults.hpp)
 };
 
 /// Runs controllers on one plant, trajectory and set of conditions. Not real-time: it allocates the
@@ -110,7 +120,16 @@ class Simulator {
 
  private:
   class External;
+  /// What the faults do to one sample beyond corrupting the reading.
+  struct SampleFaults {
+    bool missing = false;  ///< no measurement: no control step, no new command
+    bool late = false;     ///< the command is applied one sample late
+  };
   void sense(const JointState& x, JointState& y) noexcept;
+  /// The fault step of sample k: draws which faults act, corrupts `y` (the reading the controller
+  /// receives; `received` is the one it received last) and counts into `injected`.
+  SampleFaults inject_faults(Eigen::Index k, JointState& y, const JointState& received,
+                             long& injected) noexcept;
 
   SimulationParams params_;
   std::unique_ptr<Plant> plant_;
@@ -123,7 +142,9 @@ class Simulator {
   std::vector<Perturbation> torque_perturbations_, accel_perturbations_;
   JointState x0_;
   int substeps_ = 1;
+  std::vector<Fault> faults_;
   std::mt19937_64 rng_;
+  std::mt19937_64 fault_rng_;  // the faults' draws only (see the file comment)
   Vector previous_position_;
 };
 
