@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -38,6 +39,53 @@ PerturbationParams perturbation(const YamlNode& node, Eigen::Index n) {
   if (auto err = p.validate(n)) node.fail(*err);
   node.reject_unknown_keys();
   return p;
+}
+
+/// A number that may also be spelt as YAML's special values: .nan, .NaN, .NAN and .inf, .Inf,
+/// .INF with an optional sign; else what YamlNode::number reads (e.g. 1e30). Only for a key where
+/// a non-finite number is a meaningful value.
+double special_number(const YamlNode& node, const std::string& key, double fallback) {
+  if (node.has(key) && node.raw()[key].IsScalar()) {
+    std::string s = node.raw()[key].Scalar();
+    if (s == ".nan" || s == ".NaN" || s == ".NAN") {
+      node.accept(key);
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    const double sign = !s.empty() && s[0] == '-' ? -1.0 : 1.0;
+    if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.erase(0, 1);
+    if (s == ".inf" || s == ".Inf" || s == ".INF") {
+      node.accept(key);
+      return sign * std::numeric_limits<double>::infinity();
+    }
+  }
+  return node.number(key, fallback);
+}
+
+/// One element of `faults:` (sim/faults.hpp has the semantics).
+FaultParams fault(const YamlNode& node, Eigen::Index n) {
+  FaultParams f;
+  std::vector<std::pair<std::string_view, FaultKind>> kinds;
+  for (FaultKind k : kFaultKinds) kinds.emplace_back(to_string(k), k);
+  (void)node.string("kind");  // required
+  f.kind = node.enumeration("kind", f.kind, kinds);
+  if (node.has("joints")) {
+    const Vector joints = node.list("joints");
+    for (Eigen::Index i = 0; i < joints.size(); ++i) {
+      if (joints[i] != std::floor(joints[i]) || std::abs(joints[i]) > 1e6)
+        node.fail("joints",
+                  "expected joint numbers (whole numbers from 1), got " + format_number(joints[i]));
+      f.joints.push_back(static_cast<int>(joints[i]));
+    }
+  }
+  node.accept("joints");
+  f.start = node.number("start", f.start);
+  f.duration = node.number("duration", f.duration);
+  f.probability = node.number("probability", f.probability);
+  f.value = special_number(node, "value", f.value);
+  f.fraction = node.number("fraction", f.fraction);
+  if (auto err = f.validate(n)) node.fail(*err);
+  node.reject_unknown_keys();
+  return f;
 }
 
 SensorParams sensors(const YamlNode& node, Eigen::Index n) {
@@ -170,6 +218,7 @@ Scenario load_scenario(const std::string& path, const Registry& registry,
     sim.torque_disturbances.push_back(perturbation(d, n));
   for (const auto& a : root.sequence("acceleration_perturbations", false))
     sim.acceleration_perturbations.push_back(perturbation(a, n));
+  for (const auto& f : root.sequence("faults", false)) sim.faults.push_back(fault(f, n));
   if (root.has("divergence")) {
     const YamlNode d = root.child("divergence");
     sim.runaway_position = d.number("position", sim.runaway_position);
