@@ -62,6 +62,7 @@ ControllerRecord make_record(const std::string& controller, const RunResult& r,
   v.push_back({"invalid_samples", 0, static_cast<double>(m.invalid_samples)});
   v.push_back({"input_not_finite", 0, static_cast<double>(r.input_not_finite)});
   v.push_back({"output_not_finite", 0, static_cast<double>(r.output_not_finite)});
+  v.push_back({"faults_injected", 0, static_cast<double>(r.faults_injected)});
   if (r.status == RunStatus::diverged) out.status = "diverged";
   else if (m.invalid_samples > 0 || !std::isfinite(m.rms_norm)) out.status = "nonfinite";
   else if (error_bound > 0.0 && !(max_finite_or_nan(m.max_abs) <= error_bound)) {

@@ -122,7 +122,8 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                       {"samples", r.log.data.rows()},
                       {"saturated_samples", saturated},
                       {"held_commands", {{"input_not_finite", r.input_not_finite},
-                                         {"output_not_finite", r.output_not_finite}}}};
+                                         {"output_not_finite", r.output_not_finite}}},
+                      {"faults_injected", r.faults_injected}};
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
