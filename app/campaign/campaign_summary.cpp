@@ -145,6 +145,41 @@ std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
   return out;
 }
 
+// ok or bound_exceeded: a run that finished with valid metrics
+bool finished(const std::string& status) { return status == "ok" || status == "bound_exceeded"; }
+
+// compare_paired over the runs both finished, and a run only one of them finished counted as won
+// by that one (a failure loses to any finished run; two failures tie). The CI of the mean
+// difference stays over the pairs both finished. Invalid runs (the draw's scenario) are left out.
+st::PairedComparison compare_with_failures(const std::vector<double>& a, const std::vector<double>& b,
+                                           const std::vector<std::string>& status_a,
+                                           const std::vector<std::string>& status_b,
+                                           const st::BootstrapOptions& opt) {
+  st::PairedComparison p = st::compare_paired(a, b, true, opt);
+  std::size_t extra_a = 0, extra_b = 0, extra_ties = 0;
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    if (status_a[r] == "invalid") continue;
+    const bool fa = finished(status_a[r]), fb = finished(status_b[r]);
+    if (fa && fb) continue;
+    if (fa) ++extra_a;
+    else if (fb) ++extra_b;
+    else ++extra_ties;
+  }
+  p.a_better += extra_a;
+  p.b_better += extra_b;
+  p.ties += extra_ties;
+  p.pairs += extra_a + extra_b + extra_ties;
+  p.unpaired -= std::min(p.unpaired, extra_a + extra_b + extra_ties);
+  // the share with ties as half a win, its Wilson interval from the (half-integer) count
+  const double wins = static_cast<double>(p.a_better) + 0.5 * static_cast<double>(p.ties);
+  p.a_wins = st::wilson(p.a_better, p.pairs, opt.level);
+  if (p.pairs > 0) {
+    p.a_wins.share = wins / static_cast<double>(p.pairs);
+    p.a_wins.ci = st::wilson_interval(wins, static_cast<double>(p.pairs), opt.level);
+  }
+  return p;
+}
+
 std::string cell(const json& summary) {
   if (summary.is_null() || summary["mean"].is_null()) return "-";
   const auto& ci = summary["mean_ci"];
@@ -213,8 +248,25 @@ json campaign_statistics(const CampaignRecords& records) {
   json by_controller = json::object();
   for (const std::string& c : controllers) {
     statuses[c] = records.statuses(c);
-    for (const KeyMetric& k : metrics) values[c][k.name] = records.metric(c, k.metric, k.joint);
+    for (const KeyMetric& k : metrics) {
+      // a run that failed (diverged, non-finite, an error) stopped early or has no valid
+      // metrics: its numbers are not the controller's, so they leave the distributions
+      std::vector<double> v = records.metric(c, k.metric, k.joint);
+      for (std::size_t r = 0; r < v.size(); ++r)
+        if (!finished(statuses[c][r])) v[r] = std::numeric_limits<double>::quiet_NaN();
+      values[c][k.name] = std::move(v);
+    }
     by_controller[c] = controller_block(statuses[c], values[c], metrics, all, run_ids, opt, true);
+    // counts over every run, failed ones too: what was injected and what the controller held
+    json totals = json::object();
+    for (const char* count : {"faults_injected", "invalid_samples", "input_not_finite",
+                              "output_not_finite", "samples"}) {
+      double sum = 0.0;
+      for (double v : records.metric(c, count, 0))
+        if (std::isfinite(v)) sum += v;
+      totals[count] = static_cast<std::uint64_t>(sum);
+    }
+    by_controller[c]["totals"] = totals;
   }
   doc["controllers"] = by_controller;
 
@@ -239,8 +291,9 @@ json campaign_statistics(const CampaignRecords& records) {
     for (std::size_t b = a + 1; b < controllers.size(); ++b)
       for (const char* m : {"rms_norm", "max_abs", "control_energy", "chattering"}) {
         if (!values[controllers[a]].count(m)) continue;
-        const st::PairedComparison p = st::compare_paired(values[controllers[a]][m],
-                                                          values[controllers[b]][m], true, opt);
+        const st::PairedComparison p =
+            compare_with_failures(values[controllers[a]][m], values[controllers[b]][m],
+                                  statuses[controllers[a]], statuses[controllers[b]], opt);
         pairs.push_back({{"a", controllers[a]},
                          {"b", controllers[b]},
                          {"metric", m},
@@ -276,19 +329,40 @@ void print_campaign_table(const json& s, std::ostream& out) {
                     get("max_abs"), get("control_energy"), get("saturation")});
   }
   if (!s["comparisons"].empty()) {
-    out << "paired by draw: the share of draws in which the first has the lower value\n";
+    out << "paired by draw, rms|e|: the share of draws in which the first is lower (a failed run "
+           "loses; summary.json has max|e|, energy and chattering too)\n";
     for (const json& p : s["comparisons"])
-      out << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ", "
-          << p["metric"].get<std::string>() << ": " << st::format_share(proportion_of(p["a_wins"]))
-          << " of " << p["pairs"].get<std::size_t>() << "\n";
+      if (p["metric"] == "rms_norm")
+        out << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": "
+            << st::format_share(proportion_of(p["a_wins"])) << " of " << p["pairs"].get<std::size_t>()
+            << "\n";
   }
+  // per dimension value: failed runs and rms|e| per controller
   for (const json& d : s["by_dimension"]) {
-    out << "by " << d["key"].get<std::string>() << " (rms|e| rad, mean [CI]):\n";
-    for (const json& v : d["values"]) {
-      out << "  " << v["label"].get<std::string>() << ":";
-      for (const auto& [name, block] : v["controllers"].items())
-        out << "  " << name << " " << cell(block["metrics"].value("rms_norm", json()));
-      out << '\n';
+    std::vector<Column> columns{{d["key"].get<std::string>(), 16}};
+    for (const auto& [name, block] : s["controllers"].items())
+      columns.push_back({name.substr(0, 15), 16, Align::right});
+    const Table values_table(columns);
+    out << "by " << d["key"].get<std::string>() << ": failed runs of all, then rms|e| rad (mean)\n";
+    values_table.header(out);
+    for (const char* what : {"failed", "rms"}) {
+      for (const json& v : d["values"]) {
+        std::vector<std::string> row{v["label"].get<std::string>().substr(0, 15)};
+        for (const auto& [name, block] : v["controllers"].items()) {
+          const json& f = block["failures"];
+          if (std::string(what) == "failed") {
+            row.push_back(std::to_string(f["failed"].get<std::size_t>()) + "/" +
+                          std::to_string(f["runs"].get<std::size_t>()));
+          } else {
+            const json& m = block["metrics"]["rms_norm"];
+            char buf[32];
+            if (m["mean"].is_null()) std::snprintf(buf, sizeof buf, "-");
+            else std::snprintf(buf, sizeof buf, "%.3g", m["mean"].get<double>());
+            row.push_back(buf);
+          }
+        }
+        values_table.row(out, row);
+      }
     }
   }
 }

@@ -109,19 +109,6 @@ double normal_quantile(double p) {
   return x - u / (1.0 + x * u / 2.0);
 }
 
-// the Wilson interval of a (possibly half-integer) count x of n > 0 trials
-Interval wilson_interval(double x, double n, double level) {
-  if (!(level > 0.0 && level < 1.0)) return {};
-  const double z = normal_quantile((1.0 + level) / 2.0), z2 = z * z;
-  const double p = x / n, denominator = 1.0 + z2 / n;
-  const double center = (p + z2 / (2.0 * n)) / denominator;
-  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  // the ends are exact at 0 and n successes; round-off elsewhere kept inside [0, 1]
-  const double low = x == 0.0 ? 0.0 : std::clamp(center - half, 0.0, 1.0);
-  const double high = x == n ? 1.0 : std::clamp(center + half, 0.0, 1.0);
-  return {low, high};
-}
-
 // ---- formatting --------------------------------------------------------------------------------
 
 // the decimal exponent printf gives v > 0 with `digits` significant digits ("%.{digits-1}e")
@@ -157,6 +144,20 @@ std::string estimate_text(const std::string& m, const std::string& lo, const std
 }
 
 }  // namespace
+
+Interval wilson_interval(double x, double n, double level) {
+  if (!(n > 0.0) || !(x >= 0.0) || x > n) return {};
+  if (!(level > 0.0 && level < 1.0)) return {};
+  const double z = normal_quantile((1.0 + level) / 2.0), z2 = z * z;
+  const double p = x / n, denominator = 1.0 + z2 / n;
+  const double center = (p + z2 / (2.0 * n)) / denominator;
+  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  // the ends are exact at 0 and n successes; round-off elsewhere kept inside [0, 1]
+  const double low = x == 0.0 ? 0.0 : std::clamp(center - half, 0.0, 1.0);
+  const double high = x == n ? 1.0 : std::clamp(center + half, 0.0, 1.0);
+  return {low, high};
+}
+
 
 double percentile_sorted(std::span<const double> sorted, double p) {
   if (sorted.empty() || !(p >= 0.0 && p <= 100.0)) return kNaN;

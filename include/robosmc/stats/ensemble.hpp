@@ -122,6 +122,10 @@ struct Proportion {
 /// successes > trials gives a NaN share and interval; a level outside (0, 1) a NaN interval.
 Proportion wilson(std::size_t successes, std::size_t trials, double level = 0.95);
 
+/// The same interval for a count that may be fractional (x successes of n trials, 0 <= x <= n,
+/// n > 0; e.g. ties counted as half a win); NaN otherwise.
+Interval wilson_interval(double successes, double trials, double level = 0.95);
+
 /// Two controllers (or settings) A and B on the same draws, compared by index: a[i] and b[i] come
 /// from the same draw. A pair where either value is not finite is not compared but counted in
 /// `unpaired`, as is every index past the end of the shorter span.
