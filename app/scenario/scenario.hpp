@@ -33,12 +33,12 @@ struct FigureGroup {
 struct Scenario {
   std::string name;
   std::string description;
-  std::string file;    ///< path as given
-  std::string sha256;  ///< of the file's bytes
-  std::string text;    ///< the file's bytes (copied into output folders)
+  std::string file;                    ///< path as given
+  std::string sha256;                  ///< of the file's bytes
+  std::string text;                    ///< the file's bytes (copied into output folders)
   std::vector<std::string> overrides;  ///< the --set assignments applied
-  std::string plant;   ///< plant type
-  std::string plant_name;  ///< the model's name
+  std::string plant;                   ///< plant type
+  std::string plant_name;              ///< the model's name
   Eigen::Index dof = 0;
   bool has_end_effector = false;
   Simulator simulator;
@@ -54,7 +54,9 @@ struct LoadOptions {
 /// Reads, validates and builds a scenario whose plants and controllers are types of `registry`
 /// (app/papers/catalog.hpp's registry() has every type robosmc knows). Throws ScenarioError (one
 /// message naming the file, the key, the line where known, and what was expected). The scenario
-/// does not refer to `registry` once built.
+/// does not refer to `registry` once built. Several threads may load and run scenarios at once,
+/// each its own Scenario, with the same bits as one at a time
+/// (tests/app/output/parallel_runs_test).
 Scenario load_scenario(const std::string& path, const Registry& registry,
                        const LoadOptions& options = {});
 

@@ -13,12 +13,18 @@
 namespace robosmc {
 namespace {
 
-
 constexpr std::size_t kExhaustive = 4096;  // weights checked one by one up to here
 constexpr double kGridRatio = 1.002;       // then on a geometric grid
 constexpr double kTau = 2.0;               // nodes with s < kTau / L are lumped
 constexpr std::size_t kPad = 4;            // exponentials padded to a multiple of this
 constexpr double kWeightShare = 0.25;      // weights are fitted to this share of the tolerance
+
+// ln|Γ(x)|: std::lgamma also writes the sign to the global signgam, a data race when controllers
+// are configured in several threads at once; glibc's lgamma_r returns it here, with the same value
+double log_gamma(double x) noexcept {
+  int sign = 0;
+  return ::lgamma_r(x, &sign);
+}
 
 // ln(Γ(j + a) / Γ(j + b)) for large j: (a − b) ln j + Σ_{n=2}^{7} d_n j^{1−n} with
 // d_n = (−1)^n (B_n(a) − B_n(b)) / (n (n − 1)), B_n the Bernoulli polynomials (DLMF 5.11.13)
@@ -26,8 +32,8 @@ struct LogGammaRatio {
   long double a_minus_b = 0.0L;
   long double d[8] = {};
   LogGammaRatio(long double a, long double b) : a_minus_b(a - b) {
-    static constexpr long double bern[] = {1.0L, -0.5L, 1.0L / 6, 0.0L, -1.0L / 30, 0.0L,
-                                           1.0L / 42, 0.0L};
+    static constexpr long double bern[] = {1.0L,       -0.5L, 1.0L / 6,  0.0L,
+                                           -1.0L / 30, 0.0L,  1.0L / 42, 0.0L};
     auto bernoulli_poly = [](int n, long double x) {
       long double sum = 0.0L, binom = 1.0L;
       for (int i = 0; i <= n; ++i) {
@@ -130,8 +136,8 @@ void build_sum(double p, double du, std::size_t n_lump, std::size_t k0, std::siz
     return cp * du * std::exp((1.0 + p) * u + p * si) * std::pow(ratio, p);
   };
   const double u_ref = std::log(kTau / static_cast<double>(L));
-  const double w_k0 = std::exp(std::lgamma(static_cast<double>(k0) - p) -
-                               std::lgamma(static_cast<double>(k0) + 1.0) - std::lgamma(-p));
+  const double w_k0 = std::exp(log_gamma(static_cast<double>(k0) - p) -
+                               log_gamma(static_cast<double>(k0) + 1.0) - log_gamma(-p));
   s.clear();
   c.clear();
   // left group (s < kTau / L): explicit nodes while s L > tolerance · 1e-3, then the rest of the
@@ -175,8 +181,8 @@ double measure(const std::vector<double>& s, const std::vector<double>& c, const
     long double approx = 0.0L;
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (k > 0) {
-        power[i] = consecutive ? power[i] * decay[i]
-                               : static_cast<long double>(std::exp(-s[i] * cp.j[k]));
+        power[i] =
+            consecutive ? power[i] * decay[i] : static_cast<long double>(std::exp(-s[i] * cp.j[k]));
       }
       approx += static_cast<long double>(c[i]) * power[i];
     }
@@ -193,7 +199,8 @@ double measure(const std::vector<double>& s, const std::vector<double>& c, const
 MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact_terms,
                                std::size_t max_history, ExponentialSum& out) {
   if (!(order > -1.0 && order < 0.0))
-    return Error{"order = " + format_number(order) + " must be in (-1, 0) (SoeOperator reduces any order "
+    return Error{"order = " + format_number(order) +
+                 " must be in (-1, 0) (SoeOperator reduces any order "
                  "to this range with exact differences or sums)"};
   if (!(tolerance >= 1e-13 && tolerance <= 0.1))
     return Error{"tolerance = " + format_number(tolerance) + " must be in [1e-13, 0.1]"};
@@ -381,8 +388,8 @@ double SoeOperator::integer_part(double sample, double* level, double* level_c) 
 
 double SoeOperator::fractional_part(double g, double leaving, double* hist) const noexcept {
   // exact window Σ_{j < K0} w_j^{(p)} g_{k−j}: g at j = 0, then g_{k−1} … from the ring
-  double sum = g + (k0_ > 1 ? detail::dot(window_w_.data() + 1, ring_.data() + pos_, k0_ - 1)
-                            : 0.0);
+  double sum =
+      g + (k0_ > 1 ? detail::dot(window_w_.data() + 1, ring_.data() + pos_, k0_ - 1) : 0.0);
   // tail: H_i ← e^{−s_i} H_i + g_{k−K0};  Σ_i c_i e^{−s_i K0} H_i
   const std::size_t n = a_.size();
   double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;

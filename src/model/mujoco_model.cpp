@@ -14,7 +14,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// mj_loadXML keeps global parser state in MuJoCo 2.2.2: one load at a time
+// mj_loadXML keeps the last parsed model in a global; MuJoCo 2.2.2 locks it itself (xml_api.cc),
+// this lock keeps loads one at a time whatever MuJoCo build is linked
 std::mutex& load_mutex() {
   static std::mutex m;
   return m;

@@ -50,7 +50,8 @@ class MujocoModel final : public RobotModel {
  public:
   /// Loads an MJCF or URDF file with mj_loadXML. Not real-time safe. Throws std::runtime_error
   /// naming the file and MuJoCo's error text when the file is missing or does not compile, or when
-  /// a joint is not a hinge or slide; throws when a named ee_body does not exist.
+  /// a joint is not a hinge or slide; throws when a named ee_body does not exist. May be called
+  /// from several threads at once (the loads take turns; tests/model/thread_safety_test.cpp).
   static std::unique_ptr<MujocoModel> load(const std::string& path,
                                            const MujocoModelOptions& options = {});
   ~MujocoModel() override;
