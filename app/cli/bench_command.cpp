@@ -3,7 +3,9 @@
 #include <memory>
 
 #include "app/bench/bench.hpp"
+#include "app/bench/campaign_bench.hpp"
 #include "app/cli/commands.hpp"
+#include "app/output/output_folder.hpp"
 
 namespace robosmc::app {
 
@@ -15,7 +17,19 @@ void add_bench_command(CLI::App& cli, int& exit_code) {
       "bare MuJoCo, real-time factor of the analytic plants");
   cmd->add_option("--json", options->json_file, "also write the figures as JSON to FILE");
   cmd->add_flag("--quick", options->quick, "a short run (rough figures)");
-  cmd->callback([options, &exit_code] { exit_code = run_bench(*options, std::cout, std::cerr); });
+  auto campaign = std::make_shared<bool>(false);
+  cmd->add_flag("--campaign", *campaign,
+                "only the campaign figures: --jobs 2 speed-up, own cost, peak memory against runs");
+  cmd->callback([options, campaign, &exit_code] {
+    if (!*campaign) {
+      exit_code = run_bench(*options, std::cout, std::cerr);
+      return;
+    }
+    nlohmann::json result;
+    exit_code = run_campaign_bench(options->quick, std::cout, std::cerr, result);
+    if (exit_code == kExitOk && !options->json_file.empty())
+      write_file_atomic(options->json_file, result.dump(2) + "\n");
+  });
 }
 
 }  // namespace robosmc::app

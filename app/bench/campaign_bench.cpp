@@ -1,0 +1,130 @@
+#include "app/bench/campaign_bench.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+#include <string>
+
+#include "app/campaign/run_campaign.hpp"
+#include "app/papers/catalog.hpp"
+#include "app/scenario/bundled_data.hpp"
+#include "app/scenario/exit_status.hpp"
+
+namespace robosmc::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kSpeedupTarget = 1.85;
+constexpr double kOwnCostTarget = 0.02;
+constexpr double kMemoryTarget = 0.10;
+
+std::string campaign_text(const std::string& scenario, std::uint64_t draws, double duration) {
+  std::ostringstream s;
+  s << "name: bench\nscenario: " << scenario << "\nseed: 3\ndraws: " << draws
+    << "\nvary:\n  - key: duration\n    set: [" << duration
+    << "]\n  - key: plant.masses\n    scale: {uniform: [0.8, 1.2]}\n    per_element: true\n";
+  return s.str();
+}
+
+// The peak resident set [kB] since the last reset.
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+bool reset_peak_rss() { return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5"); }
+
+double campaign_seconds(const std::string& file, const std::string& out_dir, int jobs) {
+  CampaignOptions o;
+  o.file = file;
+  o.out_dir = out_dir;
+  o.jobs = jobs;
+  o.quiet = true;
+  std::ostringstream out, err;
+  const auto start = Clock::now();
+  if (run_campaign(registry(), o, out, err) != kExitOk)
+    throw std::runtime_error("campaign failed: " + err.str());
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohmann::json& result) {
+  const fs::path dir = fs::temp_directory_path() / ("robosmc_campaign_bench_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  try {
+    const std::string scenario = bundled_path("scenarios/basics/planar2_noise_delay_disturbance.yaml");
+    const std::uint64_t runs = quick ? 20 : 200;
+    const std::string file = (dir / "speed.yaml").string();
+    std::ofstream(file) << campaign_text(scenario, runs, 4.0);
+
+    // the runs alone, serially: load, simulate, record
+    const Campaign c = load_campaign(file, registry());
+    const auto start = Clock::now();
+    for (std::uint64_t i = 0; i < c.runs(); ++i) (void)run_one(c, registry(), plan_run(c, i));
+    const double runs_s = std::chrono::duration<double>(Clock::now() - start).count();
+    const double serial_s = campaign_seconds(file, (dir / "serial").string(), 1);
+    const double parallel_s = campaign_seconds(file, (dir / "parallel").string(), 2);
+    const double speedup = serial_s / parallel_s, own = (serial_s - runs_s) / runs_s;
+
+    // memory: the same short runs, 10 and 10^4 of them
+    const std::uint64_t many = quick ? 200 : 10000;
+    long small_kb = -1, large_kb = -1;
+    for (std::uint64_t n : {std::uint64_t{10}, many}) {
+      const std::string f = (dir / ("memory_" + std::to_string(n) + ".yaml")).string();
+      std::ofstream(f) << campaign_text(scenario, n, 0.05);
+      if (!reset_peak_rss()) throw std::runtime_error("cannot reset the peak RSS (/proc/self/clear_refs)");
+      campaign_seconds(f, (dir / ("memory_" + std::to_string(n))).string(), 2);
+      (n == 10 ? small_kb : large_kb) = peak_rss_kb();
+    }
+    const double growth = static_cast<double>(large_kb - small_kb) / static_cast<double>(small_kb);
+
+    result = {{"runs", runs},
+              {"runs_alone_s", runs_s},
+              {"jobs1_s", serial_s},
+              {"jobs2_s", parallel_s},
+              {"speedup", speedup},
+              {"speedup_target", kSpeedupTarget},
+              {"own_cost_share", own},
+              {"own_cost_target", kOwnCostTarget},
+              {"peak_rss_kb", {{"10", small_kb}, {std::to_string(many), large_kb}}},
+              {"peak_rss_growth", growth},
+              {"peak_rss_target", kMemoryTarget},
+              {"cores", std::thread::hardware_concurrency()}};
+    out << "campaign (" << runs << " runs of planar2_noise_delay_disturbance, 2 controllers, 4 s):\n"
+        << "  --jobs 1 " << fixed(serial_s, 2) << " s, --jobs 2 " << fixed(parallel_s, 2)
+        << " s: speed-up " << fixed(speedup, 2) << " (target >= " << kSpeedupTarget << ": "
+        << (speedup >= kSpeedupTarget ? "met" : "NOT met") << ")\n"
+        << "  the runs alone " << fixed(runs_s, 2) << " s: the campaign's own cost "
+        << fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget << " %: "
+        << (own <= kOwnCostTarget ? "met" : "NOT met") << ")\n"
+        << "  peak RSS: 10 runs " << fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, " << many << " runs "
+        << fixed(static_cast<double>(large_kb) / 1024.0, 1) << " MB: " << fixed(100.0 * growth, 1) << " % more (target <= "
+        << 100.0 * kMemoryTarget << " %: " << (growth <= kMemoryTarget ? "met" : "NOT met") << ")\n";
+  } catch (const std::exception& e) {
+    fs::remove_all(dir);
+    err << "robosmc bench --campaign: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  fs::remove_all(dir);
+  return kExitOk;
+}
+
+}  // namespace robosmc::app
