@@ -12,7 +12,9 @@
 #include <stdexcept>
 
 #include "app/scenario/exit_status.hpp"
+#include "app/report/campaign_report.hpp"
 #include "app/report/figures.hpp"
+#include "robosmc/stats/ensemble.hpp"
 #include "app/output/output_folder.hpp"
 #include "robosmc/version.hpp"
 
@@ -172,6 +174,78 @@ void manifest_table(const nlohmann::json& s, std::ostream& os) {
   os << "</tbody></table>\n";
 }
 
+std::string estimate(const nlohmann::json& m) {
+  if (m.is_null() || m["mean"].is_null()) return "-";
+  if (m["mean_ci"][0].is_null()) return number(m["mean"]) + " (" + text(m["finite"]) + " runs)";
+  return stats::format_estimate(m["mean"].get<double>(),
+                                {m["mean_ci"][0].get<double>(), m["mean_ci"][1].get<double>()});
+}
+
+stats::Proportion share(std::size_t successes, std::size_t trials, const nlohmann::json& p) {
+  stats::Proportion out;
+  out.successes = successes;
+  out.trials = trials;
+  if (!p["share"].is_null()) out.share = p["share"].get<double>();
+  if (!p["ci"][0].is_null()) out.ci = {p["ci"][0].get<double>(), p["ci"][1].get<double>()};
+  return out;
+}
+
+// A campaign folder's statistics (summary.json of robosmc campaign, docs/campaigns.md).
+void campaign_tables(const nlohmann::json& s, std::ostream& os) {
+  const nlohmann::json& c = s["campaign"];
+  os << "<p>" << text(c["records"]) << " of " << text(c["runs_planned"])
+     << " runs recorded; campaign file <code>" << escape(text(c["file"])) << "</code> (sha256 <code>"
+     << escape(text(c["sha256"]).substr(0, 16)) << "…</code>), records digest <code>"
+     << escape(text(c["records_sha256"]).substr(0, 16)) << "…</code>. Means over the runs that "
+     << "finished, with their " << text(s["statistics"]["confidence_level"])
+     << " bootstrap CI; failure shares with their Wilson CI.</p>\n";
+  os << "<table><tr><th>controller</th><th>failed</th><th>diverged</th><th>non-finite</th>"
+        "<th>bound exceeded</th><th>‖e‖<sub>RMS</sub> [rad]</th><th>max |e| [rad]</th>"
+        "<th>energy [N²m²s]</th><th>saturation</th><th>faults injected</th></tr>\n";
+  for (const auto& [name, b] : s["controllers"].items()) {
+    const nlohmann::json& f = b["failures"];
+    const nlohmann::json& m = b["metrics"];
+    auto metric = [&m](const char* k) { return m.contains(k) ? estimate(m[k]) : std::string("-"); };
+    os << "<tr><td>" << escape(name) << "</td><td>"
+       << escape(stats::format_share(share(f["failed"], f["runs"], f))) << "</td><td>"
+       << text(f["diverged"]) << "</td><td>" << text(f["nonfinite"]) << "</td><td>"
+       << text(f["bound_exceeded"]) << "</td><td>" << escape(metric("rms_norm")) << "</td><td>"
+       << escape(metric("max_abs")) << "</td><td>" << escape(metric("control_energy"))
+       << "</td><td>" << escape(metric("saturation")) << "</td><td>"
+       << text(b["totals"]["faults_injected"]) << "</td></tr>\n";
+  }
+  os << "</table>\n";
+  if (!s["comparisons"].empty()) {
+    os << "<h3>Paired comparisons (‖e‖<sub>RMS</sub>, same draw; a failed run loses)</h3>\n"
+          "<table><tr><th>A</th><th>B</th><th>A lower in</th><th>pairs</th>"
+          "<th>mean A − B [rad]</th></tr>\n";
+    for (const nlohmann::json& p : s["comparisons"]) {
+      if (p["metric"] != "rms_norm") continue;
+      const nlohmann::json& w = p["a_wins"];
+      const nlohmann::json& d = p["mean_difference_ci"];
+      os << "<tr><td>" << escape(text(p["a"])) << "</td><td>" << escape(text(p["b"])) << "</td><td>"
+         << escape(stats::format_share(share(w["successes"], w["trials"], w))) << "</td><td>"
+         << text(p["pairs"]) << "</td><td>"
+         << (d[0].is_null() ? std::string("-") : "[" + number(d[0]) + ", " + number(d[1]) + "]")
+         << "</td></tr>\n";
+    }
+    os << "</table>\n";
+  }
+  for (const nlohmann::json& d : s["by_dimension"]) {
+    os << "<h3>Failed runs per value of <code>" << escape(text(d["key"])) << "</code></h3>\n<table><tr><th>value</th>";
+    for (const auto& [name, b] : d["values"][0]["controllers"].items()) os << "<th>" << escape(name) << "</th>";
+    os << "</tr>\n";
+    for (const nlohmann::json& v : d["values"]) {
+      os << "<tr><td>" << escape(text(v["label"])) << "</td>";
+      for (const auto& [name, b] : v["controllers"].items())
+        os << "<td>" << text(b["failures"]["failed"]) << "/" << text(b["failures"]["runs"]) << "<br><small>"
+           << escape(estimate(b["metrics"].value("rms_norm", nlohmann::json()))) << "</small></td>";
+      os << "</tr>\n";
+    }
+    os << "</table>\n";
+  }
+}
+
 const char* kStyle = R"(body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1em}
 th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:right}
@@ -223,16 +297,25 @@ std::string write_report(const std::string& dir) {
     }
     FigureOptions figure_options;
     figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
-    const std::vector<Figure> figures = write_figures(folder, figure_options);
+    const bool campaign = is_campaign_folder(folder);
+    const std::vector<Figure> figures =
+        campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
     const std::string relative = fs::relative(folder, dir).string();
-    os << "<section>\n<h2>" << escape(s.value("scenario", relative)) << "</h2>\n<p>Folder <code>"
+    const std::string heading =
+        campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
+    os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
        << escape(relative) << "</code></p>\n";
     if (!s.value("description", std::string()).empty())
       os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
-    os << "<h3>Summary</h3>\n";
-    summary_table(s, os);
-    os << "<h3>Scenario and software</h3>\n";
-    manifest_table(s, os);
+    if (campaign) {
+      os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
+      campaign_tables(s, os);
+    } else {
+      os << "<h3>Summary</h3>\n";
+      summary_table(s, os);
+      os << "<h3>Scenario and software</h3>\n";
+      manifest_table(s, os);
+    }
     const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
     if (fs::exists(scenario_copy))
       os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
