@@ -8,8 +8,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "app/campaign/run_campaign.hpp"
 #include "app/papers/catalog.hpp"
@@ -42,7 +42,9 @@ long peak_rss_kb() {
   return -1;
 }
 
-bool reset_peak_rss() { return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5"); }
+bool reset_peak_rss() {
+  return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5");
+}
 
 double campaign_seconds(const std::string& file, const std::string& out_dir, int jobs) {
   CampaignOptions o;
@@ -66,11 +68,13 @@ std::string fixed(double v, int digits) {
 }  // namespace
 
 int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohmann::json& result) {
-  const fs::path dir = fs::temp_directory_path() / ("robosmc_campaign_bench_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("robosmc_campaign_bench_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   try {
-    const std::string scenario = bundled_path("scenarios/basics/planar2_noise_delay_disturbance.yaml");
+    const std::string scenario =
+        bundled_path("scenarios/basics/planar2_noise_delay_disturbance.yaml");
     const std::uint64_t runs = quick ? 20 : 200;
     const std::string file = (dir / "speed.yaml").string();
     std::ofstream(file) << campaign_text(scenario, runs, 4.0);
@@ -90,7 +94,8 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
     for (std::uint64_t n : {std::uint64_t{10}, many}) {
       const std::string f = (dir / ("memory_" + std::to_string(n) + ".yaml")).string();
       std::ofstream(f) << campaign_text(scenario, n, 0.05);
-      if (!reset_peak_rss()) throw std::runtime_error("cannot reset the peak RSS (/proc/self/clear_refs)");
+      if (!reset_peak_rss())
+        throw std::runtime_error("cannot reset the peak RSS (/proc/self/clear_refs)");
       campaign_seconds(f, (dir / ("memory_" + std::to_string(n))).string(), 2);
       (n == 10 ? small_kb : large_kb) = peak_rss_kb();
     }
@@ -108,16 +113,18 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
               {"peak_rss_growth", growth},
               {"peak_rss_target", kMemoryTarget},
               {"cores", std::thread::hardware_concurrency()}};
-    out << "campaign (" << runs << " runs of planar2_noise_delay_disturbance, 2 controllers, 4 s):\n"
+    out << "campaign (" << runs
+        << " runs of planar2_noise_delay_disturbance, 2 controllers, 4 s):\n"
         << "  --jobs 1 " << fixed(serial_s, 2) << " s, --jobs 2 " << fixed(parallel_s, 2)
         << " s: speed-up " << fixed(speedup, 2) << " (target >= " << kSpeedupTarget << ": "
         << (speedup >= kSpeedupTarget ? "met" : "NOT met") << ")\n"
         << "  the runs alone " << fixed(runs_s, 2) << " s: the campaign's own cost "
-        << fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget << " %: "
-        << (own <= kOwnCostTarget ? "met" : "NOT met") << ")\n"
-        << "  peak RSS: 10 runs " << fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, " << many << " runs "
-        << fixed(static_cast<double>(large_kb) / 1024.0, 1) << " MB: " << fixed(100.0 * growth, 1) << " % more (target <= "
-        << 100.0 * kMemoryTarget << " %: " << (growth <= kMemoryTarget ? "met" : "NOT met") << ")\n";
+        << fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget
+        << " %: " << (own <= kOwnCostTarget ? "met" : "NOT met") << ")\n"
+        << "  peak RSS: 10 runs " << fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, "
+        << many << " runs " << fixed(static_cast<double>(large_kb) / 1024.0, 1)
+        << " MB: " << fixed(100.0 * growth, 1) << " % more (target <= " << 100.0 * kMemoryTarget
+        << " %: " << (growth <= kMemoryTarget ? "met" : "NOT met") << ")\n";
   } catch (const std::exception& e) {
     fs::remove_all(dir);
     err << "robosmc bench --campaign: " << e.what() << '\n';

@@ -46,8 +46,8 @@ Distribution distribution(const YamlNode& node, EditKind edit) {
     if (node.has(kinds[k])) {
       if (found >= 0)
         node.fail(kinds[k], std::string("a distribution is one of uniform, loguniform, normal, "
-                                        "choice; this one names both ") + kinds[found] + " and " +
-                                kinds[k]);
+                                        "choice; this one names both ") +
+                                kinds[found] + " and " + kinds[k]);
       found = k;
     }
   if (found < 0) node.fail("", "expected a distribution: uniform, loguniform, normal or choice");
@@ -72,8 +72,8 @@ Distribution distribution(const YamlNode& node, EditKind edit) {
     if (d.kind == Distribution::Kind::normal && !(d.b >= 0.0))
       node.fail(key, "normal [mean, sd]: sd = " + shortest(d.b) + " must be >= 0");
     if (d.kind != Distribution::Kind::normal && !(d.a < d.b))
-      node.fail(key, "[low, high] = [" + shortest(d.a) + ", " + shortest(d.b) +
-                         "]: expected low < high");
+      node.fail(
+          key, "[low, high] = [" + shortest(d.a) + ", " + shortest(d.b) + "]: expected low < high");
     if (d.kind == Distribution::Kind::loguniform && !(d.a > 0.0))
       node.fail(key, "loguniform [low, high]: low = " + shortest(d.a) + " must be > 0");
   }
@@ -92,12 +92,14 @@ Dimension dimension(const YamlNode& node) {
   const char* edit_key = nullptr;
   for (const auto& [word, edit] : edits)
     if (node.has(word)) {
-      if (edit_key) node.fail(word, std::string("a dimension has one of set, scale or add; this one has ") +
-                                        edit_key + " and " + word);
+      if (edit_key)
+        node.fail(word, std::string("a dimension has one of set, scale or add; this one has ") +
+                            edit_key + " and " + word);
       edit_key = word;
       dim.edit = edit;
     }
-  if (!edit_key) node.fail("", "expected one of set, scale or add (a list = a grid, a map = a distribution)");
+  if (!edit_key)
+    node.fail("", "expected one of set, scale or add (a list = a grid, a map = a distribution)");
   const YamlNode values = node.child(edit_key);
   if (values.raw().IsSequence()) {
     if (values.raw().size() == 0) node.fail(edit_key, "expected at least one grid value");
@@ -124,8 +126,8 @@ Dimension dimension(const YamlNode& node) {
       dim.labels.push_back(l.raw().Scalar());
     }
     if (dim.labels.size() != dim.grid.size())
-      node.fail("labels", "expected " + std::to_string(dim.grid.size()) +
-                              " labels, one per grid value");
+      node.fail("labels",
+                "expected " + std::to_string(dim.grid.size()) + " labels, one per grid value");
   } else {
     node.accept("labels");
     for (const YAML::Node& v : dim.grid) dim.labels.push_back(flow_text(v));
@@ -188,8 +190,9 @@ void edit_numbers(YAML::Node target, EditKind edit, const std::vector<double>& b
                   const std::string& key, std::size_t& used) {
   auto apply = [&](YAML::Node scalar) {
     const auto v = number_of(scalar);
-    if (!v) throw ScenarioError("'" + key + "' holds '" + flow_text(scalar) +
-                                "', not a number or a list of numbers");
+    if (!v)
+      throw ScenarioError("'" + key + "' holds '" + flow_text(scalar) +
+                          "', not a number or a list of numbers");
     const double b = by.size() == 1 ? by[0] : by.at(used++);
     scalar = shortest(edit == EditKind::scale ? *v * b : *v + b);
   };
@@ -210,11 +213,14 @@ std::size_t element_count(const std::vector<YAML::Node>& nodes) {
 
 // ---- drawing ---------------------------------------------------------------------------------
 
-double canonical(std::mt19937_64& rng) { return std::generate_canonical<double, 53>(rng); }
+double canonical(std::mt19937_64& rng) {
+  return std::generate_canonical<double, 53>(rng);
+}
 
 double draw(const Distribution& d, std::mt19937_64& rng) {
   switch (d.kind) {
-    case Distribution::Kind::uniform: return d.a + (d.b - d.a) * canonical(rng);
+    case Distribution::Kind::uniform:
+      return d.a + (d.b - d.a) * canonical(rng);
     case Distribution::Kind::loguniform:
       return std::exp(std::log(d.a) + (std::log(d.b) - std::log(d.a)) * canonical(rng));
     case Distribution::Kind::normal: {
@@ -223,7 +229,8 @@ double draw(const Distribution& d, std::mt19937_64& rng) {
       const double u2 = canonical(rng);
       return d.a + d.b * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
     }
-    case Distribution::Kind::choice: break;
+    case Distribution::Kind::choice:
+      break;
   }
   return 0.0;
 }
@@ -237,19 +244,25 @@ std::size_t pick(std::size_t n, std::mt19937_64& rng) {
 void apply_dimension(YAML::Node tree, const Dimension& dim, std::size_t grid_index,
                      std::mt19937_64& rng, nlohmann::json& record) {
   record = {{"key", dim.key},
-            {"edit", dim.edit == EditKind::set ? "set" : dim.edit == EditKind::scale ? "scale" : "add"}};
+            {"edit", dim.edit == EditKind::set     ? "set"
+                     : dim.edit == EditKind::scale ? "scale"
+                                                   : "add"}};
   std::vector<YAML::Node> nodes = targets(tree, dim.key, dim.edit == EditKind::set);
   std::optional<YAML::Node> value;  // for set
   std::vector<double> by;
   if (dim.is_grid()) {
     record["label"] = dim.labels[grid_index];
-    if (dim.edit == EditKind::set) value = dim.grid[grid_index];
-    else by = {*number_of(dim.grid[grid_index])};
+    if (dim.edit == EditKind::set)
+      value = dim.grid[grid_index];
+    else
+      by = {*number_of(dim.grid[grid_index])};
   } else if (dim.distribution->kind == Distribution::Kind::choice) {
     const std::size_t c = pick(dim.distribution->choices.size(), rng);
     record["label"] = flow_text(dim.distribution->choices[c]);
-    if (dim.edit == EditKind::set) value = dim.distribution->choices[c];
-    else by = {*number_of(dim.distribution->choices[c])};
+    if (dim.edit == EditKind::set)
+      value = dim.distribution->choices[c];
+    else
+      by = {*number_of(dim.distribution->choices[c])};
   } else {
     const std::size_t count = dim.per_element ? element_count(nodes) : 1;
     for (std::size_t i = 0; i < count; ++i) by.push_back(draw(*dim.distribution, rng));
@@ -345,8 +358,8 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
   c.description = root.string("description", "");
   const std::string scenario = root.string("scenario");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  c.scenario_file = std::filesystem::path(scenario).is_absolute() ? scenario
-                                                                   : (base / scenario).string();
+  c.scenario_file =
+      std::filesystem::path(scenario).is_absolute() ? scenario : (base / scenario).string();
   if (!std::filesystem::is_regular_file(c.scenario_file))
     root.fail("scenario", "no scenario file at " + c.scenario_file);
   c.scenario_text = read_bytes(c.scenario_file);
@@ -358,7 +371,8 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
   const long draws = root.integer("draws", 1);
   if (draws < 1) root.fail("draws", "expected at least 1 draw, got " + std::to_string(draws));
   c.draws = draws_override > 0 ? draws_override : static_cast<std::uint64_t>(draws);
-  c.seed_per_run = root.enumeration<bool>("noise_seed", true, {{"per_run", true}, {"fixed", false}});
+  c.seed_per_run =
+      root.enumeration<bool>("noise_seed", true, {{"per_run", true}, {"fixed", false}});
   c.error_bound = root.number("error_bound", 0.0);
   if (!(c.error_bound >= 0.0) || !std::isfinite(c.error_bound))
     root.fail("error_bound", "expected a bound >= 0 [rad] (0 = none)");

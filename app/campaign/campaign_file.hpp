@@ -45,10 +45,10 @@ struct Distribution {
 struct Dimension {
   std::string key;  ///< dotted path into the scenario; `*` = every element of a list
   EditKind edit = EditKind::set;
-  std::vector<YAML::Node> grid;             ///< grid values (empty for a random dimension)
-  std::vector<std::string> labels;          ///< one per grid value (the value's YAML by default)
-  std::optional<Distribution> distribution; ///< for a random dimension
-  bool per_element = false;                 ///< one draw per element of the key's list
+  std::vector<YAML::Node> grid;              ///< grid values (empty for a random dimension)
+  std::vector<std::string> labels;           ///< one per grid value (the value's YAML by default)
+  std::optional<Distribution> distribution;  ///< for a random dimension
+  bool per_element = false;                  ///< one draw per element of the key's list
 
   bool is_grid() const noexcept { return !grid.empty(); }
 };
@@ -56,16 +56,16 @@ struct Dimension {
 struct Campaign {
   std::string name;
   std::string description;
-  std::string file;    ///< path as given
-  std::string text;    ///< the file's bytes
-  std::string sha256;  ///< of `text`
+  std::string file;           ///< path as given
+  std::string text;           ///< the file's bytes
+  std::string sha256;         ///< of `text`
   std::string scenario_file;  ///< the base scenario, relative paths resolved against `file`
   std::string scenario_text;  ///< its bytes, read once
   std::vector<std::string> controllers;  ///< empty = every controller of the scenario
   std::uint64_t seed = 1;                ///< master seed
   std::uint64_t draws = 1;               ///< runs per grid point
-  bool seed_per_run = true;   ///< the scenario's `seed` is the run's seed (else the file's)
-  double error_bound = 0.0;   ///< [rad] max |e| above it is a failure; 0 = no bound
+  bool seed_per_run = true;  ///< the scenario's `seed` is the run's seed (else the file's)
+  double error_bound = 0.0;  ///< [rad] max |e| above it is a failure; 0 = no bound
   std::vector<Dimension> dimensions;
   int bootstrap_resamples = 2000;
   double confidence_level = 0.95;
@@ -85,9 +85,9 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
 /// What run i is.
 struct RunPlan {
   std::uint64_t index = 0, grid_point = 0, draw = 0;
-  std::uint64_t seed = 0;   ///< < 2^63 (stored as SQLite INTEGER)
-  std::string scenario;     ///< the edited scenario's YAML
-  std::string parameters;   ///< JSON: per dimension {key, edit, by, label (grid)}
+  std::uint64_t seed = 0;  ///< < 2^63 (stored as SQLite INTEGER)
+  std::string scenario;    ///< the edited scenario's YAML
+  std::string parameters;  ///< JSON: per dimension {key, edit, by, label (grid)}
 };
 
 /// Run i's plan (i < campaign.runs()). Throws ScenarioError when an edit does not apply.

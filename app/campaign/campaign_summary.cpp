@@ -43,19 +43,26 @@ std::vector<KeyMetric> key_metrics(const CampaignRecords& records) {
   return out;
 }
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
-json interval(const st::Interval& i) { return json::array({number(i.low), number(i.high)}); }
+json interval(const st::Interval& i) {
+  return json::array({number(i.low), number(i.high)});
+}
 
 json summary_json(const st::Summary& s) {
-  return {{"count", s.count},   {"finite", s.finite}, {"mean", number(s.mean)},
-          {"sd", number(s.sd)}, {"median", number(s.median)}, {"p05", number(s.p05)},
-          {"p95", number(s.p95)}, {"min", number(s.min)}, {"max", number(s.max)},
-          {"mean_ci", interval(s.mean_ci)}};
+  return {{"count", s.count},           {"finite", s.finite},
+          {"mean", number(s.mean)},     {"sd", number(s.sd)},
+          {"median", number(s.median)}, {"p05", number(s.p05)},
+          {"p95", number(s.p95)},       {"min", number(s.min)},
+          {"max", number(s.max)},       {"mean_ci", interval(s.mean_ci)}};
 }
 
 json proportion_json(const st::Proportion& p) {
-  return {{"successes", p.successes}, {"trials", p.trials}, {"share", number(p.share)},
+  return {{"successes", p.successes},
+          {"trials", p.trials},
+          {"share", number(p.share)},
           {"ci", interval(p.ci)}};
 }
 
@@ -88,7 +95,9 @@ json controller_block(const std::vector<std::string>& statuses,
   json block;
   block["runs"] = trials;
   const st::Proportion share = st::wilson(failed, trials, opt.level);
-  json failures = {{"failed", failed}, {"runs", trials}, {"share", number(share.share)},
+  json failures = {{"failed", failed},
+                   {"runs", trials},
+                   {"share", number(share.share)},
                    {"ci", interval(share.ci)}};
   for (const char* kind : {"diverged", "nonfinite", "bound_exceeded", "error"})
     failures[kind] = counts[kind];
@@ -146,12 +155,15 @@ std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
 }
 
 // ok or bound_exceeded: a run that finished with valid metrics
-bool finished(const std::string& status) { return status == "ok" || status == "bound_exceeded"; }
+bool finished(const std::string& status) {
+  return status == "ok" || status == "bound_exceeded";
+}
 
 // compare_paired over the runs both finished, and a run only one of them finished counted as won
 // by that one (a failure loses to any finished run; two failures tie). The CI of the mean
 // difference stays over the pairs both finished. Invalid runs (the draw's scenario) are left out.
-st::PairedComparison compare_with_failures(const std::vector<double>& a, const std::vector<double>& b,
+st::PairedComparison compare_with_failures(const std::vector<double>& a,
+                                           const std::vector<double>& b,
                                            const std::vector<std::string>& status_a,
                                            const std::vector<std::string>& status_b,
                                            const st::BootstrapOptions& opt) {
@@ -161,9 +173,12 @@ st::PairedComparison compare_with_failures(const std::vector<double>& a, const s
     if (status_a[r] == "invalid") continue;
     const bool fa = finished(status_a[r]), fb = finished(status_b[r]);
     if (fa && fb) continue;
-    if (fa) ++extra_a;
-    else if (fb) ++extra_b;
-    else ++extra_ties;
+    if (fa)
+      ++extra_a;
+    else if (fb)
+      ++extra_b;
+    else
+      ++extra_ties;
   }
   p.a_better += extra_a;
   p.b_better += extra_b;
@@ -189,9 +204,9 @@ std::string cell(const json& summary) {
                   summary["finite"].get<std::size_t>());
     return buf;
   }
-  return st::format_estimate(summary["mean"].get<double>(),
-                             {ci[0].is_null() ? NAN : ci[0].get<double>(),
-                              ci[1].is_null() ? NAN : ci[1].get<double>()});
+  return st::format_estimate(
+      summary["mean"].get<double>(),
+      {ci[0].is_null() ? NAN : ci[0].get<double>(), ci[1].is_null() ? NAN : ci[1].get<double>()});
 }
 
 st::Proportion proportion_of(const json& p) {
@@ -230,12 +245,13 @@ json campaign_statistics(const CampaignRecords& records) {
                        {"bootstrap_resamples", opt.resamples},
                        {"mean_ci", "percentile bootstrap of the mean over the finite runs"},
                        {"share_ci", "Wilson score interval"},
-                       {"aggregates", "joint 0 of a per-joint metric: max over joints (errors, "
-                                      "settling), sum (chattering), mean (saturation)"}};
+                       {"aggregates",
+                        "joint 0 of a per-joint metric: max over joints (errors, "
+                        "settling), sum (chattering), mean (saturation)"}};
   json invalid = json::array();
   {
-    const std::vector<std::string> status = controllers.empty() ? std::vector<std::string>{}
-                                                                : records.statuses(controllers[0]);
+    const std::vector<std::string> status =
+        controllers.empty() ? std::vector<std::string>{} : records.statuses(controllers[0]);
     for (std::size_t r = 0; r < status.size(); ++r)
       if (status[r] == "invalid" && invalid.size() < 1000) invalid.push_back(run_ids[r]);
   }
@@ -279,7 +295,8 @@ json campaign_statistics(const CampaignRecords& records) {
     for (const auto& [label, rows] : g) {
       json v = {{"label", label}, {"runs", rows.size()}, {"controllers", json::object()}};
       for (const std::string& c : controllers)
-        v["controllers"][c] = controller_block(statuses[c], values[c], metrics, rows, run_ids, opt, false);
+        v["controllers"][c] =
+            controller_block(statuses[c], values[c], metrics, rows, run_ids, opt, false);
       d["values"].push_back(v);
     }
     dims.push_back(d);
@@ -311,9 +328,10 @@ json campaign_statistics(const CampaignRecords& records) {
 
 void print_campaign_table(const json& s, std::ostream& out) {
   const json& c = s["campaign"];
-  const int level = static_cast<int>(std::lround(100.0 * s["statistics"]["confidence_level"].get<double>()));
-  out << "campaign " << c["name"].get<std::string>() << ": " << c["records"].get<std::size_t>() << " of "
-      << c["runs_planned"].get<std::uint64_t>() << " runs recorded; mean [" << level
+  const int level =
+      static_cast<int>(std::lround(100.0 * s["statistics"]["confidence_level"].get<double>()));
+  out << "campaign " << c["name"].get<std::string>() << ": " << c["records"].get<std::size_t>()
+      << " of " << c["runs_planned"].get<std::uint64_t>() << " runs recorded; mean [" << level
       << " % CI] over the finite runs\n";
   const Table table({{"controller", 22},
                      {"failed", 22, Align::right},
@@ -334,8 +352,8 @@ void print_campaign_table(const json& s, std::ostream& out) {
     for (const json& p : s["comparisons"])
       if (p["metric"] == "rms_norm")
         out << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": "
-            << st::format_share(proportion_of(p["a_wins"])) << " of " << p["pairs"].get<std::size_t>()
-            << "\n";
+            << st::format_share(proportion_of(p["a_wins"])) << " of "
+            << p["pairs"].get<std::size_t>() << "\n";
   }
   // per dimension value: failed runs and rms|e| per controller
   for (const json& d : s["by_dimension"]) {
@@ -356,8 +374,10 @@ void print_campaign_table(const json& s, std::ostream& out) {
           } else {
             const json& m = block["metrics"]["rms_norm"];
             char buf[32];
-            if (m["mean"].is_null()) std::snprintf(buf, sizeof buf, "-");
-            else std::snprintf(buf, sizeof buf, "%.3g", m["mean"].get<double>());
+            if (m["mean"].is_null())
+              std::snprintf(buf, sizeof buf, "-");
+            else
+              std::snprintf(buf, sizeof buf, "%.3g", m["mean"].get<double>());
             row.push_back(buf);
           }
         }

@@ -9,16 +9,22 @@ namespace {
 
 std::string duration_text(double seconds) {
   char buf[32];
-  if (seconds < 120) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
-  else if (seconds < 7200) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
+  if (seconds < 120)
+    std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600);
   return buf;
 }
 
 }  // namespace
 
 Progress::Progress(std::uint64_t total, Style style, std::ostream& out)
-    : total_(total), style_(style), out_(out), start_(std::chrono::steady_clock::now()),
+    : total_(total),
+      style_(style),
+      out_(out),
+      start_(std::chrono::steady_clock::now()),
       last_shown_(start_) {
   if (style_ == Style::lines && total_ > 0) out_ << "campaign: " << total_ << " runs to do\n";
 }
@@ -28,7 +34,9 @@ void Progress::advance() {
   show(false);
 }
 
-void Progress::finish() { show(true); }
+void Progress::finish() {
+  show(true);
+}
 
 void Progress::show(bool final) {
   if (style_ == Style::none) return;

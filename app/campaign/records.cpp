@@ -43,7 +43,9 @@ std::string shortest_text(double v) {
   return std::string(buf, end);
 }
 
-double nan() { return std::numeric_limits<double>::quiet_NaN(); }
+double nan() {
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 // One prepared statement; binds by position from 1, steps, finalizes on destruction.
 class Statement {
@@ -96,7 +98,8 @@ class Statement {
   }
   std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
   double real(int col) const {
-    return sqlite3_column_type(stmt_, col) == SQLITE_NULL ? nan() : sqlite3_column_double(stmt_, col);
+    return sqlite3_column_type(stmt_, col) == SQLITE_NULL ? nan()
+                                                          : sqlite3_column_double(stmt_, col);
   }
 
  private:
@@ -143,14 +146,16 @@ CampaignRecords::CampaignRecords(const std::string& path, Mode mode, const Campa
     : path_(path) {
   const bool exists = std::filesystem::exists(path);
   if (mode == Mode::create && exists)
-    throw RecordsError(path + ": exists already (resume it with --resume, or choose another --out)");
+    throw RecordsError(path +
+                       ": exists already (resume it with --resume, or choose another --out)");
   if (mode != Mode::create && !exists) throw RecordsError(path + ": no campaign database here");
-  const int flags = mode == Mode::read ? SQLITE_OPEN_READONLY
-                                       : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int flags =
+      mode == Mode::read ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   db_ = open_database(path, flags);
   if (mode == Mode::read) {
     if (meta("format") != kFormat)
-      throw RecordsError(path + ": not a robosmc campaign database (format '" + meta("format") + "')");
+      throw RecordsError(path + ": not a robosmc campaign database (format '" + meta("format") +
+                         "')");
     return;
   }
   // WAL: a commit is one append to the log, and a killed process leaves the last whole
@@ -180,8 +185,7 @@ CampaignRecords::CampaignRecords(const std::string& path, Mode mode, const Campa
     return;
   }
   // resume: the same campaign file and the same run count (--draws)
-  if (meta("format") != kFormat)
-    throw RecordsError(path + ": not a robosmc campaign database");
+  if (meta("format") != kFormat) throw RecordsError(path + ": not a robosmc campaign database");
   if (meta("sha256") != campaign->sha256)
     throw RecordsError(path + ": the database is of another campaign file (sha256 " +
                        meta("sha256").substr(0, 12) + "…, this file's " +
@@ -207,7 +211,9 @@ CampaignRecords CampaignRecords::copy_campaign(const std::string& path,
   return out;
 }
 
-CampaignRecords::~CampaignRecords() { sqlite3_close(db_); }
+CampaignRecords::~CampaignRecords() {
+  sqlite3_close(db_);
+}
 CampaignRecords::CampaignRecords(CampaignRecords&& o) noexcept
     : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)) {}
 CampaignRecords& CampaignRecords::operator=(CampaignRecords&& o) noexcept {
@@ -235,32 +241,51 @@ void CampaignRecords::write(const RunRecord& r, const std::string& execution) {
   exec(db_, "BEGIN IMMEDIATE", path_);
   try {
     Statement(db_, "INSERT INTO runs VALUES(?, ?, ?, ?, ?, ?, ?)", path_)
-        .bind(1, r.run).bind(2, r.grid_point).bind(3, r.draw).bind(4, r.seed)
-        .bind(5, r.status).bind(6, r.message).bind(7, r.parameters)
+        .bind(1, r.run)
+        .bind(2, r.grid_point)
+        .bind(3, r.draw)
+        .bind(4, r.seed)
+        .bind(5, r.status)
+        .bind(6, r.message)
+        .bind(7, r.parameters)
         .run();
     Statement dim(db_, "INSERT INTO dimensions VALUES(?, ?, ?, ?, ?)", path_);
     for (std::size_t j = 0; j < r.dimensions.size(); ++j)
-      dim.bind(1, r.run).bind(2, static_cast<int>(j)).bind(3, r.dimensions[j].key)
-          .bind(4, r.dimensions[j].label).bind(5, r.dimensions[j].value).run();
+      dim.bind(1, r.run)
+          .bind(2, static_cast<int>(j))
+          .bind(3, r.dimensions[j].key)
+          .bind(4, r.dimensions[j].label)
+          .bind(5, r.dimensions[j].value)
+          .run();
     Statement result(db_, "INSERT INTO results VALUES(?, ?, ?, ?, ?)", path_);
     Statement metric(db_, "INSERT INTO metrics VALUES(?, ?, ?, ?, ?)", path_);
     Statement timing(db_, "INSERT INTO timings VALUES(?, ?, ?, ?)", path_);
     for (std::size_t c = 0; c < r.controllers.size(); ++c) {
       const ControllerRecord& cr = r.controllers[c];
-      result.bind(1, r.run).bind(2, static_cast<int>(c)).bind(3, cr.controller)
-          .bind(4, cr.status).bind(5, cr.message).run();
+      result.bind(1, r.run)
+          .bind(2, static_cast<int>(c))
+          .bind(3, cr.controller)
+          .bind(4, cr.status)
+          .bind(5, cr.message)
+          .run();
       for (const MetricValue& m : cr.metrics)
-        metric.bind(1, r.run).bind(2, cr.controller).bind(3, m.metric).bind(4, m.joint)
-            .bind(5, m.value).run();
+        metric.bind(1, r.run)
+            .bind(2, cr.controller)
+            .bind(3, m.metric)
+            .bind(4, m.joint)
+            .bind(5, m.value)
+            .run();
       if (!execution.empty())
         timing.bind(1, execution).bind(2, r.run).bind(3, cr.controller).bind(4, cr.seconds).run();
     }
     // the controllers, in the campaign's order, known from the first record with any
     if (!r.controllers.empty() && meta("controllers").empty()) {
       std::string names;
-      for (const ControllerRecord& cr : r.controllers) names += (names.empty() ? "" : "\n") + cr.controller;
+      for (const ControllerRecord& cr : r.controllers)
+        names += (names.empty() ? "" : "\n") + cr.controller;
       Statement(db_, "UPDATE campaign SET value = ? WHERE key = 'controllers'", path_)
-          .bind(1, names).run();
+          .bind(1, names)
+          .run();
     }
     exec(db_, "COMMIT", path_);
   } catch (...) {
@@ -280,7 +305,9 @@ std::string CampaignRecords::meta(const std::string& key) const {
   return s.step() ? s.text(0) : std::string();
 }
 
-std::uint64_t CampaignRecords::planned_runs() const { return std::stoull(meta("runs")); }
+std::uint64_t CampaignRecords::planned_runs() const {
+  return std::stoull(meta("runs"));
+}
 
 std::vector<bool> CampaignRecords::done() const {
   std::vector<bool> out(planned_runs(), false);
@@ -317,8 +344,8 @@ std::vector<std::uint64_t> CampaignRecords::run_indices() const {
   return out;
 }
 
-std::vector<double> CampaignRecords::metric(const std::string& controller,
-                                            const std::string& name, int joint) const {
+std::vector<double> CampaignRecords::metric(const std::string& controller, const std::string& name,
+                                            int joint) const {
   std::vector<double> out;
   Statement s(db_,
               "SELECT m.value FROM runs r LEFT JOIN metrics m ON m.run = r.run AND "
@@ -333,7 +360,8 @@ std::vector<std::pair<std::string, std::vector<int>>> CampaignRecords::metric_na
   std::vector<std::pair<std::string, std::vector<int>>> out;
   Statement s(db_, "SELECT DISTINCT metric, joint FROM metrics ORDER BY metric, joint", path_);
   while (s.step()) {
-    if (out.empty() || out.back().first != s.text(0)) out.emplace_back(s.text(0), std::vector<int>{});
+    if (out.empty() || out.back().first != s.text(0))
+      out.emplace_back(s.text(0), std::vector<int>{});
     out.back().second.push_back(static_cast<int>(s.integer(1)));
   }
   return out;
@@ -372,7 +400,8 @@ std::vector<DimensionValue> CampaignRecords::dimension_values(int dimension) con
 }
 
 std::optional<RunRecord> CampaignRecords::record(std::uint64_t run) const {
-  Statement s(db_, "SELECT grid_point, draw, seed, status, message, parameters FROM runs WHERE run = ?",
+  Statement s(db_,
+              "SELECT grid_point, draw, seed, status, message, parameters FROM runs WHERE run = ?",
               path_);
   s.bind(1, run);
   if (!s.step()) return std::nullopt;
@@ -384,15 +413,19 @@ std::optional<RunRecord> CampaignRecords::record(std::uint64_t run) const {
   r.status = s.text(3);
   r.message = s.text(4);
   r.parameters = s.text(5);
-  Statement d(db_, "SELECT key, label, value FROM dimensions WHERE run = ? ORDER BY dimension", path_);
+  Statement d(db_, "SELECT key, label, value FROM dimensions WHERE run = ? ORDER BY dimension",
+              path_);
   d.bind(1, run);
   while (d.step()) r.dimensions.push_back({d.text(0), d.text(1), d.real(2)});
-  Statement c(db_, "SELECT controller, status, message FROM results WHERE run = ? ORDER BY position",
+  Statement c(db_,
+              "SELECT controller, status, message FROM results WHERE run = ? ORDER BY position",
               path_);
   c.bind(1, run);
   while (c.step()) r.controllers.push_back({c.text(0), c.text(1), c.text(2), {}, 0.0});
-  Statement m(db_, "SELECT metric, joint, value FROM metrics WHERE run = ? AND controller = ? "
-                   "ORDER BY metric, joint", path_);
+  Statement m(db_,
+              "SELECT metric, joint, value FROM metrics WHERE run = ? AND controller = ? "
+              "ORDER BY metric, joint",
+              path_);
   for (ControllerRecord& cr : r.controllers) {
     m.bind(1, run).bind(2, cr.controller);
     while (m.step()) cr.metrics.push_back({m.text(0), static_cast<int>(m.integer(1)), m.real(2)});

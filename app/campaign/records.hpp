@@ -46,8 +46,8 @@ struct ControllerRecord {
 
 struct DimensionValue {
   std::string key;
-  std::string label;  ///< empty for a drawn number
-  double value = 0.0; ///< NaN for a set value that is not a number
+  std::string label;   ///< empty for a drawn number
+  double value = 0.0;  ///< NaN for a set value that is not a number
 };
 
 struct RunRecord {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <iostream>
@@ -35,7 +36,8 @@ double max_finite_or_nan(const Vector& v) {
   return m;
 }
 
-void add_joints(std::vector<MetricValue>& out, const char* name, const Vector& v, double aggregate) {
+void add_joints(std::vector<MetricValue>& out, const char* name, const Vector& v,
+                double aggregate) {
   out.push_back({name, 0, aggregate});
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back({name, static_cast<int>(i + 1), v[i]});
 }
@@ -55,7 +57,8 @@ ControllerRecord make_record(const std::string& controller, const RunResult& r,
   add_joints(v, "settling_time", m.settling_time, max_finite_or_nan(m.settling_time));
   add_joints(v, "chattering", m.chattering, m.chattering.size() ? m.chattering.sum() : NAN);
   v.push_back({"control_energy", 0, m.control_energy});
-  Vector saturation = r.saturated_samples.cast<double>() / std::max<double>(1.0, static_cast<double>(samples));
+  Vector saturation =
+      r.saturated_samples.cast<double>() / std::max<double>(1.0, static_cast<double>(samples));
   add_joints(v, "saturation", saturation, saturation.size() ? saturation.mean() : NAN);
   if (m.mae_task) add_joints(v, "mae_task", *m.mae_task, m.mae_task->maxCoeff());
   v.push_back({"samples", 0, static_cast<double>(samples)});
@@ -63,8 +66,10 @@ ControllerRecord make_record(const std::string& controller, const RunResult& r,
   v.push_back({"input_not_finite", 0, static_cast<double>(r.input_not_finite)});
   v.push_back({"output_not_finite", 0, static_cast<double>(r.output_not_finite)});
   v.push_back({"faults_injected", 0, static_cast<double>(r.faults_injected)});
-  if (r.status == RunStatus::diverged) out.status = "diverged";
-  else if (m.invalid_samples > 0 || !std::isfinite(m.rms_norm)) out.status = "nonfinite";
+  if (r.status == RunStatus::diverged)
+    out.status = "diverged";
+  else if (m.invalid_samples > 0 || !std::isfinite(m.rms_norm))
+    out.status = "nonfinite";
   else if (error_bound > 0.0 && !(max_finite_or_nan(m.max_abs) <= error_bound)) {
     out.status = "bound_exceeded";
     out.message = "max |e| = " + std::to_string(max_finite_or_nan(m.max_abs)) + " rad > bound " +
@@ -174,8 +179,11 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
   const std::string dir = o.out_dir + "/runs/" + std::to_string(i);
   OutputFolder folder(dir, sc);
   ScenarioRuns runs = run_controllers(sc, &folder, false);
-  folder.summary()["campaign"] = {{"file", c.file}, {"sha256", c.sha256}, {"run", i},
-                                  {"seed", plan.seed}, {"parameters", nlohmann::json::parse(plan.parameters)}};
+  folder.summary()["campaign"] = {{"file", c.file},
+                                  {"sha256", c.sha256},
+                                  {"run", i},
+                                  {"seed", plan.seed},
+                                  {"parameters", nlohmann::json::parse(plan.parameters)}};
   folder.finish();
   if (!o.quiet) {
     print_summary_table(runs, out);
@@ -208,8 +216,8 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
         if (r.metric == m.metric && r.joint == m.joint &&
             std::memcmp(&r.value, &m.value, sizeof(double)) != 0 &&
             !(std::isnan(r.value) && std::isnan(m.value))) {
-          err << "robosmc: run " << i << ", " << run.controller << ": " << m.metric << "[" << m.joint
-              << "] = " << m.value << ", recorded " << r.value << '\n';
+          err << "robosmc: run " << i << ", " << run.controller << ": " << m.metric << "["
+              << m.joint << "] = " << m.value << ", recorded " << r.value << '\n';
           ++differences;
         }
   }
@@ -223,7 +231,8 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   auto whole = [](const std::string& s, std::uint64_t& v) {
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 12) return false;
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 12)
+      return false;
     v = std::stoull(s);
     return true;
   };
@@ -267,7 +276,8 @@ int run_campaign(const Registry& registry, const CampaignOptions& o, std::ostrea
   try {
     if (!o.shard.empty()) shard = parse_shard(o.shard);
     c = load_campaign(o.file, registry, o.draws);
-    if (o.jobs < 1) throw ScenarioError("--jobs " + std::to_string(o.jobs) + ": expected at least 1");
+    if (o.jobs < 1)
+      throw ScenarioError("--jobs " + std::to_string(o.jobs) + ": expected at least 1");
     if (o.only && *o.only >= c.runs())
       throw ScenarioError("--only " + std::to_string(*o.only) + ": the campaign has runs 0 to " +
                           std::to_string(c.runs() - 1));
@@ -282,19 +292,22 @@ int run_campaign(const Registry& registry, const CampaignOptions& o, std::ostrea
   std::optional<CampaignRecords> records;
   try {
     if (!o.resume && std::filesystem::exists(db))
-      throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
+      throw RecordsError(db +
+                         ": exists already (resume it with --resume, or choose another --out)");
     if (o.resume && !std::filesystem::exists(db))
       throw RecordsError(db + ": nothing to resume (no campaign database here)");
     std::filesystem::create_directories(o.out_dir);
-    records.emplace(db, o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create, &c);
+    records.emplace(db, o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create,
+                    &c);
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
   const std::vector<std::uint64_t> runs = todo(c, records->done(), shard);
-  Progress progress(runs.size(), o.quiet ? Progress::Style::none
-                                         : isatty(fileno(stderr)) ? Progress::Style::bar
-                                                                  : Progress::Style::lines,
+  Progress progress(runs.size(),
+                    o.quiet                  ? Progress::Style::none
+                    : isatty(fileno(stderr)) ? Progress::Style::bar
+                                             : Progress::Style::lines,
                     err);
   try {
     const std::string execution = records->begin_execution(o.jobs);
@@ -321,9 +334,11 @@ int merge_campaign(const std::string& out_dir, const std::vector<std::string>& s
     if (std::filesystem::exists(db))
       throw RecordsError(db + ": exists already (merge into a new folder)");
     std::vector<CampaignRecords> inputs;
-    for (const std::string& s : shards) inputs.emplace_back(s + "/campaign.sqlite", CampaignRecords::Mode::read);
+    for (const std::string& s : shards)
+      inputs.emplace_back(s + "/campaign.sqlite", CampaignRecords::Mode::read);
     for (const CampaignRecords& in : inputs)
-      if (in.meta("sha256") != inputs.front().meta("sha256") || in.meta("runs") != inputs.front().meta("runs"))
+      if (in.meta("sha256") != inputs.front().meta("sha256") ||
+          in.meta("runs") != inputs.front().meta("runs"))
         throw RecordsError("campaign merge: the shards are of different campaigns (or --draws)");
     std::filesystem::create_directories(out_dir);
     CampaignRecords merged = CampaignRecords::copy_campaign(db, inputs.front());

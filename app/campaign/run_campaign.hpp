@@ -27,13 +27,13 @@ Shard parse_shard(const std::string& text);
 
 struct CampaignOptions {
   std::string file;
-  std::string out_dir;       ///< the folder of campaign.sqlite and summary.json
-  int jobs = 1;              ///< threads running runs
-  bool resume = false;       ///< continue the database in out_dir: run exactly the missing runs
-  std::uint64_t draws = 0;   ///< > 0: replaces the file's draws
+  std::string out_dir;      ///< the folder of campaign.sqlite and summary.json
+  int jobs = 1;             ///< threads running runs
+  bool resume = false;      ///< continue the database in out_dir: run exactly the missing runs
+  std::uint64_t draws = 0;  ///< > 0: replaces the file's draws
   std::optional<std::uint64_t> only;  ///< run this one run into out_dir/runs/<i>/
-  std::string shard;         ///< "i/N": do only shard i's runs, into out_dir's own database
-  bool quiet = false;        ///< no progress, no table
+  std::string shard;   ///< "i/N": do only shard i's runs, into out_dir's own database
+  bool quiet = false;  ///< no progress, no table
 };
 
 /// Runs run `plan` of `campaign` in memory and returns its record (a scenario that does not load
@@ -47,7 +47,7 @@ int run_campaign(const Registry& registry, const CampaignOptions& options, std::
 
 /// `robosmc campaign merge OUT SHARD…`: joins shard databases of one campaign into OUT (a new
 /// folder) and writes its statistics.
-int merge_campaign(const std::string& out_dir, const std::vector<std::string>& shards,
-                   bool quiet, std::ostream& out, std::ostream& err);
+int merge_campaign(const std::string& out_dir, const std::vector<std::string>& shards, bool quiet,
+                   std::ostream& out, std::ostream& err);
 
 }  // namespace robosmc::app

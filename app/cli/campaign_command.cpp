@@ -26,7 +26,8 @@ void add_campaign_command(CLI::App& cli, int& exit_code) {
 
   auto merge_out = std::make_shared<std::string>();
   auto shards = std::make_shared<std::vector<std::string>>();
-  auto* merge = cmd->add_subcommand("merge", "Join shard folders of one campaign into a new folder");
+  auto* merge =
+      cmd->add_subcommand("merge", "Join shard folders of one campaign into a new folder");
   merge->add_option("out", *merge_out, "New folder for the merged campaign")->required();
   merge->add_option("shards", *shards, "Shard folders (each with campaign.sqlite)")->required();
   merge->add_flag("--quiet", opts->quiet, "No table");

@@ -21,7 +21,9 @@ using figure_plan::gp_quote;
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                           "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
 
-bool finished(const std::string& status) { return status == "ok" || status == "bound_exceeded"; }
+bool finished(const std::string& status) {
+  return status == "ok" || status == "bound_exceeded";
+}
 
 // `name`'s values of the runs `controller` finished, one per line, as a gnuplot datablock
 std::string datablock(const std::string& name, const std::vector<double>& values,
@@ -60,7 +62,8 @@ bool is_campaign_folder(const std::string& dir) {
   return fs::exists(fs::path(dir) / "campaign.sqlite");
 }
 
-std::vector<Figure> write_campaign_figures(const std::string& dir_name, const FigureOptions& options) {
+std::vector<Figure> write_campaign_figures(const std::string& dir_name,
+                                           const FigureOptions& options) {
   const fs::path dir = fs::absolute(dir_name);
   const CampaignRecords records((dir / "campaign.sqlite").string(), CampaignRecords::Mode::read);
   const std::vector<std::string> controllers = records.controllers();
@@ -74,11 +77,14 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
   // box plots of rms and max |e| per controller
   {
     Drawing d{{"distribution over the runs per controller", "fig_campaign_boxes.png",
-               "fig_campaign_boxes.svg"}, "", 560};
+               "fig_campaign_boxes.svg"},
+              "",
+              560};
     std::ostringstream body;
     body << "set multiplot layout 1,2 title " << gp_quote(name + " — finished runs per controller")
          << " noenhanced\nset style data boxplot\nset style boxplot outliers pointtype 7\n"
-         << "set style fill solid 0.3\nset logscale y\nset grid y\nunset key\n" << xtics(controllers)
+         << "set style fill solid 0.3\nset logscale y\nset grid y\nunset key\n"
+         << xtics(controllers)
          << "set xrange [0.4:" << static_cast<double>(controllers.size()) + 0.6 << "]\n";
     for (const char* metric : {"rms_norm", "max_abs"}) {
       std::ostringstream plot;
@@ -92,7 +98,8 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
              << kColours[k % 10] << "'";
         any = true;
       }
-      body << "set ylabel " << gp_quote(std::string(metric) == "rms_norm" ? "‖e‖_RMS [rad]" : "max |e| [rad]")
+      body << "set ylabel "
+           << gp_quote(std::string(metric) == "rms_norm" ? "‖e‖_RMS [rad]" : "max |e| [rad]")
            << " noenhanced\n"
            << (any ? plot.str() : "plot NaN") << "\n";
     }
@@ -127,7 +134,8 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
               ++runs;
               failed += status[k][r] != "ok";
             }
-          block << ' ' << (runs ? 100.0 * static_cast<double>(failed) / static_cast<double>(runs) : 0.0);
+          block << ' '
+                << (runs ? 100.0 * static_cast<double>(failed) / static_cast<double>(runs) : 0.0);
         }
         block << '\n';
       }
@@ -144,9 +152,11 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
              << (k == 0 ? ":xtic(1)" : "") << " title " << gp_quote(controllers[k]) << " lc rgb '"
              << kColours[k % 10] << "'" << (k >= 10 ? " fs pattern 2" : "");
       body << "\nunset yrange\nset style data lines\nset autoscale\n";
-      drawings.push_back({{"failed runs per value of " + keys[j], "fig_campaign_failures_" + tag + ".png",
-                           "fig_campaign_failures_" + tag + ".svg"},
-                          body.str(), 520});
+      drawings.push_back(
+          {{"failed runs per value of " + keys[j], "fig_campaign_failures_" + tag + ".png",
+            "fig_campaign_failures_" + tag + ".svg"},
+           body.str(),
+           520});
     } else if (!labelled && numbers) {
       std::ostringstream body;
       body << "set title " << gp_quote(name + " — ‖e‖_RMS against " + keys[j]) << " noenhanced\n"
@@ -167,15 +177,17 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
         block << "EOD\n";
         data << block.str();
         if (!points) continue;
-        body << (any ? ", " : "") << "$vs_" << tag << "_" << k << " using 1:2 with points pt 7 ps 0.6 lc rgb '"
-             << kColours[k % 10] << "' title " << gp_quote(controllers[k]);
+        body << (any ? ", " : "") << "$vs_" << tag << "_" << k
+             << " using 1:2 with points pt 7 ps 0.6 lc rgb '" << kColours[k % 10] << "' title "
+             << gp_quote(controllers[k]);
         any = true;
       }
       if (!any) body << "NaN notitle";
       body << "\nunset logscale y\nunset xlabel\n";
       drawings.push_back({{"‖e‖_RMS against " + keys[j], "fig_campaign_vs_" + tag + ".png",
                            "fig_campaign_vs_" + tag + ".svg"},
-                          body.str(), 520});
+                          body.str(),
+                          520});
     }
   }
 
@@ -186,16 +198,19 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
   std::vector<std::pair<fs::path, fs::path>> renames;
   std::vector<Figure> figures;
   for (const Drawing& d : drawings) {
-    for (const auto& [file, terminal] : {std::pair{d.figure.png, "pngcairo enhanced font 'sans,11' size 1100,"},
-                                          std::pair{d.figure.svg, "svg enhanced font 'sans,11' size 1100,"}}) {
+    for (const auto& [file, terminal] :
+         {std::pair{d.figure.png, "pngcairo enhanced font 'sans,11' size 1100,"},
+          std::pair{d.figure.svg, "svg enhanced font 'sans,11' size 1100,"}}) {
       const fs::path tmp = dir / ("." + file + ".tmp" + pid);
-      script << "reset\nset terminal " << terminal << d.height << "\nset output " << gp_quote(tmp.string())
-             << '\n' << d.body << "unset output\n";
+      script << "reset\nset terminal " << terminal << d.height << "\nset output "
+             << gp_quote(tmp.string()) << '\n'
+             << d.body << "unset output\n";
       renames.emplace_back(tmp, dir / file);
     }
     figures.push_back(d.figure);
   }
-  const fs::path script_file = fs::temp_directory_path() / ("robosmc_campaign_figures" + pid + ".gp");
+  const fs::path script_file =
+      fs::temp_directory_path() / ("robosmc_campaign_figures" + pid + ".gp");
   const fs::path log_file = fs::temp_directory_path() / ("robosmc_campaign_figures" + pid + ".log");
   std::ofstream(script_file) << script.str();
   const int rc = std::system((figure_plan::shell_quote(options.gnuplot) + " " +
@@ -208,7 +223,8 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name, const Fi
   fs::remove(log_file);
   if (rc != 0) {
     for (const auto& r : renames) fs::remove(r.first);
-    throw FigureError("gnuplot (" + options.gnuplot + ") failed on " + dir.string() + ": " + log.str());
+    throw FigureError("gnuplot (" + options.gnuplot + ") failed on " + dir.string() + ": " +
+                      log.str());
   }
   for (const auto& [tmp, target] : renames) fs::rename(tmp, target);
   return figures;

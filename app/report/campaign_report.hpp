@@ -22,6 +22,7 @@ bool is_campaign_folder(const std::string& dir);
 
 /// Draws the figures of a campaign folder next to its database and returns them. Throws
 /// FigureError.
-std::vector<Figure> write_campaign_figures(const std::string& dir, const FigureOptions& options = {});
+std::vector<Figure> write_campaign_figures(const std::string& dir,
+                                           const FigureOptions& options = {});
 
 }  // namespace robosmc::app

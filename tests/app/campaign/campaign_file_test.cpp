@@ -67,7 +67,9 @@ class CampaignFile : public ::testing::Test {
   }
 };
 
-YAML::Node run_tree(const Campaign& c, std::uint64_t i) { return YAML::Load(plan_run(c, i).scenario); }
+YAML::Node run_tree(const Campaign& c, std::uint64_t i) {
+  return YAML::Load(plan_run(c, i).scenario);
+}
 
 TEST_F(CampaignFile, GridEditsSetScaleAndAddExactly) {
   const Campaign c = load(R"(draws: 2
@@ -130,8 +132,8 @@ vary:
     EXPECT_LE(f1, 1.2 + 1e-15);
     elements_differ += std::abs(f0 - f1) > 1e-12;
     // one factor for the whole list without per_element
-    EXPECT_NEAR(t["plant"]["lengths"][0].as<double>() / 1.0, t["plant"]["lengths"][1].as<double>() / 0.8,
-                1e-12);
+    EXPECT_NEAR(t["plant"]["lengths"][0].as<double>() / 1.0,
+                t["plant"]["lengths"][1].as<double>() / 0.8, 1e-12);
     seeds.insert(plan_run(c, i).seed);
     EXPECT_EQ(plan_run(c, i).scenario, plan_run(c, i).scenario);  // a pure function of i
   }
@@ -157,7 +159,8 @@ vary:
 }
 
 TEST_F(CampaignFile, AddingADimensionLeavesTheOthersDrawsAlone) {
-  const Campaign one = load("draws: 4\nvary:\n  - key: plant.masses\n    scale: {uniform: [0.5, 1.5]}\n");
+  const Campaign one =
+      load("draws: 4\nvary:\n  - key: plant.masses\n    scale: {uniform: [0.5, 1.5]}\n");
   const Campaign two = load(
       "draws: 4\nvary:\n  - key: plant.masses\n    scale: {uniform: [0.5, 1.5]}\n"
       "  - key: plant.lengths\n    scale: {uniform: [0.9, 1.1]}\n");
@@ -179,29 +182,35 @@ TEST_F(CampaignFile, BadInputNamesTheFileTheKeyAndTheRule) {
             std::string::npos);
   EXPECT_NE(error_of("vary:\n  - key: plant.mystery\n    set: [1]\n").find("unknown key 'mystery'"),
             std::string::npos);
-  const std::string bounds = error_of("vary:\n  - key: plant.masses\n    scale: {uniform: [1.2, 0.8]}\n");
+  const std::string bounds =
+      error_of("vary:\n  - key: plant.masses\n    scale: {uniform: [1.2, 0.8]}\n");
   EXPECT_NE(bounds.find("c.yaml: line 5: vary[0].scale.uniform"), std::string::npos) << bounds;
   EXPECT_NE(bounds.find("expected low < high"), std::string::npos) << bounds;
   EXPECT_NE(error_of("draws: 0\n").find("draws: expected at least 1 draw"), std::string::npos);
-  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: {loguniform: [0, 2]}\n").find("must be > 0"),
+  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: {loguniform: [0, 2]}\n")
+                .find("must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: {normal: [1, -1]}\n").find("sd = -1 must be >= 0"),
+  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: {normal: [1, -1]}\n")
+                .find("sd = -1 must be >= 0"),
             std::string::npos);
   EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: [0.9]\n    per_element: true\n")
                 .find("applies to a distribution"),
             std::string::npos);
-  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: [0.9]\n    set: [1]\n").find("a dimension has one of set, scale or add"),
+  EXPECT_NE(error_of("vary:\n  - key: plant.masses\n    scale: [0.9]\n    set: [1]\n")
+                .find("a dimension has one of set, scale or add"),
             std::string::npos);
   EXPECT_NE(error_of("vary:\n  - key: plant.type\n    scale: [0.9]\n").find("not a number"),
             std::string::npos);
-  EXPECT_NE(error_of("draws: 100000\nvary:\n  - key: seed\n    set: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, "
-                     "13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, "
-                     "34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, "
-                     "55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, "
-                     "76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, "
-                     "97, 98, 99, 100, 101]\n")
-                .find("the limit is 10000000"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "draws: 100000\nvary:\n  - key: seed\n    set: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, "
+          "13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, "
+          "34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, "
+          "55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, "
+          "76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, "
+          "97, 98, 99, 100, 101]\n")
+          .find("the limit is 10000000"),
+      std::string::npos);
   EXPECT_NE(error_of("unknown_key: 1\n").find("unknown key 'unknown_key'"), std::string::npos);
 }
 

@@ -70,13 +70,6 @@ vary:
 )";
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class Campaigns : public ::testing::Test {
  protected:
   test::ScratchDir dir{"campaign"};
@@ -101,10 +94,11 @@ class Campaigns : public ::testing::Test {
     return o;
   }
   std::string digest(const std::string& out) {
-    return CampaignRecords((dir / out / "campaign.sqlite").string(), CampaignRecords::Mode::read).digest();
+    return CampaignRecords((dir / out / "campaign.sqlite").string(), CampaignRecords::Mode::read)
+        .digest();
   }
   nlohmann::json summary(const std::string& out) {
-    return nlohmann::json::parse(slurp(dir / out / "summary.json"));
+    return nlohmann::json::parse(test::read_file(dir / out / "summary.json"));
   }
 };
 
@@ -119,9 +113,10 @@ TEST_F(Campaigns, SerialParallelAndMergedShardsGiveTheSameRecords) {
   ASSERT_EQ(run(a), kExitOk) << err_.str();
   ASSERT_EQ(run(b), kExitOk) << err_.str();
   EXPECT_EQ(summary("shard0")["campaign"]["records"], 8);
-  ASSERT_EQ(merge_campaign((dir / "merged").string(), {(dir / "shard0").string(), (dir / "shard1").string()},
-                           true, out_, err_),
-            kExitOk)
+  ASSERT_EQ(
+      merge_campaign((dir / "merged").string(),
+                     {(dir / "shard0").string(), (dir / "shard1").string()}, true, out_, err_),
+      kExitOk)
       << err_.str();
 
   const std::string serial = digest("serial");
@@ -135,7 +130,8 @@ TEST_F(Campaigns, SerialParallelAndMergedShardsGiveTheSameRecords) {
   EXPECT_EQ(summary("merged")["controllers"], summary("serial")["controllers"]);
   EXPECT_EQ(summary("merged")["comparisons"], summary("serial")["comparisons"]);
   // the records are real runs: finite metrics that differ between runs
-  const CampaignRecords r((dir / "serial" / "campaign.sqlite").string(), CampaignRecords::Mode::read);
+  const CampaignRecords r((dir / "serial" / "campaign.sqlite").string(),
+                          CampaignRecords::Mode::read);
   const std::vector<double> rms = r.metric("pd", "rms_norm", 0);
   ASSERT_EQ(rms.size(), 16u);
   for (double v : rms) EXPECT_TRUE(std::isfinite(v) && v > 0.0);
@@ -151,15 +147,17 @@ TEST_F(Campaigns, OnlyReRunsOneRunIntoAFullFolderAndMatchesItsRecord) {
   o.quiet = false;
   out_.str("");
   ASSERT_EQ(run_campaign(registry(), o, out_, err_), kExitOk) << err_.str();
-  EXPECT_NE(out_.str().find("run 5: the same metrics as its record, bit for bit"), std::string::npos)
+  EXPECT_NE(out_.str().find("run 5: the same metrics as its record, bit for bit"),
+            std::string::npos)
       << out_.str();
   const fs::path folder = dir / "out" / "runs" / "5";
   EXPECT_TRUE(fs::exists(folder / "pd.csv"));
   EXPECT_TRUE(fs::exists(folder / "ct.csv"));
-  const auto s = nlohmann::json::parse(slurp(folder / "summary.json"));
+  const auto s = nlohmann::json::parse(test::read_file(folder / "summary.json"));
   EXPECT_EQ(s["campaign"]["run"], 5);
   // the folder's scenario.yaml is the run's edited scenario: its seed is the run's
-  EXPECT_NE(slurp(folder / "scenario.yaml").find("seed: " + std::to_string(s["campaign"]["seed"].get<std::uint64_t>())),
+  EXPECT_NE(test::read_file(folder / "scenario.yaml")
+                .find("seed: " + std::to_string(s["campaign"]["seed"].get<std::uint64_t>())),
             std::string::npos);
   const CampaignRecords r((dir / "out" / "campaign.sqlite").string(), CampaignRecords::Mode::read);
   EXPECT_EQ(s["runs"][0]["metrics"]["rms_norm"].get<double>(), r.metric("pd", "rms_norm", 0)[5]);
@@ -222,10 +220,11 @@ void expect_whole_records(const std::string& db) {
   const long long runs = scalar("SELECT COUNT(*) FROM runs");
   EXPECT_EQ(scalar("SELECT COUNT(*) FROM results"), 2 * runs);
   EXPECT_EQ(scalar("SELECT COUNT(DISTINCT run) FROM metrics"), runs);
-  EXPECT_EQ(scalar("SELECT COUNT(*) FROM (SELECT run, controller, COUNT(*) AS n FROM metrics GROUP BY "
-                   "run, controller) WHERE n <> (SELECT COUNT(*) FROM metrics WHERE run = "
-                   "(SELECT MIN(run) FROM runs) AND controller = 'pd')"),
-            0);
+  EXPECT_EQ(
+      scalar("SELECT COUNT(*) FROM (SELECT run, controller, COUNT(*) AS n FROM metrics GROUP BY "
+             "run, controller) WHERE n <> (SELECT COUNT(*) FROM metrics WHERE run = "
+             "(SELECT MIN(run) FROM runs) AND controller = 'pd')"),
+      0);
   sqlite3_close(h);
 }
 
@@ -247,7 +246,8 @@ long long records_in(const std::string& db) {
 
 // Starts `robosmc campaign … --quiet`, waits until the database holds at least `records` runs,
 // then SIGKILLs it. Returns the records at the kill (the process must not have finished).
-long long start_and_kill(const std::vector<std::string>& args, const std::string& db, long long records) {
+long long start_and_kill(const std::vector<std::string>& args, const std::string& db,
+                         long long records) {
   const std::string exe = std::string(ROBOSMC_BINARY_DIR) + "/app/robosmc";
   const pid_t pid = fork();
   if (pid == 0) {
@@ -276,7 +276,8 @@ TEST_F(Campaigns, KilledTwiceAndResumedEqualsUninterrupted) {
   const int draws = 150;  // 300 runs
   const std::string file = write("c.yaml", campaign_text(draws));
   const std::string killed = (dir / "killed").string(), db = killed + "/campaign.sqlite";
-  const long long first = start_and_kill({"campaign", file, "--out", killed, "--jobs", "2", "--quiet"}, db, 10);
+  const long long first =
+      start_and_kill({"campaign", file, "--out", killed, "--jobs", "2", "--quiet"}, db, 10);
   ASSERT_GE(first, 10) << "the campaign ended before it could be killed";
   ASSERT_LT(records_in(db), 2 * draws);
   expect_whole_records(db);

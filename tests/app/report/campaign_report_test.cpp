@@ -44,13 +44,6 @@ vary:
     labels: [quiet, loud]
 )";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(CampaignReport, TablesAndFiguresFromTheRecords) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
   test::ScratchDir dir("campaign_report");
@@ -63,9 +56,10 @@ TEST(CampaignReport, TablesAndFiguresFromTheRecords) {
   std::ostringstream out, err;
   ASSERT_EQ(run_campaign(registry(), o, out, err), kExitOk) << err.str();
 
-  const std::string html = slurp(write_report(o.out_dir));
-  for (const char* png : {"fig_campaign_boxes.png", "fig_campaign_vs_0.png", "fig_campaign_failures_1.png"}) {
-    const std::string bytes = slurp(dir / "out" / png);
+  const std::string html = test::read_file(write_report(o.out_dir));
+  for (const char* png :
+       {"fig_campaign_boxes.png", "fig_campaign_vs_0.png", "fig_campaign_failures_1.png"}) {
+    const std::string bytes = test::read_file(dir / "out" / png);
     ASSERT_GT(bytes.size(), 1000u) << png;
     EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
     EXPECT_NE(html.find(png), std::string::npos) << png;
@@ -74,11 +68,12 @@ TEST(CampaignReport, TablesAndFiguresFromTheRecords) {
   EXPECT_NE(html.find("Failed runs per value of <code>sensors.position_noise_std</code>"),
             std::string::npos);
   // the table prints summary.json's estimate with only the digits its CI supports
-  const auto s = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+  const auto s = nlohmann::json::parse(test::read_file(dir / "out" / "summary.json"));
   const auto& rms = s["controllers"]["pd"]["metrics"]["rms_norm"];
   ASSERT_EQ(rms["finite"], 24);
-  const std::string pd_rms = stats::format_estimate(
-      rms["mean"].get<double>(), {rms["mean_ci"][0].get<double>(), rms["mean_ci"][1].get<double>()});
+  const std::string pd_rms =
+      stats::format_estimate(rms["mean"].get<double>(),
+                             {rms["mean_ci"][0].get<double>(), rms["mean_ci"][1].get<double>()});
   EXPECT_NE(html.find("<td>" + pd_rms + "</td>"), std::string::npos) << pd_rms;
   // the weak PD (max |e| about 1 rad) exceeds the 0.6 rad bound in every run, the PD (about
   // 0.4 rad) in none: 24 of 24 failed, and pd wins every pair
