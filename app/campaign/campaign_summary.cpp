@@ -332,13 +332,14 @@ void print_campaign_table(const json& s, std::ostream& out) {
       static_cast<int>(std::lround(100.0 * s["statistics"]["confidence_level"].get<double>()));
   out << "campaign " << c["name"].get<std::string>() << ": " << c["records"].get<std::size_t>()
       << " of " << c["runs_planned"].get<std::uint64_t>() << " runs recorded; mean [" << level
-      << " % CI] over the finite runs\n";
+      << " % CI] over the runs that finished\n";
+  // wide enough for "1.0288e-04 [1.0261e-04, 1.0317e-04]"; a longer cell still gets a space
   const Table table({{"controller", 22},
-                     {"failed", 22, Align::right},
-                     {"rms|e| rad", 30, Align::right},
-                     {"max|e| rad", 30, Align::right},
-                     {"energy", 30, Align::right},
-                     {"sat share", 24, Align::right}});
+                     {"failed", 20, Align::right, " "},
+                     {"rms|e| rad", 36, Align::right, " "},
+                     {"max|e| rad", 36, Align::right, " "},
+                     {"energy", 36, Align::right, " "},
+                     {"sat share", 26, Align::right}});
   table.header(out);
   for (const auto& [name, block] : s["controllers"].items()) {
     const json& m = block["metrics"];
