@@ -25,12 +25,8 @@ void print_list(std::ostream& out) {
   for (const auto& t : trajectory_types()) row(t.type, t.description);
   out << "reproductions (robosmc reproduce PAPER):\n";
   for (const auto& r : reproductions()) row(r.paper, r.description);
-  out << "scenarios (" << scenarios_dir << "):\n";
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(scenarios_dir))
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
+  // the first line of a bundled file's description
+  auto describe = [&out, &scenarios_dir](const std::filesystem::path& f) {
     std::string description;
     try {
       const YAML::Node n = YAML::LoadFile(f.string());
@@ -41,7 +37,19 @@ void print_list(std::ostream& out) {
     out << "  " << std::filesystem::relative(f, scenarios_dir).string() << '\n';
     if (!description.empty())
       out << "      " << description.substr(0, description.find('\n')) << '\n';
-  }
+  };
+  // scenarios, then the campaigns (scenarios/campaigns/: robosmc campaign FILE --out DIR)
+  std::vector<std::filesystem::path> scenarios, campaigns;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(scenarios_dir))
+    if (entry.path().extension() == ".yaml")
+      (entry.path().parent_path().filename() == "campaigns" ? campaigns : scenarios)
+          .push_back(entry.path());
+  std::sort(scenarios.begin(), scenarios.end());
+  std::sort(campaigns.begin(), campaigns.end());
+  out << "scenarios (" << scenarios_dir << "):\n";
+  for (const auto& f : scenarios) describe(f);
+  out << "campaigns (robosmc campaign FILE --out DIR):\n";
+  for (const auto& f : campaigns) describe(f);
 }
 
 // every key of one controller or plant type: the table its factory reads with

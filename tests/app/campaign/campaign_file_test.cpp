@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -212,6 +213,20 @@ TEST_F(CampaignFile, BadInputNamesTheFileTheKeyAndTheRule) {
           .find("the limit is 10000000"),
       std::string::npos);
   EXPECT_NE(error_of("unknown_key: 1\n").find("unknown key 'unknown_key'"), std::string::npos);
+}
+
+TEST(BundledCampaigns, AllLoad) {
+  // every campaign shipped with robosmc parses, and every grid value's scenario builds
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios/campaigns")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    Campaign c;
+    EXPECT_NO_THROW(c = load_campaign(e.path().string(), registry()));
+    EXPECT_GE(c.runs(), 30u);
+    ++count;
+  }
+  EXPECT_GE(count, 5);
 }
 
 }  // namespace

@@ -247,6 +247,7 @@ TEST(BundledScenarios, AllLoad) {
   int count = 0;
   for (const auto& e : fs::recursive_directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
+    if (e.path().parent_path().filename() == "campaigns") continue;  // campaign_file_test's
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(load_scenario(e.path().string(), registry()));
     ++count;
