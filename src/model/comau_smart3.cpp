@@ -12,6 +12,7 @@ PlanarArmParams comau_smart3_params(const ComauSmart3Params& p) {
   arm.viscous_friction = p.viscous_friction;
   arm.coulomb_friction = p.coulomb_friction;
   arm.gravity = p.gravity;
+  arm.payload = p.payload;
   // arm frame x' = y, y' = −x: the paper's −y (down) is −x'
   arm.gravity_direction = Eigen::Vector2d(-1.0, 0.0);
   arm.model_name = "comau_smart3";

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -37,6 +38,20 @@ const char* joint_type(int type) {
       return "hinge";
   }
   return "unknown";
+}
+
+using RowMatrix3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+// the rotation of a MuJoCo quaternion (w, x, y, z), as mj_kinematics applies it
+Eigen::Matrix3d rotation(const mjtNum* quat) {
+  RowMatrix3 r;
+  mju_quat2Mat(r.data(), quat);
+  return r;
+}
+
+// the compiler's test for a frame equal to its body's (user_model.cc, IsNullPose)
+bool null_pose(const mjtNum* pos, const mjtNum* quat) {
+  return !(pos[0] || pos[1] || pos[2]) && quat[0] == 1 && !(quat[1] || quat[2] || quat[3]);
 }
 
 }  // namespace
@@ -243,6 +258,69 @@ double MujocoModel::potential_energy(const Vector& q) {
     v -= model_->body_mass[b] * (gvec[0] * x[0] + gvec[1] * x[1] + gvec[2] * x[2]);
   }
   return v;
+}
+
+MaybeError MujocoModel::attach_payload(const Payload& payload) {
+  if (auto err = payload.validate()) return err;
+  if (payload.empty()) return std::nullopt;
+  mjModel* m = model_;
+  // the body, and the payload's frame in it: the site's pose, or the body frame itself
+  int body = -1;
+  Eigen::Vector3d frame_pos = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d frame_rot = Eigen::Matrix3d::Identity();
+  if (ee_site_ >= 0) {
+    body = m->site_bodyid[ee_site_];
+    frame_pos = Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * ee_site_);
+    frame_rot = rotation(m->site_quat + 4 * ee_site_);
+  } else if (ee_body_ >= 0) {
+    body = ee_body_;
+  } else {
+    return Error{"payload_mass = " + format_number(payload.mass) +
+                 " needs an end effector: the model has no site '" + options_.ee_site +
+                 "' and no ee_body is given"};
+  }
+  if (body == 0)
+    return Error{"payload_mass = " + format_number(payload.mass) +
+                 ": the end effector is on the world body, where a payload does not move"};
+  mjData* d = mj_makeData(m);
+  if (!d) return Error{"attach_payload: mj_makeData failed"};
+
+  // both bodies in the body frame: the existing one's principal inertia rotated out of body_iquat
+  MassProperties own;
+  own.mass = m->body_mass[body];
+  own.com = Eigen::Map<const Eigen::Vector3d>(m->body_ipos + 3 * body);
+  const Eigen::Matrix3d r_own = rotation(m->body_iquat + 4 * body);
+  own.inertia = r_own * Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * body).asDiagonal() *
+                r_own.transpose();
+  MassProperties load;
+  load.mass = payload.mass;
+  load.com = frame_pos + frame_rot * payload.offset;
+  load.inertia = frame_rot * payload.inertia * frame_rot.transpose();
+  const MassProperties sum = combine(own, load);
+
+  // principal axes again: eigenvectors as a right-handed rotation, eigenvalues as body_inertia
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sum.inertia);
+  RowMatrix3 axes = eig.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) *= -1.0;
+  m->body_mass[body] = sum.mass;
+  Eigen::Map<Eigen::Vector3d>(m->body_ipos + 3 * body) = sum.com;
+  Eigen::Map<Eigen::Vector3d>(m->body_inertia + 3 * body) = eig.eigenvalues().cwiseMax(0.0);
+  mju_mat2Quat(m->body_iquat + 4 * body, axes.data());
+  mju_normalize4(m->body_iquat + 4 * body);
+
+  // the compiler's flags: a moved inertial frame is no longer the body frame, so the body is
+  // not simple (diagonal M from dof_M0) any more
+  m->body_sameframe[body] = null_pose(m->body_ipos + 3 * body, m->body_iquat + 4 * body);
+  if (!m->body_sameframe[body]) m->body_simple[body] = 0;
+  int simple = 0;
+  for (int i = m->nv - 1; i >= 0; --i)
+    m->dof_simplenum[i] = m->body_simple[m->dof_bodyid[i]] ? ++simple : (simple = 0);
+
+  // subtree masses, dof_M0, inverse weights, actuator_acc0, stat: as compiled
+  mj_setConst(m, d);
+  mj_deleteData(d);
+  kinematics_valid_ = com_valid_ = false;
+  return std::nullopt;
 }
 
 Eigen::Vector3d MujocoModel::end_effector_position(const Vector& q) {

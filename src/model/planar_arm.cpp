@@ -66,18 +66,40 @@ MaybeError PlanarArmParams::validate() const {
       return Error{"link " + std::to_string(k) + ": inertia + mass * com^2 + armature = " +
                    format_number(about_joint) + " must be > 0 (M would be singular)"};
   }
+  // a payload only adds to the last link's inertia about its joint
+  if (auto e = payload.validate()) return e;
+  if (payload.offset.y() != 0.0)
+    return Error{"payload_offset[1] = " + format_number(payload.offset.y()) +
+                 " must be 0 for a planar arm (its centres of mass lie on the links' lines)"};
   return std::nullopt;
 }
 
 PlanarArm::PlanarArm(const PlanarArmParams& params) : params_(params), n_(params.lengths.size()) {
   if (auto e = params.validate()) throw std::invalid_argument("planar_arm: " + e->message);
   const Vector& l = params.lengths;
-  const Vector& m = params.masses;
   init_dof(n_);
+  masses_ = params.masses;
   lc_ = or_default(params.com, 0.5 * l);
-  inertia_ = or_default(params.inertia, m.cwiseProduct(l.cwiseAbs2()) / 12.0);
+  inertia_ = or_default(params.inertia, masses_.cwiseProduct(l.cwiseAbs2()) / 12.0);
   armature_ = or_default(params.armature, Vector::Zero(n_));
   ghat_ = params.gravity_direction.normalized();
+
+  // the payload becomes part of the last link (in its frame: x along the link, z the joint axis);
+  // none (mass 0) leaves every number as it is
+  if (!params.payload.empty()) {
+    const Eigen::Index k = n_ - 1;
+    MassProperties link;
+    link.mass = masses_[k];
+    link.com = Eigen::Vector3d(lc_[k], 0.0, 0.0);
+    link.inertia(2, 2) = inertia_[k];
+    MassProperties load{params.payload.mass, params.payload.offset, params.payload.inertia};
+    load.com.x() += l[k];
+    const MassProperties sum = combine(link, load);
+    masses_[k] = sum.mass;
+    lc_[k] = sum.com.x();
+    inertia_[k] = sum.inertia(2, 2);
+  }
+  const Vector& m = masses_;
 
   // r_ka = l_a (a < k), lc_k (a = k); P_ab = Σ_{k≥max(a,b)} m_k r_ka r_kb; ρ_a = Σ_{k≥a} m_k r_ka
   auto r = [&](Eigen::Index k, Eigen::Index a) { return a < k ? l[a] : lc_[k]; };

@@ -201,6 +201,142 @@ TEST(PlanarArm, GravityDirectionAndMagnitude) {
   EXPECT_EQ(horizontal.potential_energy(Vector{{0.4, 1.1}}), 0.0);
 }
 
+// ---- a payload at the tip ----------------------------------------------------------------------
+
+// a payload that is not a point and not at the tip, so that every term shows
+Payload tip_payload() {
+  Payload load;
+  load.mass = 1.3;
+  load.offset = Eigen::Vector3d(0.1, 0.0, 0.25);  // z: out of the plane, no effect
+  load.inertia << 0.03, 0.001, 0.002, 0.001, 0.04, -0.003, 0.002, -0.003, 0.02;
+  return load;
+}
+
+TEST_P(PlanarArmN, PayloadEqualsTheLastLinkWithTheCombinedMassCentreAndInertia) {
+  PlanarArmParams with = varied(GetParam());
+  with.payload = tip_payload();
+  const PlanarArm arm(with);
+  // by hand: m' = m_n + m, l_c' = (m_n l_c + m (l_n + x)) / m',
+  // I' = I_n + m_n (l_c − l_c')² + I_zz + m (l_n + x − l_c')²
+  PlanarArmParams combined = varied(GetParam());
+  const Eigen::Index k = combined.lengths.size() - 1;
+  const double mn = combined.masses[k], lc = combined.com[k], ln = combined.lengths[k];
+  const double m = 1.3, x = ln + 0.1, mp = mn + m, lcp = (mn * lc + m * x) / mp;
+  combined.masses[k] = mp;
+  combined.com[k] = lcp;
+  combined.inertia[k] += mn * (lc - lcp) * (lc - lcp) + 0.02 + m * (x - lcp) * (x - lcp);
+  PlanarArm expected(combined);
+  EXPECT_TRUE(near(arm.link_masses(), expected.link_masses(), {1e-15, 0.0}));
+  EXPECT_TRUE(near(arm.link_com(), expected.link_com(), {1e-15, 0.0}));
+  EXPECT_TRUE(near(arm.link_inertia(), expected.link_inertia(), {1e-15, 0.0}));
+
+  PlanarArm a = arm;
+  const Eigen::Index n = arm.dof();
+  std::mt19937 rng(test::test_seed() + 7);
+  for (int s = 0; s < kSamples; ++s) {
+    const Vector q = test::random_configuration(rng, a), qd = test::random_vector(rng, n, 3.0);
+    Matrix M1(n, n), M2(n, n), C1(n, n), C2(n, n);
+    Vector g1(n), g2(n), h1(n), h2(n);
+    a.mass_matrix(q, M1);
+    expected.mass_matrix(q, M2);
+    a.coriolis_matrix(q, qd, C1);
+    expected.coriolis_matrix(q, qd, C2);
+    a.gravity(q, g1);
+    expected.gravity(q, g2);
+    a.bias(q, qd, h1);
+    expected.bias(q, qd, h2);
+    EXPECT_TRUE(near(M1, M2, {1e-13, 0.0}));
+    EXPECT_TRUE(near(C1, C2, {1e-13, 0.0}));
+    EXPECT_TRUE(near(g1, g2, {1e-12, 0.0}));
+    EXPECT_TRUE(near(h1, h2, {1e-12, 0.0}));
+    EXPECT_TRUE(near(a.potential_energy(q), expected.potential_energy(q), {1e-12, 0.0}));
+    // the tip does not move with the payload
+    EXPECT_EQ(a.end_effector_position(q), expected.end_effector_position(q));
+  }
+}
+
+TEST(PlanarArm, PayloadGravityOfTheHorizontalArmClosedForm) {
+  // uniform rods l = (1, 0.8), m = (2, 1.5), gravity −y; q = 0 stretches the arm along +x:
+  // τ1 = g (m1 l1/2 + m2 (l1 + l2/2) + m (l1 + l2 + x)), τ2 = g (m2 l2/2 + m (l2 + x))
+  PlanarArmParams p;
+  p.lengths = Vector{{1.0, 0.8}};
+  p.masses = Vector{{2.0, 1.5}};
+  const double g0 = 9.81, m = 0.7;
+  for (double x : {0.0, 0.15}) {
+    p.payload.mass = m;
+    p.payload.offset.x() = x;
+    PlanarArm arm(p);
+    Vector g(2);
+    arm.gravity(Vector::Zero(2), g);
+    EXPECT_TRUE(near(g[0], g0 * (2.0 * 0.5 + 1.5 * 1.4 + m * (1.8 + x)), {1e-13, 0.0})) << x;
+    EXPECT_TRUE(near(g[1], g0 * (1.5 * 0.4 + m * (0.8 + x)), {1e-13, 0.0})) << x;
+    // q2 = π/2: link 2 (and the payload on its line) straight up, no moment about joint 2
+    arm.gravity(Vector{{0.0, M_PI / 2}}, g);
+    EXPECT_TRUE(near(g[1], 0.0, {1e-14, 0.0}));
+    EXPECT_TRUE(near(g[0], g0 * (2.0 * 0.5 + 1.5 * 1.0 + m * 1.0), {1e-13, 0.0}));
+  }
+}
+
+TEST(PlanarArm, PayloadPointMassAtTheTipAddsMTimesTheTipRadiusSquared) {
+  // M11 at q = 0 grows by m (l1 + l2)², M22 by m l2²: a point mass at the tip
+  PlanarArmParams p = varied(3);
+  PlanarArm bare(p);
+  p.payload.mass = 0.9;
+  PlanarArm loaded(p);
+  Matrix M0(3, 3), M1(3, 3);
+  bare.mass_matrix(Vector::Zero(3), M0);
+  loaded.mass_matrix(Vector::Zero(3), M1);
+  const double L = p.lengths.sum(), l3 = p.lengths[2], l23 = l3 + p.lengths[1];
+  EXPECT_TRUE(near(M1(0, 0) - M0(0, 0), 0.9 * L * L, {1e-13, 0.0}));
+  EXPECT_TRUE(near(M1(1, 1) - M0(1, 1), 0.9 * l23 * l23, {1e-13, 0.0}));
+  EXPECT_TRUE(near(M1(2, 2) - M0(2, 2), 0.9 * l3 * l3, {1e-13, 0.0}));
+  EXPECT_TRUE(near(M1(0, 2) - M0(0, 2), 0.9 * L * l3, {1e-13, 0.0}));
+}
+
+TEST(PlanarArm, NoPayloadIsBitIdentical) {
+  // mass 0 (whatever the offset) leaves every number as it is
+  PlanarArmParams p = varied(3);
+  PlanarArm bare(p);
+  p.payload.offset = Eigen::Vector3d(0.3, 0.0, -0.2);
+  PlanarArm zero(p);
+  EXPECT_EQ(zero.link_masses(), bare.link_masses());
+  EXPECT_EQ(zero.link_com(), bare.link_com());
+  EXPECT_EQ(zero.link_inertia(), bare.link_inertia());
+  const Vector q{{0.3, -1.1, 2.0}}, qd{{1.0, -0.5, 0.25}};
+  Matrix M0(3, 3), M1(3, 3);
+  Vector h0(3), h1(3);
+  bare.mass_matrix(q, M0);
+  zero.mass_matrix(q, M1);
+  bare.bias(q, qd, h0);
+  zero.bias(q, qd, h1);
+  EXPECT_EQ(M0, M1);
+  EXPECT_EQ(h0, h1);
+}
+
+TEST(PlanarArm, PayloadValidationNamesTheKeyAndTheRule) {
+  auto message = [](const PlanarArmParams& p) {
+    auto e = p.validate();
+    return e ? e->message : std::string("(valid)");
+  };
+  PlanarArmParams p = PlanarArmParams::uniform(2);
+  p.payload.mass = -0.5;
+  EXPECT_EQ(message(p), "payload_mass = -0.5 must be >= 0 and finite");
+  p.payload.mass = 0.5;
+  p.payload.offset.y() = 0.1;
+  EXPECT_EQ(message(p),
+            "payload_offset[1] = 0.1 must be 0 for a planar arm (its centres of mass lie on the "
+            "links' lines)");
+  p.payload.offset = Eigen::Vector3d(-0.2, 0.0, 5.0);  // back along the link, out of the plane
+  EXPECT_EQ(message(p), "(valid)");
+  try {
+    p.payload.mass = -1.0;
+    PlanarArm arm(p);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "planar_arm: payload_mass = -1 must be >= 0 and finite");
+  }
+}
+
 // ---- parameters --------------------------------------------------------------------------------
 
 TEST(PlanarArm, DefaultsAreUniformRods) {

@@ -43,6 +43,8 @@ struct ComauSmart3Params {
   Vector viscous_friction = Vector{{10.0, 10.0, 3.0}};  ///< F_v [N·m·s/rad]
   Vector coulomb_friction = Vector{{10.0, 10.0, 3.0}};  ///< F_s [N·m]
   double gravity = 9.81;  ///< [m/s²]; vertical plane, along the paper's −y
+  /// A load at the tip of link 3 (PlanarArmParams::payload; the paper has none); default none.
+  Payload payload;
 };
 
 /// The PlanarArm parameters of the stand-in, in the arm frame x' = y, y' = −x described above.

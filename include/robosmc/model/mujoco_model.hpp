@@ -21,6 +21,9 @@
 ///   forcelimited, the smaller of the two); +inf when a joint has no limited actuator.
 /// Not represented: joint springs (`stiffness`), tendons, contacts and equality constraints.
 ///
+/// A payload (attach_payload) is added to the end-effector body in the mjModel itself, so the
+/// queries and a MujocoPlant stepping mj_data() see the same robot.
+///
 /// The queries run on a private mjData; mj_data() is a second mjData the caller owns the state of
 /// (a simulator steps it), never touched by the queries.
 ///
@@ -32,6 +35,7 @@
 #include <memory>
 #include <string>
 
+#include "robosmc/model/payload.hpp"
 #include "robosmc/model/robot_model.hpp"
 
 struct mjModel_;
@@ -72,8 +76,22 @@ class MujocoModel final : public RobotModel {
   /// `site_xpos` of the end-effector site (or `xpos` of the body) after mj_kinematics [m].
   Eigen::Vector3d end_effector_position(const Vector& q) override;
 
+  /// Fixes a rigid payload to the end effector: the body of the `ee_site` (the payload's offset
+  /// and inertia are in the site's frame) or the `ee_body` (in the body's frame) gets the union's
+  /// mass, centre of mass and inertia (payload.hpp's combine(), in the body frame). MuJoCo keeps
+  /// a body's inertia principal (`body_inertia` in the frame `body_iquat`), so the full 3×3 sum
+  /// is diagonalised again; `body_sameframe`, `body_simple` and `dof_simplenum` follow as the
+  /// compiler sets them, and mj_setConst recomputes what depends on the masses (subtree masses,
+  /// `dof_M0`, inverse weights, `actuator_acc0`, `stat`). The result equals the model whose file
+  /// has the payload as a body fixed at the site. An empty payload (mass 0) changes nothing, bit
+  /// for bit; each call adds one more. On error nothing changes: an invalid payload
+  /// (Payload::validate), no end effector, or an end effector on the world body. Not real-time
+  /// safe; call it before simulating (mj_data() is not reset).
+  MaybeError attach_payload(const Payload& payload);
+
   /// The compiled model, for a MuJoCo plant (timestep, integrator, actuators, keyframes). The
-  /// queries keep the kinematics of the last q: change no kinematic or inertial parameter here.
+  /// queries keep the kinematics of the last q: change no kinematic or inertial parameter here
+  /// (a payload: attach_payload).
   const mjModel_* mj_model() const noexcept { return model_; }
   mjModel_* mj_model() noexcept { return model_; }
   /// Simulation data owned by this object for a plant to step; the queries never touch it.

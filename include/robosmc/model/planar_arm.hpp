@@ -19,6 +19,16 @@
 /// g\cdot(\cos\varphi_a,\sin\varphi_a)\f$ and \f$\rho_a = \sum_{k\ge a} m_k r_{ka}\f$ (base joint
 /// at the origin, V = 0 there).
 ///
+/// A payload (PlanarArmParams::payload) is fixed to the tip of the last link; its end-effector
+/// frame has x along the last link (outwards), y in the plane 90° counter-clockwise from x and z
+/// normal to the plane, along the joint axes. It becomes part of link n: with the payload's mass
+/// m, centre \f$(l_n + x_p, 0, z_p)\f$ and inertia \f$I_{p,zz}\f$ about it, link n's mass, centre
+/// and inertia are replaced by those of the union (payload.hpp's combine(), exactly):
+/// \f[ m_n' = m_n + m,\quad l_{c,n}' = \frac{m_n l_{c,n} + m(l_n + x_p)}{m_n'},\quad
+///     I_n' = I_n + m_n(l_{c,n} - l_{c,n}')^2 + I_{p,zz} + m(l_n + x_p - l_{c,n}')^2. \f]
+/// The model keeps every centre of mass on its link's line, so the offset's y must be 0; z (out
+/// of the plane) and the other inertia components do not enter the planar dynamics.
+///
 /// Usage:
 /// \code
 ///   robosmc::PlanarArmParams p;            // two uniform 1 m, 1 kg links, gravity along -y
@@ -33,6 +43,7 @@
 #include <string>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/model/payload.hpp"
 #include "robosmc/model/robot_model.hpp"
 
 namespace robosmc {
@@ -55,13 +66,16 @@ struct PlanarArmParams {
   Vector q_max = Vector();             ///< upper joint limits [rad]; default +inf
   Vector torque_limit = Vector();      ///< |τ_i| bound [N·m], +inf allowed; default +inf
   std::string model_name;              ///< what name() says; default "planar_arm(n)"
+  /// A rigid body at the tip of the last link (see the file comment); default none (mass 0).
+  Payload payload;
 
   /// n uniform rods of the same length [m] and mass [kg].
   static PlanarArmParams uniform(Eigen::Index n, double length = 1.0, double mass = 1.0);
 
   /// Checks sizes, signs and finiteness; the message names the field, the index and the rule.
   /// Also requires \f$I_k + m_k l_{c,k}^2 + J_k > 0\f$ for every link, which makes M positive
-  /// definite at every q. Not real-time safe (may allocate the message).
+  /// definite at every q, and a valid payload (Payload::validate) whose offset has y = 0. Not
+  /// real-time safe (may allocate the message).
   MaybeError validate() const;
 };
 
@@ -69,12 +83,18 @@ struct PlanarArmParams {
 /// safe: all workspace is allocated by the constructor.
 class PlanarArm final : public RobotModel {
  public:
-  /// Validates and precomputes P and ρ. Throws std::invalid_argument with validate()'s message.
+  /// Validates, adds the payload to the last link and precomputes P and ρ. Throws
+  /// std::invalid_argument with validate()'s message.
   explicit PlanarArm(const PlanarArmParams& params);
 
   std::string name() const override;  ///< params.model_name, or "planar_arm(n)"
   std::unique_ptr<RobotModel> clone() const override;
   const PlanarArmParams& params() const noexcept { return params_; }
+  /// The links' masses m_k [kg], centres l_c,k [m] and inertias I_k [kg·m²] the dynamics use: the
+  /// parameters' with their defaults filled in and the payload in the last link.
+  const Vector& link_masses() const noexcept { return masses_; }
+  const Vector& link_com() const noexcept { return lc_; }
+  const Vector& link_inertia() const noexcept { return inertia_; }
 
   void mass_matrix(const Vector& q, Eigen::Ref<Matrix> M) override;
   void coriolis_matrix(const Vector& q, const Vector& qdot, Eigen::Ref<Matrix> C) override;
@@ -95,7 +115,7 @@ class PlanarArm final : public RobotModel {
 
   PlanarArmParams params_;
   Eigen::Index n_;
-  Vector lc_, inertia_, armature_;
+  Vector masses_, lc_, inertia_, armature_;
   Matrix P_;    // P_ab = Σ_{k≥max(a,b)} m_k r_ka r_kb [kg·m²]
   Vector rho_;  // ρ_a = Σ_{k≥a} m_k r_ka [kg·m]
   Eigen::Vector2d ghat_;
