@@ -69,6 +69,12 @@ if(TARGET robosmc_cli)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)
   robosmc_cli_test(list 0 "computed_torque.*basics/planar2" list)
   robosmc_cli_test(list_type 0 "kp +100 +N m/rad +> 0.*gravity_compensation +false" list pd)
+  robosmc_cli_test(list_mujoco_payload 0
+                   "payload_mass +0 +kg +>= 0.*payload_offset +\\[0, 0, 0\\] +m +3 numbers.*payload_inertia +0 +kg m\\^2"
+                   list mujoco)
+  robosmc_cli_test(list_planar_arm_payload 0
+                   "payload_mass +0 +kg.*payload_offset +\\[0, 0, 0\\] +m .*y must be 0.*payload_inertia +0"
+                   list planar_arm)
   robosmc_cli_test(list_unknown_type_exits_2 2 "no controller or plant type 'pdd' \\(known: zero_torque, pd" list pdd)
   robosmc_cli_test(version 0 "0\\.1\\.0" --version)
 endif()

@@ -1,6 +1,7 @@
 #include "app/scenario/registry.hpp"
 
 #include "app/scenario/keys.hpp"
+#include "app/scenario/payload_keys.hpp"
 
 #include <filesystem>
 
@@ -61,6 +62,9 @@ const std::vector<Key<PlanarArmParams>>& planar_arm_keys() {
       joint_key("q_min", &P::q_min, "rad", "< q_max; given with q_max", "none (-inf)"),
       joint_key("q_max", &P::q_max, "rad", "> q_min; given with q_min", "none (+inf)"),
       joint_key("torque_limit", &P::torque_limit, "N m", "> 0", ".inf"),
+      payload_mass_key(&P::payload),
+      payload_offset_key(&P::payload, PayloadFrame::planar),
+      payload_inertia_key(&P::payload, PayloadFrame::planar),
   };
   return keys;
 }
@@ -80,6 +84,7 @@ struct MujocoPlantKeys {
   std::string file;
   MujocoModelOptions options;
   Vector torque_limit;
+  Payload payload;  ///< attached after loading, so that its errors name its key
 };
 
 const std::vector<Key<MujocoPlantKeys>>& mujoco_keys() {
@@ -97,6 +102,9 @@ const std::vector<Key<MujocoPlantKeys>>& mujoco_keys() {
              },
              [](const P& p) { return p.options.ee_body.empty() ? "none" : p.options.ee_body; }},
       joint_key("torque_limit", &P::torque_limit, "N m", "> 0", "the model's actuator limits"),
+      payload_mass_key(&P::payload),
+      payload_offset_key(&P::payload, PayloadFrame::mujoco),
+      payload_inertia_key(&P::payload, PayloadFrame::mujoco),
   };
   return keys;
 }
@@ -110,6 +118,7 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
     else
       key.read(node, k, 0);
   }
+  if (auto err = k.payload.validate()) node.fail(*err);
   const std::string file = resolve(k.file, base_dir);
   std::unique_ptr<MujocoModel> model;
   try {
@@ -122,6 +131,7 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
     if (auto err = require_positive("torque_limit", k.torque_limit)) node.fail(*err);
     if (auto err = model->set_torque_limit(k.torque_limit)) node.fail(*err);
   }
+  if (auto err = model->attach_payload(k.payload)) node.fail(*err);
   return model;
 }
 

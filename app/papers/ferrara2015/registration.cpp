@@ -2,6 +2,7 @@
 // controllers and reproduction this paper adds to the tool.
 #include "app/papers/ferrara2015/ferrara2015.hpp"
 #include "app/scenario/keys.hpp"
+#include "app/scenario/payload_keys.hpp"
 #include "robosmc/control/inner_loop.hpp"
 #include "robosmc/control/suboptimal.hpp"
 #include "robosmc/model/comau_smart3.hpp"
@@ -14,6 +15,7 @@ namespace {
 struct ComauKeys {
   ComauSmart3Params arm;
   Vector torque_limit;
+  Payload payload;  ///< the arm's, ComauSmart3Params::payload
 };
 
 const std::vector<Key<ComauKeys>>& comau_keys() {
@@ -39,6 +41,9 @@ const std::vector<Key<ComauKeys>>& comau_keys() {
              },
              [](const P& p) { return key_text(p.arm.gravity); }},
       joint_key("torque_limit", &P::torque_limit, "N m", "> 0"),
+      payload_mass_key(&P::payload),
+      payload_offset_key(&P::payload, PayloadFrame::planar),
+      payload_inertia_key(&P::payload, PayloadFrame::planar),
   };
   return keys;
 }
@@ -46,6 +51,7 @@ const std::vector<Key<ComauKeys>>& comau_keys() {
 std::unique_ptr<RobotModel> comau_smart3(const YamlNode& node, const std::string&) {
   ComauKeys k;
   read_keys(node, comau_keys(), k, 3);
+  k.arm.payload = k.payload;
   PlanarArmParams arm = comau_smart3_params(k.arm);
   arm.torque_limit = k.torque_limit;
   if (auto err = arm.validate()) node.fail(*err);
