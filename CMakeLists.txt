@@ -6,6 +6,7 @@ option(ROBOSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(ROBOSMC_BUILD_APP "Build the robosmc command-line tool" ON)
 option(ROBOSMC_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
+option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +29,12 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
+if(ROBOSMC_MPI)
+  # the campaign room's MPI backend (app/campaign/mpi_runner.cpp) and its test's mpiexec; the C
+  # bindings (called from C++), found by FindMPI with the C compiler
+  enable_language(C)
+  find_package(MPI REQUIRED COMPONENTS C)
+endif()
 
 # warnings for project targets only (never for third-party headers). -Wno-restrict: GCC 12 reports
 # false positives inside std::string's operator+ at -O2 (GCC bug 105329).

@@ -41,6 +41,14 @@ find_package(SQLite3 REQUIRED)
 robosmc_app_room(campaign)
 target_link_libraries(robosmc_app_campaign PUBLIC robosmc_app_output PRIVATE SQLite::SQLite3
                       Threads::Threads)
+# ROBOSMC_MPI: `mpirun -np K robosmc campaign` spreads the runs over the ranks. Only
+# app/campaign/mpi_runner.cpp reads the definition (it has the MPI code and, without it, the stub
+# that says so); no header changes with it.
+if(ROBOSMC_MPI)
+  target_link_libraries(robosmc_app_campaign PRIVATE MPI::MPI_C)
+  set_source_files_properties(campaign/mpi_runner.cpp PROPERTIES COMPILE_DEFINITIONS
+                              ROBOSMC_WITH_MPI=1)
+endif()
 
 robosmc_app_room(report)
 target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)

@@ -10,6 +10,7 @@ ROBOSMC_PACKAGES=(
   nlohmann-json3-dev   # summary.json
   libssl-dev           # SHA-256 of scenario files in the manifest
   libsqlite3-dev       # campaign records (robosmc campaign)
+  libopenmpi-dev openmpi-bin  # campaigns across machines: mpirun robosmc campaign (ROBOSMC_MPI)
   libgtest-dev         # tests
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures (robosmc plot, robosmc report)

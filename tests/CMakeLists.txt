@@ -22,6 +22,7 @@ endif()
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
+list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -33,6 +34,21 @@ foreach(src ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
+# serial campaign (records digest and summary.json), --resume and bad input under mpiexec; without
+# it, the stub's message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
+if(TARGET robosmc_cli)
+  add_executable(mpi_runner_test app/campaign/mpi_runner_test.cpp)
+  target_link_libraries(mpi_runner_test PRIVATE robosmc_app robosmc_test_support GTest::gtest_main
+                        robosmc_warnings)
+  add_dependencies(mpi_runner_test robosmc_cli)
+  if(ROBOSMC_MPI)
+    target_compile_definitions(mpi_runner_test PRIVATE ROBOSMC_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+  add_test(NAME campaign.mpi_runner COMMAND mpi_runner_test)
+  set_tests_properties(campaign.mpi_runner PROPERTIES TIMEOUT 600 ENVIRONMENT
+                       "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
 
 # The installed package, consumed by an outside project (tests/packaging).
 add_test(NAME packaging.find_package

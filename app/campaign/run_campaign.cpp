@@ -16,7 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/campaign/campaign_summary.hpp"
-#include "app/campaign/progress.hpp"
+#include "app/campaign/mpi_runner.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/output/run_scenario.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -93,15 +93,6 @@ RunRecord plan_record(const RunPlan& plan) {
     r.dimensions.push_back(d);
   }
   return r;
-}
-
-// The runs to do: the shard's, less those with a record.
-std::vector<std::uint64_t> todo(const Campaign& c, const std::vector<bool>& done,
-                                const std::optional<Shard>& shard) {
-  std::vector<std::uint64_t> out;
-  for (std::uint64_t i = 0; i < c.runs(); ++i)
-    if ((!shard || i % shard->count == shard->index) && !done[i]) out.push_back(i);
-  return out;
 }
 
 // Runs `runs` on `jobs` workers; the calling thread writes each finished record. The queue is
@@ -260,52 +251,81 @@ RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& pl
   return record;
 }
 
+CheckedCampaign check_campaign(const Registry& registry, const CampaignOptions& o) {
+  CheckedCampaign out;
+  if (!o.shard.empty()) out.shard = parse_shard(o.shard);
+  out.campaign = load_campaign(o.file, registry, o.draws);
+  if (o.jobs < 1) throw ScenarioError("--jobs " + std::to_string(o.jobs) + ": expected at least 1");
+  if (o.only && *o.only >= out.campaign.runs())
+    throw ScenarioError("--only " + std::to_string(*o.only) + ": the campaign has runs 0 to " +
+                        std::to_string(out.campaign.runs() - 1));
+  if (o.out_dir.empty()) throw ScenarioError("--out: expected a folder");
+  return out;
+}
+
+CampaignRecords open_campaign_records(const CampaignOptions& o, const Campaign& c) {
+  const std::string db = o.out_dir + "/campaign.sqlite";
+  if (!o.resume && std::filesystem::exists(db))
+    throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
+  if (o.resume && !std::filesystem::exists(db))
+    throw RecordsError(db + ": nothing to resume (no campaign database here)");
+  std::filesystem::create_directories(o.out_dir);
+  const auto mode = o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create;
+  return CampaignRecords(db, mode, &c);
+}
+
+std::vector<std::uint64_t> runs_to_do(const Campaign& c, const std::vector<bool>& done,
+                                      const std::optional<Shard>& shard) {
+  std::vector<std::uint64_t> out;
+  for (std::uint64_t i = 0; i < c.runs(); ++i)
+    if ((!shard || i % shard->count == shard->index) && !done[i]) out.push_back(i);
+  return out;
+}
+
+Progress campaign_progress(std::uint64_t runs, bool quiet, std::ostream& err) {
+  return Progress(runs, quiet ? Progress::Style::none
+                        : isatty(fileno(stderr)) ? Progress::Style::bar
+                                                 : Progress::Style::lines,
+                  err);
+}
+
+void finish_campaign(const CampaignRecords& records, const CampaignOptions& o, std::ostream& out) {
+  const nlohmann::ordered_json summary = campaign_statistics(records);
+  write_file_atomic(o.out_dir + "/summary.json", summary.dump(2) + "\n");
+  if (!o.quiet) {
+    print_campaign_table(summary, out);
+    out << "records in " << o.out_dir << "/campaign.sqlite, statistics in " << o.out_dir
+        << "/summary.json\n";
+  }
+}
+
 int run_campaign(const Registry& registry, const CampaignOptions& o, std::ostream& out,
                  std::ostream& err) {
-  Campaign c;
-  std::optional<Shard> shard;
+  if (mpi_launch().size > 1) return run_campaign_mpi(registry, o, out, err);
+  CheckedCampaign checked;
   try {
-    if (!o.shard.empty()) shard = parse_shard(o.shard);
-    c = load_campaign(o.file, registry, o.draws);
-    if (o.jobs < 1) throw ScenarioError("--jobs " + std::to_string(o.jobs) + ": expected at least 1");
-    if (o.only && *o.only >= c.runs())
-      throw ScenarioError("--only " + std::to_string(*o.only) + ": the campaign has runs 0 to " +
-                          std::to_string(c.runs() - 1));
-    if (o.out_dir.empty()) throw ScenarioError("--out: expected a folder");
+    checked = check_campaign(registry, o);
   } catch (const ScenarioError& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
+  const Campaign& c = checked.campaign;
   if (o.only) return run_only(c, registry, o, out, err);
 
-  const std::string db = o.out_dir + "/campaign.sqlite";
   std::optional<CampaignRecords> records;
   try {
-    if (!o.resume && std::filesystem::exists(db))
-      throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
-    if (o.resume && !std::filesystem::exists(db))
-      throw RecordsError(db + ": nothing to resume (no campaign database here)");
-    std::filesystem::create_directories(o.out_dir);
-    records.emplace(db, o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create, &c);
+    records.emplace(open_campaign_records(o, c));
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
-  const std::vector<std::uint64_t> runs = todo(c, records->done(), shard);
-  Progress progress(runs.size(), o.quiet ? Progress::Style::none
-                                         : isatty(fileno(stderr)) ? Progress::Style::bar
-                                                                  : Progress::Style::lines,
-                    err);
+  const std::vector<std::uint64_t> runs = runs_to_do(c, records->done(), checked.shard);
+  Progress progress = campaign_progress(runs.size(), o.quiet, err);
   try {
     const std::string execution = records->begin_execution(o.jobs);
     execute(c, registry, runs, o.jobs, *records, execution, progress);
     progress.finish();
-    const nlohmann::ordered_json summary = campaign_statistics(*records);
-    write_file_atomic(o.out_dir + "/summary.json", summary.dump(2) + "\n");
-    if (!o.quiet) {
-      print_campaign_table(summary, out);
-      out << "records in " << db << ", statistics in " << o.out_dir << "/summary.json\n";
-    }
+    finish_campaign(*records, o, out);
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitFailure;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/campaign/mpi_runner.hpp"
 #include "app/campaign/run_campaign.hpp"
 #include "app/cli/commands.hpp"
 #include "app/papers/catalog.hpp"
@@ -16,7 +17,8 @@ void add_campaign_command(CLI::App& cli, int& exit_code) {
       "campaign", "Run a scenario many times (grid and random draws, faults) with statistics");
   cmd->add_option("campaign", opts->file, "Campaign file (YAML; docs/campaigns.md)");
   cmd->add_option("--out", opts->out_dir, "Folder of campaign.sqlite and summary.json");
-  cmd->add_option("--jobs", opts->jobs, "Runs in parallel (threads)")->default_val(1);
+  cmd->add_option("--jobs", opts->jobs, "Runs in parallel (threads; under mpirun: 1 per process)")
+      ->default_val(1);
   cmd->add_flag("--resume", opts->resume, "Continue the campaign in --out: run the missing runs");
   cmd->add_option("--draws", opts->draws, "Replace the file's number of draws (a quick look)");
   auto* only_option =
@@ -37,7 +39,8 @@ void add_campaign_command(CLI::App& cli, int& exit_code) {
   cmd->callback([=, &exit_code] {
     if (merge->parsed()) return;
     if (opts->file.empty() || opts->out_dir.empty()) {
-      std::cerr << "robosmc: campaign: expected a campaign file and --out DIR\n";
+      if (mpi_launch().rank == 0)  // under mpirun, one message
+        std::cerr << "robosmc: campaign: expected a campaign file and --out DIR\n";
       exit_code = kExitBadInput;
       return;
     }

@@ -1,7 +1,9 @@
 // robosmc command-line tool: see DESIGN.md's command-line contract and `robosmc --help`.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <sstream>
 
+#include "app/campaign/mpi_runner.hpp"
 #include "app/cli/commands.hpp"
 #include "robosmc/version.hpp"
 
@@ -23,7 +25,10 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int status = cli.exit(e);
+    // under mpirun every process parses the same line: rank 0 alone says what is wrong
+    std::ostringstream silent;
+    const int status =
+        robosmc::app::mpi_launch().rank == 0 ? cli.exit(e) : cli.exit(e, silent, silent);
     return status == 0 ? 0 : robosmc::app::kExitBadInput;
   } catch (const std::exception& e) {  // e.g. no bundled data: one message, not an abort
     std::cerr << "robosmc: " << e.what() << '\n';
