@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// `mpirun -np K robosmc campaign FILE --out DIR [--resume] [--shard i/N]`: the campaign's runs
-/// spread over K processes, on one machine or many (docs/campaigns.md, "Across machines"). Rank 0 owns the
-/// database and hands out one run at a time to whichever rank asks (runs differ in cost, so no
-/// fixed split), computes runs itself on a second thread, writes every record as the threads
+/// spread over K processes, on one machine or many (docs/campaigns.md, "Across machines"). Rank 0
+/// owns the database and hands out one run at a time to whichever rank asks (runs differ in cost,
+/// so no fixed split), computes runs itself on a second thread, writes every record as the threads
 /// path does, then the statistics; the records and summary.json are those of the serial
 /// campaign, bit for bit.
 ///
