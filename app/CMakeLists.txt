@@ -58,7 +58,7 @@ target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_report robosmc_app_c
                       robosmc_app_output robosmc_app_scenario)
 
 robosmc_app_room(bench)
-target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco)
+target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco SQLite::SQLite3)
 
 robosmc_app_room(cli)
 target_link_libraries(robosmc_app_cli PUBLIC robosmc_app_papers robosmc_app_bench CLI11::CLI11)

@@ -1,5 +1,6 @@
 #include "app/bench/campaign_bench.hpp"
 
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -46,6 +47,21 @@ bool reset_peak_rss() {
   return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5");
 }
 
+// the sum of an execution's timings (scenario building and simulation of every run) [s]
+double timed_seconds(const std::string& db) {
+  sqlite3* h = nullptr;
+  double sum = -1.0;
+  sqlite3_stmt* q = nullptr;
+  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK &&
+      sqlite3_prepare_v2(h, "SELECT SUM(seconds) FROM timings", -1, &q, nullptr) == SQLITE_OK &&
+      sqlite3_step(q) == SQLITE_ROW)
+    sum = sqlite3_column_double(q, 0);
+  sqlite3_finalize(q);
+  sqlite3_close(h);
+  if (!(sum > 0.0)) throw std::runtime_error("cannot read the timings of " + db);
+  return sum;
+}
+
 double campaign_seconds(const std::string& file, const std::string& out_dir, int jobs) {
   CampaignOptions o;
   o.file = file;
@@ -79,13 +95,10 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
     const std::string file = (dir / "speed.yaml").string();
     std::ofstream(file) << campaign_text(scenario, runs, 4.0);
 
-    // the runs alone, serially: load, simulate, record
-    const Campaign c = load_campaign(file, registry());
-    const auto start = Clock::now();
-    for (std::uint64_t i = 0; i < c.runs(); ++i) (void)run_one(c, registry(), plan_run(c, i));
-    const double runs_s = std::chrono::duration<double>(Clock::now() - start).count();
     const double serial_s = campaign_seconds(file, (dir / "serial").string(), 1);
     const double parallel_s = campaign_seconds(file, (dir / "parallel").string(), 2);
+    // the runs' own wall clock in the serial execution: building each scenario and simulating it
+    const double runs_s = timed_seconds((dir / "serial" / "campaign.sqlite").string());
     const double speedup = serial_s / parallel_s, own = (serial_s - runs_s) / runs_s;
 
     // memory: the same short runs, 10 and 10^4 of them
@@ -102,7 +115,7 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
     const double growth = static_cast<double>(large_kb - small_kb) / static_cast<double>(small_kb);
 
     result = {{"runs", runs},
-              {"runs_alone_s", runs_s},
+              {"runs_own_s", runs_s},
               {"jobs1_s", serial_s},
               {"jobs2_s", parallel_s},
               {"speedup", speedup},
@@ -118,7 +131,8 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
         << "  --jobs 1 " << fixed(serial_s, 2) << " s, --jobs 2 " << fixed(parallel_s, 2)
         << " s: speed-up " << fixed(speedup, 2) << " (target >= " << kSpeedupTarget << ": "
         << (speedup >= kSpeedupTarget ? "met" : "NOT met") << ")\n"
-        << "  the runs alone " << fixed(runs_s, 2) << " s: the campaign's own cost "
+        << "  the runs' own time " << fixed(runs_s, 2) << " s of the --jobs 1 campaign's "
+        << fixed(serial_s, 2) << " s: its own cost "
         << fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget
         << " %: " << (own <= kOwnCostTarget ? "met" : "NOT met") << ")\n"
         << "  peak RSS: 10 runs " << fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, "

@@ -118,7 +118,8 @@ std::string record_to_json(const RunRecord& r) {
                   {"message", text(r.message)},
                   {"parameters", text(r.parameters)},
                   {"dimensions", std::move(dims)},
-                  {"controllers", std::move(controllers)}};
+                  {"controllers", std::move(controllers)},
+                  {"load_seconds", number(r.load_seconds)}};
   return j.dump();
 }
 
@@ -133,6 +134,7 @@ RunRecord record_from_json(const std::string& s) {
     r.status = text_of(j.at("status"), "status");
     r.message = text_of(j.at("message"), "message");
     r.parameters = text_of(j.at("parameters"), "parameters");
+    r.load_seconds = number_of(j.at("load_seconds"), "load_seconds");
     for (const json& d : j.at("dimensions")) {
       if (!d.is_array() || d.size() != 3) malformed("a dimension: expected [key, label, value]");
       r.dimensions.push_back({text_of(d[0], "a dimension's key"),

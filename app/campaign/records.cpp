@@ -278,6 +278,8 @@ void CampaignRecords::write(const RunRecord& r, const std::string& execution) {
       if (!execution.empty())
         timing.bind(1, execution).bind(2, r.run).bind(3, cr.controller).bind(4, cr.seconds).run();
     }
+    if (!execution.empty())
+      timing.bind(1, execution).bind(2, r.run).bind(3, std::string("(load)")).bind(4, r.load_seconds).run();
     // the controllers, in the campaign's order, known from the first record with any
     if (!r.controllers.empty() && meta("controllers").empty()) {
       std::string names;
@@ -435,7 +437,9 @@ std::optional<RunRecord> CampaignRecords::record(std::uint64_t run) const {
 }
 
 std::string CampaignRecords::digest() const {
-  // every record column in a fixed order: text as text, numbers by their bits
+  // every record column in a fixed order: text as text, numbers by their bits, hashed as it is
+  // read (never the whole database in memory)
+  Sha256 hash;
   std::string bytes;
   const char* queries[] = {
       "SELECT run, grid_point, draw, seed, status, message, parameters FROM runs ORDER BY run",
@@ -459,9 +463,14 @@ std::string CampaignRecords::digest() const {
         }
       }
       bytes += '\x1e';
+      if (bytes.size() > 65536) {
+        hash.add(bytes);
+        bytes.clear();
+      }
     }
   }
-  return sha256_hex(bytes);
+  hash.add(bytes);
+  return hash.hex();
 }
 
 std::uint64_t CampaignRecords::merge_from(const CampaignRecords& shard) {

@@ -13,7 +13,8 @@
 ///   metrics(run, controller, metric, joint, value)  joint 0 = the run's aggregate (NULL = NaN)
 ///   executions(execution, started, host, jobs, git_commit)  and
 ///   timings(execution, run, controller, seconds)   wall-clock times, apart from the records, so
-///                                                   two executions' records compare equal
+///                                                   two executions' records compare equal (the
+///                                                   scenario's building as controller "(load)")
 ///
 /// Nothing of a run but its record is kept in memory; reads go one metric at a time.
 
@@ -57,6 +58,8 @@ struct RunRecord {
   std::string parameters;  ///< JSON, as RunPlan::parameters
   std::vector<DimensionValue> dimensions;
   std::vector<ControllerRecord> controllers;
+  double load_seconds = 0.0;  ///< wall clock of building the run's scenario (goes to `timings`
+                              ///< as controller "(load)")
 };
 
 /// A database error (cannot open, a disk error, a file of another campaign): the message names

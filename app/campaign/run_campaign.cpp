@@ -239,6 +239,7 @@ Shard parse_shard(const std::string& text) {
 RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& plan) {
   RunRecord record = plan_record(plan);
   Scenario sc;
+  const auto load_start = Clock::now();
   try {
     sc = load_scenario_text(plan.scenario, c.scenario_file, registry, {{}, c.controllers});
   } catch (const ScenarioError& e) {
@@ -246,6 +247,7 @@ RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& pl
     record.message = e.what();
     return record;
   }
+  record.load_seconds = std::chrono::duration<double>(Clock::now() - load_start).count();
   for (auto& [name, controller] : sc.controllers) {
     const auto start = Clock::now();
     try {

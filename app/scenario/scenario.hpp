@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/scenario/registry.hpp"
@@ -67,5 +68,20 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
 
 /// Hex SHA-256 of a byte string.
 std::string sha256_hex(const std::string& bytes);
+
+/// SHA-256 of bytes given piece by piece (a digest of more than fits in memory at once).
+class Sha256 {
+ public:
+  Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
+  void add(std::string_view bytes);
+  /// The hex digest of everything added; ends the hash.
+  std::string hex();
+
+ private:
+  void* context_;  // EVP_MD_CTX, kept out of this header
+};
 
 }  // namespace robosmc::app
