@@ -14,7 +14,7 @@ cmake --build "$build" -j"$(nproc)"
 
 robosmc="$build/app/robosmc"
 status=0
-"$robosmc" reproduce all --out out/reproduce || status=1
+"$robosmc" reproduce all --out out/reproduce --jobs "$(nproc)" || status=1
 for scenario in scenarios/basics/*.yaml; do
   echo
   "$robosmc" run "$scenario" || status=1

@@ -1,28 +1,39 @@
-// `robosmc reproduce PAPER [--out DIR]`: PAPER is one of the registered reproductions or `all`.
+// `robosmc reproduce PAPER [--out DIR] [--jobs N] [--draws N]`: PAPER is one of the registered
+// reproductions or `all`.
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "app/cli/commands.hpp"
 #include "app/papers/catalog.hpp"
 
 namespace robosmc::app {
 
-int reproduce(const std::string& paper, const std::string& out_root, std::ostream& out,
+int reproduce(const std::string& paper, const ReproduceOptions& options, std::ostream& out,
               std::ostream& err) {
+  if (options.jobs < 1) {
+    err << "robosmc reproduce: --jobs " << options.jobs << ": expected at least 1\n";
+    return kExitBadInput;
+  }
   const auto& papers = reproductions();
   std::string known;
   for (const auto& p : papers) known += (known.empty() ? "" : ", ") + p.paper;
+  auto for_paper = [&options](const Reproduction& p) {
+    ReproduceOptions o = options;
+    o.out_dir = (std::filesystem::path(options.out_dir) / p.paper).string();
+    return o;
+  };
   if (paper != "all") {
     for (const auto& p : papers)
-      if (p.paper == paper) return p.run((std::filesystem::path(out_root) / p.paper).string(), out, err);
-    err << "robosmc reproduce: unknown paper '" << paper << "' (known: "
-        << (known.empty() ? "none yet" : known + ", all") << ")\n";
+      if (p.paper == paper) return p.run(for_paper(p), out, err);
+    err << "robosmc reproduce: unknown paper '" << paper
+        << "' (known: " << (known.empty() ? "none yet" : known + ", all") << ")\n";
     return kExitBadInput;
   }
   int status = kExitOk;
   for (const auto& p : papers) {
     out << "==== " << p.paper << ": " << p.description << " ====\n";
-    const int s = p.run((std::filesystem::path(out_root) / p.paper).string(), out, err);
+    const int s = p.run(for_paper(p), out, err);
     if (s != kExitOk) status = s;
     out << '\n';
   }
@@ -31,13 +42,19 @@ int reproduce(const std::string& paper, const std::string& out_root, std::ostrea
 
 void add_reproduce_command(CLI::App& cli, int& exit_code) {
   auto paper = std::make_shared<std::string>();
-  auto out_dir = std::make_shared<std::string>("out/reproduce");
+  auto options = std::make_shared<ReproduceOptions>();
+  options->out_dir = "out/reproduce";
   auto* cmd = cli.add_subcommand(
-      "reproduce", "Run a paper's bundled scenarios and print its table beside ours, with verdicts");
+      "reproduce",
+      "Run a paper's bundled scenarios and print its table beside ours, with verdicts: for one "
+      "run, then over the paper's bundled ensemble (scenarios/campaigns/)");
   cmd->add_option("paper", *paper, "wang2020, galicki2015, ferrara2015 or all")->required();
-  cmd->add_option("--out", *out_dir, "Output folder (default out/reproduce/<paper>/)");
-  cmd->callback([paper, out_dir, &exit_code] {
-    exit_code = reproduce(*paper, *out_dir, std::cout, std::cerr);
+  cmd->add_option("--out", options->out_dir, "Output folder (default out/reproduce/<paper>/)");
+  cmd->add_option("--jobs", options->jobs, "Ensemble runs in parallel (threads)")->default_val(1);
+  cmd->add_option("--draws", options->draws,
+                  "Draws of each ensemble (default: the campaign file's; fewer = a quick look)");
+  cmd->callback([paper, options, &exit_code] {
+    exit_code = reproduce(*paper, *options, std::cout, std::cerr);
   });
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/papers/ensemble.hpp"
 #include "app/scenario/registry.hpp"
 
 namespace robosmc::app {
@@ -18,11 +19,12 @@ namespace robosmc::app {
 const Registry& registry();
 
 /// `robosmc reproduce PAPER`: runs the paper's bundled scenarios, prints its table with our numbers
-/// beside the published ones and a verdict per claim. Returns an exit status.
+/// beside the published ones and a verdict per claim, first for one run and then over the paper's
+/// bundled ensemble (scenarios/campaigns/, app/papers/ensemble.hpp). Returns an exit status.
 struct Reproduction {
   std::string paper;  ///< e.g. "wang2020"
   std::string description;
-  std::function<int(const std::string& out_dir, std::ostream& out, std::ostream& err)> run;
+  std::function<int(const ReproduceOptions& options, std::ostream& out, std::ostream& err)> run;
 };
 const std::vector<Reproduction>& reproductions();
 

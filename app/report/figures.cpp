@@ -124,11 +124,13 @@ std::string multiplot(const Plan& p, const std::string& scenario, double duratio
 std::vector<std::string> output_folders(const std::string& root) {
   std::vector<std::string> found;
   if (!fs::is_directory(root)) return found;
-  if (fs::exists(fs::path(root) / "summary.json")) found.push_back(fs::path(root).string());
+  auto is_output = [](const fs::path& dir) {
+    return fs::exists(dir / "summary.json") && !fs::exists(dir / "campaign.sqlite");
+  };
+  if (is_output(root)) found.push_back(fs::path(root).string());
   std::vector<std::string> below;
   for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_directory() && fs::exists(entry.path() / "summary.json"))
-      below.push_back(entry.path().string());
+    if (entry.is_directory() && is_output(entry.path())) below.push_back(entry.path().string());
   std::sort(below.begin(), below.end());
   found.insert(found.end(), below.begin(), below.end());
   return found;

@@ -44,7 +44,8 @@ struct Figure {
 };
 
 /// The output folders at or under `root` (a folder with a summary.json), sorted by path;
-/// `root` itself first when it is one.
+/// `root` itself first when it is one. A campaign's folder (its summary.json is the campaign's
+/// statistics, beside campaign.sqlite) is not an output folder and is left out.
 std::vector<std::string> output_folders(const std::string& root);
 
 /// The figures one output folder would get, without drawing them (reads only CSV headers).

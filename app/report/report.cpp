@@ -129,6 +129,22 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
   os << "</tbody></table>\n";
 }
 
+// `robosmc reproduce`'s verdicts over its ensemble (summary.json "ensemble",
+// app/papers/ensemble.hpp)
+void ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
+  const nlohmann::json& e = s["ensemble"];
+  os << "<h3>Claims over the ensemble</h3>\n<p>" << escape(text(e.value("draws", nlohmann::json())))
+     << " draws of <code>" << escape(e.value("campaign", std::string())) << "</code> ("
+     << escape(e.value("varied", std::string())) << "; records in <code>"
+     << escape(e.value("folder", std::string()))
+     << "</code>): the share of draws in which each claim holds, with its Wilson "
+     << escape(text(e.value("confidence_level", nlohmann::json()))) << " interval.</p>\n<ul>\n";
+  for (const auto& c : e.value("claims", nlohmann::json::array()))
+    os << "<li>" << escape(c.value("claim", std::string())) << ": "
+       << escape(c.value("text", std::string())) << "</li>\n";
+  os << "</ul>\n";
+}
+
 // `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
 void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ostream& os) {
   os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape(folder)
@@ -231,6 +247,7 @@ std::string write_report(const std::string& dir) {
       os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
     os << "<h3>Summary</h3>\n";
     summary_table(s, os);
+    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
     os << "<h3>Scenario and software</h3>\n";
     manifest_table(s, os);
     const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";

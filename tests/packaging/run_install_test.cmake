@@ -2,7 +2,8 @@
 # temporary prefix, copies the prefix elsewhere (a moved install: nothing may point back into the
 # build or the prefix it was installed to), and runs the copy's robosmc: `list` must name the
 # copy's own scenarios folder, `run` a bundled scenario and `reproduce ferrara2015` must succeed
-# and read their scenarios from the copy.
+# and read their scenarios from the copy (its ensemble, the bundled campaign file, cut to 3 draws to
+# keep the test short).
 file(REMOVE_RECURSE ${WORK})
 function(step)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -32,8 +33,11 @@ step(${robosmc} run ${data}/scenarios/basics/planar2_pd_vs_computed_torque.yaml 
 file(READ ${WORK}/run/scenario.yaml copy)
 expect("${copy}" "${data}/scenarios/basics/planar2_pd_vs_computed_torque.yaml" "run's scenario copy")
 
-step(${robosmc} reproduce ferrara2015 --out ${WORK}/reproduce)
+step(${robosmc} reproduce ferrara2015 --out ${WORK}/reproduce --draws 3 --jobs 2)
 expect("${out}" "Table III" "reproduce ferrara2015 prints Table III")
+expect("${out}" "${data}/scenarios/campaigns/ferrara2015_table3_ensemble.yaml"
+       "reproduce ferrara2015 runs the installed campaign file")
+expect("${out}" "SSOSM < PD: holds in " "reproduce ferrara2015 states the claims over its ensemble")
 file(GLOB_RECURSE copies ${WORK}/reproduce/*/scenario.yaml)
 list(LENGTH copies n)
 if(n EQUAL 0)

@@ -1,7 +1,10 @@
 // `robosmc reproduce ferrara2015`: ‖e‖_RMS (43) of PD, SSOSM and ISSOSM on the COMAU stand-in over
 // ten noise seeds, for Table I and Table II gains, held and band-limited noise and the three ṡ(t0)
 // choices of ISSOSM, beside Table III; the ordering verdict; per-joint RMS, end-effector path
-// error, torque chattering; the mechanism numbers of docs/ferrara2015.md.
+// error, torque chattering; the mechanism numbers of docs/ferrara2015.md; and Table III's ordering
+// over an ensemble of 200 noise seeds (the claims draw by draw).
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,9 +23,11 @@
 #include "app/papers/catalog.hpp"
 #include "app/papers/ferrara2015/ferrara2015.hpp"
 #include "app/scenario/bundled_data.hpp"
+#include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
 #include "robosmc/control/suboptimal.hpp"
 #include "robosmc/model/comau_smart3.hpp"
+#include "robosmc/stats/ensemble.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -182,9 +187,108 @@ void print_table(const std::string& title, const std::map<std::string, Stats>& s
   out << "\n";
 }
 
+nlohmann::json interval_json(const stats::Interval& i) {
+  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return nlohmann::json::array({n(i.low), n(i.high)});
+}
+
 }  // namespace
 
-int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
+int ensemble_ferrara2015(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
+                         nlohmann::json* record) {
+  out << "\nTable III over an ensemble (" << options.campaign_file
+      << "):\n  Table II gains (the experiments'), held uniform noise; mean [95 % CI] over the "
+         "draws (bootstrap of the mean)\n";
+  int status = kExitOk;
+  const std::optional<Ensemble> ens = run_ensemble(options, "  ", out, err, status);
+  if (!ens) return status;
+  const Ensemble& e = *ens;
+  const double level = e.bootstrap.level;
+  std::map<std::string, std::vector<double>> rms;
+  std::vector<std::vector<std::string>> rows;
+  nlohmann::json table_json = nlohmann::json::array();
+  const auto controllers = e.records.controllers();
+  for (const auto& [name, table3] : kTable3) {
+    if (std::find(controllers.begin(), controllers.end(), name) == controllers.end()) continue;
+    rms[name] = e.values(name, "rms_norm", 0);
+    const std::vector<double> chattering = e.values(name, "chattering", 0);
+    const std::vector<std::string> st = e.records.statuses(name);
+    const auto failed = static_cast<std::size_t>(
+        std::count_if(st.begin(), st.end(), [](const std::string& x) { return x != "ok"; }));
+    const stats::Proportion failures = stats::wilson(failed, st.size(), level);
+    rows.push_back({name, e.estimate(rms[name]), format_general(table3, 4), e.estimate(chattering),
+                    stats::format_share(failures)});
+    const stats::Summary s = stats::summarize(rms[name], e.bootstrap);
+    table_json.push_back({{"controller", name},
+                          {"rms_norm_mean", std::isfinite(s.mean) ? nlohmann::json(s.mean)
+                                                                  : nlohmann::json(nullptr)},
+                          {"rms_norm_mean_ci", interval_json(s.mean_ci)},
+                          {"table3", table3},
+                          {"failed", failed}});
+  }
+  std::vector<Column> columns = {{"controller", 13},
+                                 {"||e||_RMS rad", 0},
+                                 {"Table III", 11},
+                                 {"chattering N·m/s", 0},
+                                 {"failed runs"}};
+  for (std::size_t i : {1, 3}) {  // as wide as the widest mean [CI]
+    columns[i].width = columns[i].header.size() + 2;
+    for (const auto& r : rows) columns[i].width = std::max(columns[i].width, r[i].size() + 2);
+  }
+  const Table table(columns, "  ");
+  table.header(out);
+  for (const auto& r : rows) table.row(out, r);
+  out << "  claims, as the share of the " << e.draws()
+      << " draws in which each holds [Wilson 95 % CI]; paired by draw: the mean\n"
+         "  difference of ||e||_RMS [95 % bootstrap CI]\n";
+  nlohmann::json claims = nlohmann::json::array(), pairs = nlohmann::json::array();
+  auto pair_claim = [&](const std::string& a, const std::string& b, const std::string& text) {
+    const stats::Proportion share = verdict_share(ordered_in_draws({rms.at(a), rms.at(b)}), level);
+    const stats::PairedComparison p =
+        stats::compare_paired(rms.at(a), rms.at(b), true, e.bootstrap);
+    const stats::Summary diff = [&] {
+      std::vector<double> d;
+      for (std::size_t i = 0; i < std::min(rms.at(a).size(), rms.at(b).size()); ++i)
+        d.push_back(rms.at(a)[i] - rms.at(b)[i]);
+      return stats::summarize(d, e.bootstrap);
+    }();
+    out << "  " << text << ": " << holds_in(share) << "; rms(" << a << ") - rms(" << b
+        << ") = " << stats::format_estimate(diff.mean, p.mean_difference_ci) << " rad\n";
+    claims.push_back(claim_json(text + " (||e||_RMS)", share));
+    pairs.push_back({{"a", a},
+                     {"b", b},
+                     {"metric", "rms_norm [rad]"},
+                     {"pairs", p.pairs},
+                     {"a_better", p.a_better},
+                     {"a_wins", std::isfinite(p.a_wins.share) ? nlohmann::json(p.a_wins.share)
+                                                              : nlohmann::json(nullptr)},
+                     {"a_wins_ci", interval_json(p.a_wins.ci)},
+                     {"mean_difference", std::isfinite(diff.mean) ? nlohmann::json(diff.mean)
+                                                                  : nlohmann::json(nullptr)},
+                     {"mean_difference_ci", interval_json(p.mean_difference_ci)}});
+  };
+  pair_claim("ssosm", "pd", "SSOSM < PD");
+  for (const char* v : {"issosm", "issosm_zero", "issosm_fd"})
+    pair_claim(v, "ssosm", std::string(v) + " < SSOSM");
+  for (const char* v : {"issosm", "issosm_zero", "issosm_fd"}) {
+    const stats::Proportion share =
+        verdict_share(ordered_in_draws({rms.at(v), rms.at("ssosm"), rms.at("pd")}), level);
+    const std::string text = std::string("Table III's ordering ") + v + " < SSOSM < PD";
+    out << "  " << text << ": " << holds_in(share) << '\n';
+    claims.push_back(claim_json(text + " (||e||_RMS)", share));
+  }
+  if (record) {
+    *record = e.json();
+    (*record)["table3"] = table_json;
+    (*record)["claims"] = claims;
+    (*record)["comparisons"] = pairs;
+  }
+  return kExitOk;
+}
+
+int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string& out_dir = options.out_dir;
+  double seconds_per_draw = NAN;
   try {
     std::filesystem::create_directories(out_dir);
     std::ostringstream csv;
@@ -204,7 +308,13 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
     for (const auto& [file, title] : cases) {
       // comau_table1_held_noise.yaml -> <out_dir>/table1_held_noise/
       const std::string folder = out_dir + "/" + file.substr(6, file.size() - 6 - 5);
-      print_table(title, run_all(file, kSeeds, {}, {}, folder), out, &csv);
+      const auto start = std::chrono::steady_clock::now();
+      const auto stats = run_all(file, kSeeds, {}, {}, folder);
+      if (file == "comau_table2_held_noise.yaml")  // the ensemble's scenario: one draw's time
+        seconds_per_draw =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+            kSeeds;
+      print_table(title, stats, out, &csv);
     }
     write_file_atomic(out_dir + "/ferrara2015_rms.csv", csv.str());
 
@@ -268,11 +378,27 @@ int reproduce_ferrara2015(const std::string& out_dir, std::ostream& out, std::os
     }
     out << "\ntable: " << out_dir << "/ferrara2015_rms.csv; the first seed of each case in "
         << out_dir << "/table{1,2}_{held,band_limited}_noise/\n";
-    return 0;
   } catch (const std::exception& e) {
     err << "robosmc reproduce ferrara2015: " << e.what() << "\n";
     return 2;
   }
+  EnsembleOptions e;
+  e.campaign_file = bundled_path("scenarios/campaigns/ferrara2015_table3_ensemble.yaml");
+  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
+  e.jobs = options.jobs;
+  e.draws = options.draws;
+  e.seconds_per_draw = seconds_per_draw;
+  try {  // the records are read back from the database: a disk error ends up here
+    nlohmann::json verdicts;
+    if (int st = ensemble_ferrara2015(e, out, err, &verdicts)) return st;
+    record_ensemble(out_dir + "/table2_held_noise", verdicts);
+  } catch (const std::exception& ex) {
+    err << "robosmc reproduce ferrara2015: " << ex.what() << '\n';
+    return kExitFailure;
+  }
+  out << "ensemble: " << e.out_dir << "/; its verdicts also in " << out_dir
+      << "/table2_held_noise/summary.json\n";
+  return kExitOk;
 }
 
 }  // namespace robosmc::app

@@ -1,6 +1,8 @@
 // `robosmc reproduce galicki2015`: experiments 1–3 of Galicki 2015 (EDDA with the STAND-IN θ),
-// the first-order SMC baseline, the sample-step sweep and the discretization table, with verdicts.
+// the first-order SMC baseline, the sample-step sweep and the discretization table, with verdicts;
+// and experiment 3's claims over an ensemble of noise seeds (the claims draw by draw).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -15,7 +17,9 @@
 #include "app/papers/catalog.hpp"
 #include "app/papers/galicki2015/galicki2015.hpp"
 #include "app/scenario/bundled_data.hpp"
+#include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
+#include "robosmc/stats/ensemble.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -138,10 +142,118 @@ std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
          (n < int(v.size()) ? " (" + std::to_string(int(v.size()) - n) + " never)" : "");
 }
 
+nlohmann::json interval_json(const stats::Interval& i) {
+  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return nlohmann::json::array({n(i.low), n(i.high)});
+}
+
 }  // namespace
 
-int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::ostream& err) {
+int ensemble_galicki2015(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
+                         nlohmann::json* record) {
+  out << "## Experiment 3 over an ensemble\n\n"
+      << "Campaign " << options.campaign_file
+      << ": experiment 3 over draws of the noise seed; mean [95 % CI] over the draws (bootstrap of "
+         "the mean) of the runs that did not fail.\n\n";
+  int status = kExitOk;
+  const std::optional<Ensemble> ens = run_ensemble(options, "", out, err, status);
+  if (!ens) return status;
+  const Ensemble& e = *ens;
+  const double level = e.bootstrap.level;
+  // the steady window is the last kSteadyWindow of each run; |e_i| stays in the scenario's
+  // settling band from the settling time on, so "every joint in the band over the steady window"
+  // is settling_time (the largest joint's) <= duration - kSteadyWindow
+  const std::vector<double> duration = e.scenario_number("duration");
+  const std::vector<double> band = e.scenario_number("metrics.settling_band");
+  const double b = band.empty() ? NAN : band[0];
+  std::vector<double> steady_from;
+  for (double d : duration) steady_from.push_back(d - kSteadyWindow);
+  out << "\n";
+  const Table table =
+      Table::markdown({"controller", "diverged runs", "‖e‖_RMS [rad]", "final |e| max joint [rad]",
+                       "settled in the " + format_general(b, 3) + " rad band at [s] (max joint)",
+                       "chattering [N·m/s]"});
+  table.header(out);
+  nlohmann::json table_json = nlohmann::json::array();
+  for (const std::string& c : e.records.controllers()) {
+    const stats::Proportion diverged = e.status_share(c, "diverged");
+    table.row(out,
+              {c, stats::format_share(diverged), e.estimate(e.values(c, "rms_norm", 0)),
+               e.estimate(e.values(c, "final_abs", 0)), e.estimate(e.values(c, "settling_time", 0)),
+               e.estimate(e.values(c, "chattering", 0))});
+    const stats::Summary fin = stats::summarize(e.values(c, "final_abs", 0), e.bootstrap);
+    table_json.push_back({{"controller", c},
+                          {"diverged", diverged.successes},
+                          {"runs", diverged.trials},
+                          {"final_abs_mean", std::isfinite(fin.mean) ? nlohmann::json(fin.mean)
+                                                                     : nlohmann::json(nullptr)},
+                          {"final_abs_mean_ci", interval_json(fin.mean_ci)}});
+  }
+  out << "\nClaims, as the share of the " << e.draws()
+      << " draws in which each holds [Wilson 95 % CI]; a failed run counts as not holding:\n\n";
+  nlohmann::json claims = nlohmann::json::array(), pairs = nlohmann::json::array();
+  const auto controllers = e.records.controllers();
+  auto has = [&](const std::string& c) {
+    return std::find(controllers.begin(), controllers.end(), c) != controllers.end();
+  };
+  for (const char* c : {"tsm_implicit_diff", "tsm_implicit_exact"}) {
+    if (!has(c)) continue;
+    const stats::Proportion share =
+        verdict_share(at_most_in_draws(e.values(c, "settling_time", 0), steady_from), level);
+    const std::string text = std::string("Good performance under 1e-8 noise (") + c +
+                             ": every joint within " + format_general(b, 3) +
+                             " rad over the last " + format_general(kSteadyWindow, 3) + " s)";
+    out << "- " << text << ": " << holds_in(share) << ".\n";
+    claims.push_back(claim_json(text, share));
+  }
+  for (const char* c : {"tsm_literal_exact", "tsm_literal_diff"}) {
+    if (!has(c)) continue;
+    const stats::Proportion share = e.status_share(c, "diverged");
+    const std::string text =
+        std::string("The literal u_r of (16) diverges at h = 1e-4 s (") + c + ")";
+    out << "- " << text << ": " << holds_in(share) << ".\n";
+    claims.push_back(claim_json(text, share));
+  }
+  // "A beats B", paired by draw
+  const std::vector<std::tuple<std::string, std::string, std::string, std::string, std::string>>
+      versus = {
+          {"tsm_implicit_diff", "first_order_smc", "final_abs", "final |e| (max joint)", "rad"},
+          {"tsm_implicit_diff", "first_order_smc", "chattering", "chattering", "N·m/s"},
+          {"tsm_implicit_exact", "tsm_implicit_diff", "final_abs", "final |e| (max joint)", "rad"}};
+  for (const auto& [a, b_name, metric, what, unit] : versus) {
+    if (!has(a) || !has(b_name)) continue;
+    const std::vector<double> va = e.values(a, metric, 0), vb = e.values(b_name, metric, 0);
+    const stats::Proportion share = verdict_share(ordered_in_draws({va, vb}), level);
+    const stats::PairedComparison p = stats::compare_paired(va, vb, true, e.bootstrap);
+    std::vector<double> d;
+    for (std::size_t i = 0; i < std::min(va.size(), vb.size()); ++i) d.push_back(va[i] - vb[i]);
+    const stats::Summary diff = stats::summarize(d, e.bootstrap);
+    const std::string text = a + " has a lower " + what + " than " + b_name;
+    out << "- " << text << ": " << holds_in(share) << "; paired mean difference "
+        << stats::format_estimate(diff.mean, p.mean_difference_ci) << " " << unit << ".\n";
+    claims.push_back(claim_json(text, share));
+    pairs.push_back({{"a", a},
+                     {"b", b_name},
+                     {"metric", metric},
+                     {"pairs", p.pairs},
+                     {"a_better", p.a_better},
+                     {"mean_difference", std::isfinite(diff.mean) ? nlohmann::json(diff.mean)
+                                                                  : nlohmann::json(nullptr)},
+                     {"mean_difference_ci", interval_json(p.mean_difference_ci)}});
+  }
+  if (record) {
+    *record = e.json();
+    (*record)["experiment3"] = table_json;
+    (*record)["claims"] = claims;
+    (*record)["comparisons"] = pairs;
+  }
+  return kExitOk;
+}
+
+int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string& out_dir = options.out_dir;
   const std::string dir = bundled_path("scenarios/galicki2015/");
+  double seconds_per_draw = NAN;
   try {
     out << "# Galicki 2015 — finite-time continuous TSM on EDDA\n\n"
         << "EDDA with the STAND-IN θ = (1.1030, 2.9362, 0.3658, 1.1712) (NOTES.md §2; the paper "
@@ -160,10 +272,13 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
     // experiment 3 over seeds
     const int seeds = 5;
     std::vector<std::vector<Row>> noisy;
+    const auto start = std::chrono::steady_clock::now();
     for (int s = 1; s <= seeds; ++s)  // the first seed's run is also written out
       noisy.push_back(run_file(dir + "experiment3.yaml", {"seed=" + std::to_string(s)}, {},
                                s == 1 ? (std::filesystem::path(out_dir) / "experiment3").string()
                                       : std::string()));
+    seconds_per_draw =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / seeds;
     out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds
         << " seeds (mean ± sd)\n\n";
     const Table noisy_table = Table::markdown({"controller", "diverged runs", "converged at [s]",
@@ -263,15 +378,31 @@ int reproduce_galicki2015(const std::string& out_dir, std::ostream& out, std::os
     out << "- Good performance under 1e−8 noise (experiment 3, differentiator, implicit u_r): "
         << (noisy_ss.size() == std::size_t(seeds) && worst < 1e-3 ? "HOLDS loosely"
                                                                   : "DOES NOT HOLD")
-        << ": steady ‖e‖ up to " << sci(worst) << " rad over " << seeds
-        << " seeds, vs " << sci(i1->steady_error) << " rad without noise: 1e−8 rad of noise "
+        << ": steady ‖e‖ up to " << sci(worst) << " rad over " << seeds << " seeds, vs "
+        << sci(i1->steady_error) << " rad without noise: 1e−8 rad of noise "
         << "costs ×" << fix(worst / i1->steady_error, 0) << " in accuracy (L(t) ~ 1e6 amplifies "
-        << "the noise through y2).\n";
-    return 0;
+        << "the noise through y2).\n\n";
   } catch (const std::exception& e) {
     err << "reproduce galicki2015: " << e.what() << "\n";
     return 2;
   }
+  EnsembleOptions e;
+  e.campaign_file = bundled_path("scenarios/campaigns/galicki2015_experiment3_ensemble.yaml");
+  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
+  e.jobs = options.jobs;
+  e.draws = options.draws;
+  e.seconds_per_draw = seconds_per_draw;
+  try {  // the records are read back from the database: a disk error ends up here
+    nlohmann::json verdicts;
+    if (int st = ensemble_galicki2015(e, out, err, &verdicts)) return st;
+    record_ensemble((std::filesystem::path(out_dir) / "experiment3").string(), verdicts);
+  } catch (const std::exception& ex) {
+    err << "reproduce galicki2015: " << ex.what() << "\n";
+    return kExitFailure;
+  }
+  out << "\nThe ensemble in " << e.out_dir << "/; its verdicts also in " << out_dir
+      << "/experiment3/summary.json\n";
+  return kExitOk;
 }
 
 }  // namespace robosmc::app

@@ -1,8 +1,11 @@
 // `robosmc reproduce wang2020`: the SISO comparison of §4.1 and Table 2 of §4.2, with the paper's
-// numbers beside ours, verdicts, the memory comparison and the chattering / saturation table.
+// numbers beside ours, verdicts, the memory comparison and the chattering / saturation table;
+// the sensitivity of Table 2 to q(0), and Table 2 over an ensemble of q(0) draws (section (f)).
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -22,6 +25,7 @@
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_node.hpp"
+#include "robosmc/stats/ensemble.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -208,10 +212,10 @@ MetricRow metric_row(const Metrics& m) {
 }
 
 // per controller name: run 0 unperturbed (the table's own run), runs 1..K perturbed
-using Ensemble = std::map<std::string, std::vector<MetricRow>>;
+using Perturbed = std::map<std::string, std::vector<MetricRow>>;
 
 int perturbed_runs(const std::string& scenario, const ScenarioRuns& arm,
-                   const std::vector<std::string>& names, std::ostream& err, Ensemble& ens) {
+                   const std::vector<std::string>& names, std::ostream& err, Perturbed& ens) {
   for (const auto& name : names) {
     const RunResult* r = arm.find(name);
     if (!r) {
@@ -242,7 +246,7 @@ int perturbed_runs(const std::string& scenario, const ScenarioRuns& arm,
   return kExitOk;
 }
 
-void sensitivity_section(const Ensemble& ens, const std::string& suffix, const std::string& title,
+void sensitivity_section(const Perturbed& ens, const std::string& suffix, const std::string& title,
                          std::ostream& out, std::ostream& csv) {
   const std::size_t runs = ens.at(kOrder[0] + suffix).size();
   out << title << '\n';
@@ -302,7 +306,7 @@ int sensitivity(const std::string& scenario, const ScenarioRuns& arm, const std:
   std::vector<std::string> names;
   for (const std::string suffix : {"", "_paper_model"})
     for (const auto& c : kOrder) names.push_back(c + suffix);
-  Ensemble ens;
+  Perturbed ens;
   if (int st = perturbed_runs(scenario, arm, names, err, ens)) return st;
   out << "(e) sensitivity of Table 2: the same runs with q(0) offset by k * "
       << format_general(kDelta, 6)
@@ -318,9 +322,139 @@ int sensitivity(const std::string& scenario, const ScenarioRuns& arm, const std:
   return kExitOk;
 }
 
+// ---- (f) Table 2 over an ensemble: the claims draw by draw -------------------------------------
+
+const char* kShort[5] = {"FFOT", "FOT", "TSMC", "FOSMC", "SMC"};
+
+// per row, per controller (kOrder): the row's value in each draw (deg / mm)
+std::vector<std::vector<double>> row_values(const Ensemble& e, int row) {
+  std::vector<std::vector<double>> v;
+  for (const auto& c : kOrder)
+    v.push_back(row < 7 ? e.values(c, "mae", row + 1, 180.0 / kPi)
+                        : e.values(c, "mae_task", row - 6, 1e3));
+  return v;
+}
+
+nlohmann::json interval_json(const stats::Interval& i) {
+  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return nlohmann::json::array({n(i.low), n(i.high)});
+}
+
 }  // namespace
 
-int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostream& err) {
+int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
+                      nlohmann::json* record) {
+  out << "(f) Table 2 over an ensemble (" << options.campaign_file
+      << "): identified diagonal\n"
+         "    model, exact SPO; each cell the mean [95 % CI] of the MAE [deg / mm] over the draws "
+         "(bootstrap of the mean)\n";
+  int status = kExitOk;
+  const std::optional<Ensemble> ens = run_ensemble(options, "    ", out, err, status);
+  if (!ens) return status;
+  const Ensemble& e = *ens;
+  const std::size_t draws = e.draws();
+
+  // the cells first: each column as wide as its widest cell (a mean [CI] prints as many digits
+  // as its interval supports, so the widths are not known before)
+  std::vector<std::vector<std::string>> table;
+  nlohmann::json rows_json = nlohmann::json::array();
+  std::vector<std::vector<std::vector<double>>> values;
+  for (int row = 0; row < 10; ++row) {
+    values.push_back(row_values(e, row));
+    std::vector<std::string> cells = {kRowNames[row]};
+    nlohmann::json row_json = {{"row", kRowNames[row]},
+                               {"unit", row < 7 ? "deg" : "mm"},
+                               {"controllers", nlohmann::json::object()}};
+    for (std::size_t c = 0; c < kOrder.size(); ++c) {
+      cells.push_back(e.estimate(values.back()[c]));
+      cells.push_back(format_fixed(kTable2[row][c], 5));
+      const stats::Summary s = stats::summarize(values.back()[c], e.bootstrap);
+      row_json["controllers"][kOrder[c]] = {
+          {"mean", std::isfinite(s.mean) ? nlohmann::json(s.mean) : nlohmann::json(nullptr)},
+          {"mean_ci", interval_json(s.mean_ci)},
+          {"finite", s.finite},
+          {"paper", kTable2[row][c]}};
+    }
+    table.push_back(cells);
+    rows_json.push_back(row_json);
+  }
+  std::vector<std::size_t> width(1 + 2 * kOrder.size(), 0);
+  for (const auto& cells : table)
+    for (std::size_t i = 0; i < cells.size(); ++i) width[i] = std::max(width[i], cells[i].size());
+  std::vector<Column> names = {{"row", 9}}, columns = {{"", 9}};
+  for (std::size_t c = 0; c < kOrder.size(); ++c) {
+    const std::size_t ours = std::max<std::size_t>(width[1 + 2 * c], 4) + 2, paper = 9;
+    names.push_back({kOrder[c], ours + paper});
+    columns.push_back({"ours", ours});
+    columns.push_back({"paper", paper});
+  }
+  Table(names, "    ").header(out);
+  const Table means(columns, "    ");
+  means.header(out);
+  for (const auto& cells : table) means.row(out, cells);
+
+  out << "    claims per row, as the share of the " << draws
+      << " draws in which each holds [Wilson 95 % CI]; the pairs\n"
+         "    (A<B) paired by draw: the share of draws in which A has the lower MAE (a tie counts "
+         "half)\n";
+  std::vector<Column> claim_columns = {
+      {"row", 9}, {"ordering FFOT<FOT<TSMC<FOSMC<SMC", 36}, {"FFOTSMCSPO lowest", 27}};
+  for (std::size_t c = 0; c + 1 < kOrder.size(); ++c)
+    claim_columns.push_back({std::string(kShort[c]) + "<" + kShort[c + 1], 17});
+  const Table claims(claim_columns, "    ");
+  claims.header(out);
+  nlohmann::json claims_json = nlohmann::json::array(), pairs_json = nlohmann::json::array();
+  std::vector<DrawVerdicts> ordered_rows;
+  std::string chain;
+  for (std::size_t c = 0; c < kOrder.size(); ++c) chain += (c ? " < " : "") + kOrder[c];
+  for (int row = 0; row < 10; ++row) {
+    const auto& v = values[static_cast<std::size_t>(row)];
+    ordered_rows.push_back(ordered_in_draws(v));
+    const stats::Proportion ordered = verdict_share(ordered_rows.back(), e.bootstrap.level);
+    const stats::Proportion lowest = verdict_share(lowest_in_draws(v), e.bootstrap.level);
+    std::vector<std::string> cells = {kRowNames[row], "holds in " + stats::format_share(ordered),
+                                      "holds in " + stats::format_share(lowest)};
+    const std::string row_name = std::string("Table 2 row ") + kRowNames[row];
+    claims_json.push_back(claim_json(row_name + ": " + chain + " (MAE)", ordered));
+    claims_json.push_back(claim_json(row_name + ": FFOTSMCSPO has the lowest MAE", lowest));
+    for (std::size_t c = 0; c + 1 < kOrder.size(); ++c) {
+      const stats::PairedComparison p = stats::compare_paired(v[c], v[c + 1], true, e.bootstrap);
+      cells.push_back(stats::format_share(p.a_wins));
+      pairs_json.push_back({{"row", kRowNames[row]},
+                            {"a", kOrder[c]},
+                            {"b", kOrder[c + 1]},
+                            {"metric", row < 7 ? "mae [deg]" : "mae_task [mm]"},
+                            {"pairs", p.pairs},
+                            {"a_better", p.a_better},
+                            {"ties", p.ties},
+                            {"a_wins", finite_or_nan(p.a_wins.share)},
+                            {"a_wins_ci", interval_json(p.a_wins.ci)},
+                            {"mean_difference_ci", interval_json(p.mean_difference_ci)}});
+    }
+    claims.row(out, cells);
+  }
+  const stats::Proportion every_row = verdict_share(all_in_draws(ordered_rows), e.bootstrap.level);
+  int fewest = 10, most = 0;
+  for (std::size_t d = 0; d < draws; ++d) {
+    int held = 0;
+    for (const auto& r : ordered_rows) held += d < r.size() && r[d];
+    fewest = std::min(fewest, held);
+    most = std::max(most, held);
+  }
+  out << "    ordering claim on all 10 rows: " << holds_in(every_row)
+      << "; rows on which it holds, per draw: " << fewest << ".." << most << '\n';
+  claims_json.push_back(claim_json("Table 2: " + chain + " on all 10 rows (MAE)", every_row));
+  if (record) {
+    *record = e.json();
+    (*record)["table2"] = rows_json;
+    (*record)["claims"] = claims_json;
+    (*record)["comparisons"] = pairs_json;
+  }
+  return kExitOk;
+}
+
+int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string& out_dir = options.out_dir;
   const std::string dir = bundled_path("scenarios/wang2020");
   ScenarioRuns siso, arm;
   if (int st = reproduce_wang2020_identification(dir + "/panda_identification.yaml",
@@ -330,10 +464,15 @@ int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostre
   if (int st = run(dir + "/siso_axis.yaml", out_dir + "/siso_axis", err, siso)) return st;
   siso_section(siso, out);
   out << '\n';
+  const auto start = std::chrono::steady_clock::now();
   if (int st = run(dir + "/panda_7dof.yaml", out_dir + "/panda_7dof", err, arm, annotate_table2))
     return st;
-  out << "(b) Table 2, Wang 2020 §4.2, on the Panda plant (MuJoCo), h = 2 ms, 37.5 s, paper's gains\n"
-         "    (STAND-INS: robot, trajectory, beta_7 = 0.9, SPO eps0/g1/g2; see docs/wang2020.md)\n";
+  const double arm_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out << "(b) Table 2, Wang 2020 §4.2, on the Panda plant (MuJoCo), h = 2 ms, 37.5 s, paper's "
+         "gains\n"
+         "    (STAND-INS: robot, trajectory, beta_7 = 0.9, SPO eps0/g1/g2; see docs/wang2020.md);\n"
+         "    the one run of each controller (section (f) states the claims over an ensemble)\n";
   table2_section(arm, "", "    identified diagonal model (section (0)), exact SPO:", out);
   table2_section(arm, "_paper_model", "    the paper's M_o, C_o, exact SPO:", out);
   table2_section(arm, "_euler", "    identified model, literal explicit-Euler SPO:", out);
@@ -343,7 +482,27 @@ int reproduce_wang2020(const std::string& out_dir, std::ostream& out, std::ostre
   chatter_section(arm, out);
   out << '\n';
   if (int st = sensitivity(dir + "/panda_7dof.yaml", arm, out_dir, out, err)) return st;
-  out << "outputs in " << out_dir << "/\n";
+  out << '\n';
+
+  EnsembleOptions e;
+  e.campaign_file = bundled_path("scenarios/campaigns/wang2020_table2_ensemble.yaml");
+  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
+  e.jobs = options.jobs;
+  e.draws = options.draws;
+  // one draw = the campaign's five controllers; the run above had every controller of the file
+  if (!arm.runs.empty())
+    e.seconds_per_draw =
+        arm_seconds / static_cast<double>(arm.runs.size()) * static_cast<double>(kOrder.size());
+  try {  // the records are read back from the database: a disk error ends up here
+    nlohmann::json verdicts;
+    if (int st = ensemble_wang2020(e, out, err, &verdicts)) return st;
+    record_ensemble(out_dir + "/panda_7dof", verdicts);
+  } catch (const std::exception& ex) {
+    err << "robosmc reproduce wang2020: " << ex.what() << '\n';
+    return kExitFailure;
+  }
+  out << "outputs in " << out_dir
+      << "/ (the ensemble's verdicts also in panda_7dof/summary.json)\n";
   return kExitOk;
 }
 

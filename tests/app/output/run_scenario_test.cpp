@@ -243,10 +243,13 @@ TEST_F(RunCommand, ADivergingControllerDoesNotStopTheOthers) {
 }
 
 TEST(BundledScenarios, AllLoad) {
-  // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job)
+  // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job);
+  // scenarios/campaigns/ holds campaign files, not scenarios
+  // (tests/app/papers/reproduce_ensemble_test.cpp)
   int count = 0;
   for (const auto& e : fs::recursive_directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
+    if (e.path().parent_path().filename() == "campaigns") continue;
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(load_scenario(e.path().string(), registry()));
     ++count;

@@ -9,10 +9,11 @@
 #include <regex>
 #include <sstream>
 
-#include "app/report/figures.hpp"
-#include "app/report/report.hpp"
 #include "app/output/run_scenario.hpp"
 #include "app/papers/catalog.hpp"
+#include "app/papers/ensemble.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -88,6 +89,29 @@ TEST_F(Report, ShowsACompareMatrixFoundAtOrOneBelowTheFolder) {
   EXPECT_NE(html.find("<tr><td>edda</td><td>pd</td><td>ok</td><td>3.730e-02</td>"),
             std::string::npos);
   EXPECT_NE(html.find("<td>25.0</td>"), std::string::npos);  // saturated share in percent
+}
+
+TEST_F(Report, ListsAReproductionsEnsembleClaimsAndSkipsTheCampaignFolder) {
+  // what `robosmc reproduce` leaves: the single-run folder with its ensemble's verdicts, and the
+  // campaign's own folder (campaign.sqlite and the campaign's statistics in summary.json)
+  fs::create_directories(dir_ / "ensemble");
+  std::ofstream(dir_ / "ensemble" / "summary.json") << R"({"campaign": {}, "controllers": {}})";
+  std::ofstream(dir_ / "ensemble" / "campaign.sqlite") << "";
+  EXPECT_EQ(output_folders(dir_.string()), std::vector<std::string>{(dir_ / "run").string()});
+  const stats::Proportion share = stats::wilson(3, 30, 0.95);
+  nlohmann::json ensemble = {
+      {"campaign", "c.yaml"},
+      {"draws", 30},
+      {"varied", "noise seed per draw"},
+      {"folder", "ensemble"},
+      {"confidence_level", 0.95},
+      {"claims", nlohmann::json::array({claim_json("pd < ffotsmc", share)})}};
+  record_ensemble((dir_ / "run").string(), ensemble);
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
+  const std::string html = read_file(write_report(dir_.string()));
+  EXPECT_NE(html.find("Claims over the ensemble"), std::string::npos);
+  EXPECT_NE(html.find("<li>pd &lt; ffotsmc: " + holds_in(share) + "</li>"), std::string::npos);
+  EXPECT_EQ(html.find("<code>ensemble</code></p>"), std::string::npos);  // no section of its own
 }
 
 TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
