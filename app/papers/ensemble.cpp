@@ -116,8 +116,9 @@ stats::Proportion verdict_share(const DrawVerdicts& holds, double level) {
 }
 
 std::string holds_in(const stats::Proportion& share) {
+  // the count too: format_share prints only the digits the CI supports, so 1 of 200 reads "0 %"
   return "holds in " + stats::format_share(share) + " of " + std::to_string(share.trials) +
-         " draws";
+         " draws (" + std::to_string(share.successes) + "/" + std::to_string(share.trials) + ")";
 }
 
 nlohmann::json claim_json(const std::string& claim, const stats::Proportion& share) {

@@ -57,7 +57,8 @@ DrawVerdicts all_in_draws(const std::vector<DrawVerdicts>& claims);
 /// The share of draws in which the claim holds, with its Wilson interval at `level`.
 stats::Proportion verdict_share(const DrawVerdicts& holds, double level = 0.95);
 
-/// "holds in 83 % [75, 89] of 30 draws" (stats::format_share: only the digits the CI supports).
+/// "holds in 83 % [75, 89] of 30 draws (25/30)" (stats::format_share: only the digits the CI
+/// supports, so the count is given too: 1 of 200 prints as "0 % [0, 3]").
 std::string holds_in(const stats::Proportion& share);
 
 /// {claim, holds_in: successes, draws: trials, share, ci: [low, high], text: holds_in(share)}.

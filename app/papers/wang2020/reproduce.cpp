@@ -398,11 +398,10 @@ int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::os
          "    (A<B) paired by draw: the share of draws in which A has the lower MAE (a tie counts "
          "half)\n";
   std::vector<Column> claim_columns = {
-      {"row", 9}, {"ordering FFOT<FOT<TSMC<FOSMC<SMC", 36}, {"FFOTSMCSPO lowest", 27}};
+      {"row", 9}, {"ordering FFOT<FOT<TSMC<FOSMC<SMC", 0}, {"FFOTSMCSPO lowest", 0}};
   for (std::size_t c = 0; c + 1 < kOrder.size(); ++c)
-    claim_columns.push_back({std::string(kShort[c]) + "<" + kShort[c + 1], 17});
-  const Table claims(claim_columns, "    ");
-  claims.header(out);
+    claim_columns.push_back({std::string(kShort[c]) + "<" + kShort[c + 1], 0});
+  std::vector<std::vector<std::string>> claim_rows;
   nlohmann::json claims_json = nlohmann::json::array(), pairs_json = nlohmann::json::array();
   std::vector<DrawVerdicts> ordered_rows;
   std::string chain;
@@ -412,8 +411,11 @@ int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::os
     ordered_rows.push_back(ordered_in_draws(v));
     const stats::Proportion ordered = verdict_share(ordered_rows.back(), e.bootstrap.level);
     const stats::Proportion lowest = verdict_share(lowest_in_draws(v), e.bootstrap.level);
-    std::vector<std::string> cells = {kRowNames[row], "holds in " + stats::format_share(ordered),
-                                      "holds in " + stats::format_share(lowest)};
+    auto cell = [](const stats::Proportion& p) {
+      return "holds in " + stats::format_share(p) + " (" + std::to_string(p.successes) + "/" +
+             std::to_string(p.trials) + ")";
+    };
+    std::vector<std::string> cells = {kRowNames[row], cell(ordered), cell(lowest)};
     const std::string row_name = std::string("Table 2 row ") + kRowNames[row];
     claims_json.push_back(claim_json(row_name + ": " + chain + " (MAE)", ordered));
     claims_json.push_back(claim_json(row_name + ": FFOTSMCSPO has the lowest MAE", lowest));
@@ -431,8 +433,16 @@ int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::os
                             {"a_wins_ci", interval_json(p.a_wins.ci)},
                             {"mean_difference_ci", interval_json(p.mean_difference_ci)}});
     }
-    claims.row(out, cells);
+    claim_rows.push_back(cells);
   }
+  for (std::size_t i = 1; i < claim_columns.size(); ++i) {  // as wide as the widest cell
+    claim_columns[i].width = claim_columns[i].header.size() + 2;
+    for (const auto& r : claim_rows)
+      claim_columns[i].width = std::max(claim_columns[i].width, r[i].size() + 2);
+  }
+  const Table claims(claim_columns, "    ");
+  claims.header(out);
+  for (const auto& r : claim_rows) claims.row(out, r);
   const stats::Proportion every_row = verdict_share(all_in_draws(ordered_rows), e.bootstrap.level);
   int fewest = 10, most = 0;
   for (std::size_t d = 0; d < draws; ++d) {

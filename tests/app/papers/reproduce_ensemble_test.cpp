@@ -66,10 +66,15 @@ TEST(DrawVerdicts, ShareIsTheCountOfDrawsWithItsWilsonInterval) {
   const st::Proportion w = st::wilson(3, 5, 0.95);
   EXPECT_EQ(p.ci.low, w.ci.low);
   EXPECT_EQ(p.ci.high, w.ci.high);
-  EXPECT_EQ(holds_in(p), "holds in " + st::format_share(w) + " of 5 draws");
-  EXPECT_EQ(holds_in(verdict_share(DrawVerdicts(30, false))), "holds in 0 % [0, 11] of 30 draws");
+  EXPECT_EQ(holds_in(p), "holds in " + st::format_share(w) + " of 5 draws (3/5)");
+  EXPECT_EQ(holds_in(verdict_share(DrawVerdicts(30, false))),
+            "holds in 0 % [0, 11] of 30 draws (0/30)");
   EXPECT_EQ(holds_in(verdict_share(DrawVerdicts(30, true))),
-            "holds in 100 % [89, 100] of 30 draws");
+            "holds in 100 % [89, 100] of 30 draws (30/30)");
+  // 1 of 200: the share prints as whole percents, the count says it is not none
+  DrawVerdicts one(200, false);
+  one[17] = true;
+  EXPECT_EQ(holds_in(verdict_share(one)), "holds in 0 % [0, 3] of 200 draws (1/200)");
   const st::Proportion none = verdict_share({});
   EXPECT_EQ(none.trials, 0u);
   EXPECT_TRUE(std::isnan(none.share));
@@ -168,7 +173,8 @@ class PaperEnsembles : public ::testing::Test {
   }
   static std::string expected(std::size_t holds, std::size_t draws) {
     return "holds in " + st::format_share(st::wilson(holds, draws, 0.95)) + " of " +
-           std::to_string(draws) + " draws";
+           std::to_string(draws) + " draws (" + std::to_string(holds) + "/" +
+           std::to_string(draws) + ")";
   }
   // the line of the output that starts with `prefix` (after leading blanks) and follows `after`
   std::string line_after(const std::string& after, const std::string& prefix) const {
@@ -254,8 +260,9 @@ TEST_F(PaperEnsembles, WangTableHasCIsAndEveryRowsShareEqualsTheRecords) {
     // the claims table's row: its first cell is the ordering's share
     const std::string line =
         line_after("ordering FFOT<FOT<TSMC<FOSMC<SMC", std::string(rows[row]) + " ");
-    const std::string share = expected(holds, 3);
-    EXPECT_NE(line.find(share.substr(0, share.find(" of "))), std::string::npos) << line;
+    const std::string share = "holds in " + st::format_share(st::wilson(holds, 3, 0.95)) + " (" +
+                              std::to_string(holds) + "/3)";
+    EXPECT_NE(line.find(share), std::string::npos) << line;
     EXPECT_EQ(record_["claims"][2 * row]["holds_in"], holds);
     // the means table's row: FFOTSMCSPO's mean [CI] in deg or mm, the paper's number beside it
     std::vector<double> scaled = v[0];
