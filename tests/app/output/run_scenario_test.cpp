@@ -243,7 +243,9 @@ TEST_F(RunCommand, ADivergingControllerDoesNotStopTheOthers) {
 }
 
 TEST(BundledScenarios, AllLoad) {
-  // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job)
+  // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job);
+  // scenarios/campaigns/ holds campaign files, not scenarios
+  // (tests/app/papers/reproduce_ensemble_test.cpp)
   int count = 0;
   for (const auto& e : fs::recursive_directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;

@@ -9,10 +9,11 @@
 #include <regex>
 #include <sstream>
 
-#include "app/report/figures.hpp"
-#include "app/report/report.hpp"
 #include "app/output/run_scenario.hpp"
 #include "app/papers/catalog.hpp"
+#include "app/papers/ensemble.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -88,6 +89,24 @@ TEST_F(Report, ShowsACompareMatrixFoundAtOrOneBelowTheFolder) {
   EXPECT_NE(html.find("<tr><td>edda</td><td>pd</td><td>ok</td><td>3.730e-02</td>"),
             std::string::npos);
   EXPECT_NE(html.find("<td>25.0</td>"), std::string::npos);  // saturated share in percent
+}
+
+TEST_F(Report, ListsAReproductionsEnsembleClaims) {
+  // what `robosmc reproduce` leaves in the single-run folder: its ensemble's verdicts (the
+  // campaign's own folder gets a campaign section: campaign_report_test)
+  const stats::Proportion share = stats::wilson(3, 30, 0.95);
+  nlohmann::json ensemble = {
+      {"campaign", "c.yaml"},
+      {"draws", 30},
+      {"varied", "noise seed per draw"},
+      {"folder", "ensemble"},
+      {"confidence_level", 0.95},
+      {"claims", nlohmann::json::array({claim_json("pd < ffotsmc", share)})}};
+  record_ensemble((dir_ / "run").string(), ensemble);
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
+  const std::string html = read_file(write_report(dir_.string()));
+  EXPECT_NE(html.find("Claims over the ensemble"), std::string::npos);
+  EXPECT_NE(html.find("<li>pd &lt; ffotsmc: " + holds_in(share) + "</li>"), std::string::npos);
 }
 
 TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
