@@ -305,13 +305,21 @@ std::uint64_t Campaign::grid_points() const {
   return g;
 }
 
-RunPlan plan_run(const Campaign& c, std::uint64_t index) {
+RunPlanner::RunPlanner(const Campaign& campaign)
+    : campaign_(&campaign), base_(YAML::Load(campaign.scenario_text)) {}
+
+RunPlan plan_run(const Campaign& campaign, std::uint64_t index) {
+  return RunPlanner(campaign).plan(index);
+}
+
+RunPlan RunPlanner::plan(std::uint64_t index) const {
+  const Campaign& c = *campaign_;
   RunPlan plan;
   plan.index = index;
   plan.grid_point = index / c.draws;
   plan.draw = index % c.draws;
   plan.seed = derive_seed(c.seed, plan.draw);
-  YAML::Node tree = YAML::Load(c.scenario_text);
+  YAML::Node tree = YAML::Clone(base_);
   if (c.seed_per_run) tree["seed"] = std::to_string(plan.seed);
   // the grid point's index per grid dimension, the last dimension varying fastest
   std::vector<std::size_t> grid_index(c.dimensions.size(), 0);
@@ -404,11 +412,12 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
   std::size_t widest = 1;
   for (const Dimension& d : c.dimensions) widest = std::max(widest, d.grid.size());
   const LoadOptions options{{}, c.controllers};
+  const RunPlanner planner(c);
   for (std::size_t v = 0; v < widest; ++v) {
     std::uint64_t point = 0;
     for (const Dimension& d : c.dimensions)
       if (d.is_grid()) point = point * d.grid.size() + std::min(v, d.grid.size() - 1);
-    const RunPlan plan = plan_run(c, point * c.draws);
+    const RunPlan plan = planner.plan(point * c.draws);
     try {
       load_scenario_text(plan.scenario, c.scenario_file, registry, options);
     } catch (const ScenarioError& e) {

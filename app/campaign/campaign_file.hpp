@@ -90,7 +90,21 @@ struct RunPlan {
   std::string parameters;  ///< JSON: per dimension {key, edit, by, label (grid)}
 };
 
-/// Run i's plan (i < campaign.runs()). Throws ScenarioError when an edit does not apply.
+/// Plans the runs of one campaign from the base scenario, parsed once (a worker's own planner:
+/// yaml-cpp nodes are not safe to share between threads, so each worker makes one).
+class RunPlanner {
+ public:
+  /// Does not throw for a campaign load_campaign returned (it parsed the same text).
+  explicit RunPlanner(const Campaign& campaign);
+  /// Run i's plan (i < campaign.runs()). Throws ScenarioError when an edit does not apply.
+  RunPlan plan(std::uint64_t index) const;
+
+ private:
+  const Campaign* campaign_;
+  YAML::Node base_;  // the base scenario's tree, copied for each run
+};
+
+/// Run i's plan: RunPlanner(campaign).plan(index), for a single run.
 RunPlan plan_run(const Campaign& campaign, std::uint64_t index);
 
 /// The seed derived from (seed, stream) by SplitMix64, masked to 63 bits.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <span>
 #include <ostream>
 #include <set>
 
@@ -17,6 +19,9 @@ namespace st = robosmc::stats;
 // A bootstrap interval of fewer runs says little (the percentile bootstrap of n < 10 covers far
 // less than its level): below this the mean is given without one.
 constexpr std::size_t kMinRunsForInterval = 10;
+// The numbers the statistics hold at once (256 KiB, and as much again sorted): metric columns are
+// read and summarised together up to this many.
+constexpr std::size_t kBatchValues = 32768;
 using json = nlohmann::ordered_json;
 
 // The metrics summarised, as (name in the records, joint, name in summary.json): the run's
@@ -66,6 +71,35 @@ json proportion_json(const st::Proportion& p) {
           {"ci", interval(p.ci)}};
 }
 
+// A controller's outcome of a run, one byte each (statistics keep one per run and controller).
+enum class Outcome : std::uint8_t { ok, bound_exceeded, diverged, nonfinite, error, invalid, other };
+constexpr const char* kFailureKinds[] = {"diverged", "nonfinite", "bound_exceeded", "error"};
+
+Outcome outcome_of(const std::string& status) {
+  if (status == "ok") return Outcome::ok;
+  if (status == "bound_exceeded") return Outcome::bound_exceeded;
+  if (status == "diverged") return Outcome::diverged;
+  if (status == "nonfinite") return Outcome::nonfinite;
+  if (status == "error") return Outcome::error;
+  if (status == "invalid") return Outcome::invalid;
+  return Outcome::other;
+}
+
+const char* kind_of(Outcome o) {
+  switch (o) {
+    case Outcome::diverged: return "diverged";
+    case Outcome::nonfinite: return "nonfinite";
+    case Outcome::bound_exceeded: return "bound_exceeded";
+    case Outcome::error: return "error";
+    default: return "";
+  }
+}
+
+// ok or bound_exceeded: a run that finished with valid metrics
+bool finished(Outcome o) {
+  return o == Outcome::ok || o == Outcome::bound_exceeded;
+}
+
 std::vector<double> subset(const std::vector<double>& v, const std::vector<std::size_t>& rows) {
   std::vector<double> out;
   out.reserve(rows.size());
@@ -73,67 +107,65 @@ std::vector<double> subset(const std::vector<double>& v, const std::vector<std::
   return out;
 }
 
-// A controller's statistics over the runs `rows` (indices into the run-ordered vectors).
-json controller_block(const std::vector<std::string>& statuses,
-                      const std::map<std::string, std::vector<double>>& values,
-                      const std::vector<KeyMetric>& metrics, const std::vector<std::size_t>& rows,
-                      const std::vector<std::uint64_t>& run_ids, const st::BootstrapOptions& opt,
-                      bool list_runs) {
+// A controller's block over the runs `rows` (indices into the run-ordered vectors), its
+// "metrics" still empty: the failures of those runs, and with `list_runs` the ids of the
+// failed ones (the first 1000).
+json failures_block(const std::vector<Outcome>& outcomes, const std::vector<std::size_t>& rows,
+                    const std::vector<std::uint64_t>& run_ids, double level, bool list_runs) {
   std::map<std::string, std::size_t> counts;
   std::size_t trials = 0, failed = 0;
   json failed_runs = json::array();
   for (std::size_t r : rows) {
-    const std::string& s = statuses[r];
-    if (s == "invalid") continue;  // the draw's scenario, not the controller
+    const Outcome o = outcomes[r];
+    if (o == Outcome::invalid) continue;  // the draw's scenario, not the controller
     ++trials;
-    if (s != "ok") {
+    if (o != Outcome::ok) {
       ++failed;
-      ++counts[s];
+      ++counts[kind_of(o)];
       if (list_runs && failed_runs.size() < 1000) failed_runs.push_back(run_ids[r]);
     }
   }
   json block;
   block["runs"] = trials;
-  const st::Proportion share = st::wilson(failed, trials, opt.level);
+  const st::Proportion share = st::wilson(failed, trials, level);
   json failures = {{"failed", failed},
                    {"runs", trials},
                    {"share", number(share.share)},
                    {"ci", interval(share.ci)}};
-  for (const char* kind : {"diverged", "nonfinite", "bound_exceeded", "error"})
-    failures[kind] = counts[kind];
+  for (const char* kind : kFailureKinds) failures[kind] = counts[kind];
   if (list_runs) {
     failures["run_ids"] = failed_runs;
     failures["run_ids_complete"] = failed_runs.size() == failed;
   }
   block["failures"] = failures;
-  json m;
-  for (const KeyMetric& k : metrics) {
-    st::Summary summary = st::summarize(subset(values.at(k.name), rows), opt);
-    if (summary.finite < kMinRunsForInterval) summary.mean_ci = {};  // too few to resample
-    m[k.name] = summary_json(summary);
-  }
-  block["metrics"] = m;
+  block["metrics"] = json::object();
   return block;
 }
 
+// The summaries of one metric's columns (one per controller, over the same runs), each as
+// summary.json holds it. summarize_each: the columns share their bootstrap's draws.
+std::vector<json> metric_summaries(const std::vector<std::vector<double>>& columns,
+                                   const st::BootstrapOptions& opt) {
+  const std::vector<std::span<const double>> spans(columns.begin(), columns.end());
+  std::vector<json> out;
+  for (st::Summary summary : st::summarize_each(spans, opt)) {
+    if (summary.finite < kMinRunsForInterval) summary.mean_ci = {};  // too few to resample
+    out.push_back(summary_json(summary));
+  }
+  return out;
+}
+
 // Groups of runs per value of a dimension: labels as they are, numbers in five quantile bins.
-std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
-    const std::vector<DimensionValue>& values) {
+std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(const DimensionColumn& d) {
   std::vector<std::pair<std::string, std::vector<std::size_t>>> out;
-  bool labelled = !values.empty();
-  for (const DimensionValue& v : values) labelled = labelled && !v.label.empty();
-  if (labelled) {
-    std::map<std::string, std::size_t> where;
-    for (std::size_t r = 0; r < values.size(); ++r) {
-      auto [it, fresh] = where.try_emplace(values[r].label, out.size());
-      if (fresh) out.push_back({values[r].label, {}});
-      out[it->second].second.push_back(r);
-    }
+  if (d.labelled()) {
+    for (const std::string& label : d.labels) out.push_back({label, {}});
+    for (std::size_t r = 0; r < d.label.size(); ++r) out[d.label[r]].second.push_back(r);
     return out;
   }
   std::vector<double> finite;
-  for (const DimensionValue& v : values)
-    if (std::isfinite(v.value)) finite.push_back(v.value);
+  for (double v : d.value)
+    if (std::isfinite(v)) finite.push_back(v);
   std::sort(finite.begin(), finite.end());
   if (finite.size() < 10) return out;  // too few draws to bin
   constexpr int bins = 5;
@@ -141,22 +173,17 @@ std::vector<std::pair<std::string, std::vector<std::size_t>>> groups(
   for (int b = 0; b <= bins; ++b) edges.push_back(st::percentile_sorted(finite, 100.0 * b / bins));
   for (int b = 0; b < bins; ++b) {
     char label[96];
-    std::snprintf(label, sizeof label, "%s[%.4g, %.4g%s", b == 0 ? "" : "", edges[b], edges[b + 1],
+    std::snprintf(label, sizeof label, "[%.4g, %.4g%s", edges[b], edges[b + 1],
                   b + 1 == bins ? "]" : ")");
     out.push_back({label, {}});
   }
-  for (std::size_t r = 0; r < values.size(); ++r) {
-    if (!std::isfinite(values[r].value)) continue;
+  for (std::size_t r = 0; r < d.value.size(); ++r) {
+    if (!std::isfinite(d.value[r])) continue;
     int b = 0;
-    while (b + 1 < bins && values[r].value >= edges[b + 1]) ++b;
+    while (b + 1 < bins && d.value[r] >= edges[b + 1]) ++b;
     out[b].second.push_back(r);
   }
   return out;
-}
-
-// ok or bound_exceeded: a run that finished with valid metrics
-bool finished(const std::string& status) {
-  return status == "ok" || status == "bound_exceeded";
 }
 
 // compare_paired over the runs both finished, and a run only one of them finished counted as won
@@ -164,13 +191,13 @@ bool finished(const std::string& status) {
 // difference stays over the pairs both finished. Invalid runs (the draw's scenario) are left out.
 st::PairedComparison compare_with_failures(const std::vector<double>& a,
                                            const std::vector<double>& b,
-                                           const std::vector<std::string>& status_a,
-                                           const std::vector<std::string>& status_b,
+                                           const std::vector<Outcome>& status_a,
+                                           const std::vector<Outcome>& status_b,
                                            const st::BootstrapOptions& opt) {
   st::PairedComparison p = st::compare_paired(a, b, true, opt);
   std::size_t extra_a = 0, extra_b = 0, extra_ties = 0;
   for (std::size_t r = 0; r < a.size(); ++r) {
-    if (status_a[r] == "invalid") continue;
+    if (status_a[r] == Outcome::invalid) continue;
     const bool fa = finished(status_a[r]), fb = finished(status_b[r]);
     if (fa && fb) continue;
     if (fa)
@@ -248,79 +275,124 @@ json campaign_statistics(const CampaignRecords& records) {
                        {"aggregates",
                         "joint 0 of a per-joint metric: max over joints (errors, "
                         "settling), sum (chattering), mean (saturation)"}};
-  json invalid = json::array();
-  {
-    const std::vector<std::string> status =
-        controllers.empty() ? std::vector<std::string>{} : records.statuses(controllers[0]);
-    for (std::size_t r = 0; r < status.size(); ++r)
-      if (status[r] == "invalid" && invalid.size() < 1000) invalid.push_back(run_ids[r]);
+  // one byte per run and controller: its outcome
+  std::vector<std::vector<Outcome>> outcomes;
+  for (const std::string& c : controllers) {
+    std::vector<Outcome> o;
+    o.reserve(run_ids.size());
+    for (const std::string& status : records.statuses(c)) o.push_back(outcome_of(status));
+    outcomes.push_back(std::move(o));
   }
+  json invalid = json::array();
+  if (!outcomes.empty())
+    for (std::size_t r = 0; r < outcomes[0].size(); ++r)
+      if (outcomes[0][r] == Outcome::invalid && invalid.size() < 1000) invalid.push_back(run_ids[r]);
   doc["invalid_runs"] = invalid;
 
-  // one controller's values at a time, dropped after its block (memory: one metric column per
-  // controller at once, never a run's time series)
-  std::map<std::string, std::map<std::string, std::vector<double>>> values;
-  std::map<std::string, std::vector<std::string>> statuses;
+  // the blocks, their metrics filled below
   json by_controller = json::object();
-  for (const std::string& c : controllers) {
-    statuses[c] = records.statuses(c);
-    for (const KeyMetric& k : metrics) {
-      // a run that failed (diverged, non-finite, an error) stopped early or has no valid
-      // metrics: its numbers are not the controller's, so they leave the distributions
-      std::vector<double> v = records.metric(c, k.metric, k.joint);
-      for (std::size_t r = 0; r < v.size(); ++r)
-        if (!finished(statuses[c][r])) v[r] = std::numeric_limits<double>::quiet_NaN();
-      values[c][k.name] = std::move(v);
-    }
-    by_controller[c] = controller_block(statuses[c], values[c], metrics, all, run_ids, opt, true);
+  for (std::size_t c = 0; c < controllers.size(); ++c) {
+    by_controller[controllers[c]] = failures_block(outcomes[c], all, run_ids, opt.level, true);
     // counts over every run, failed ones too: what was injected and what the controller held
     json totals = json::object();
     for (const char* count : {"faults_injected", "invalid_samples", "input_not_finite",
                               "output_not_finite", "samples"}) {
       double sum = 0.0;
-      for (double v : records.metric(c, count, 0))
+      for (double v : records.metric(controllers[c], count, 0))
         if (std::isfinite(v)) sum += v;
       totals[count] = static_cast<std::uint64_t>(sum);
     }
-    by_controller[c]["totals"] = totals;
+    by_controller[controllers[c]]["totals"] = totals;
   }
-  doc["controllers"] = by_controller;
-
+  struct Bins {
+    std::size_t dims_index;  // in `dims`
+    std::vector<std::vector<std::size_t>> rows;
+  };
+  std::vector<Bins> bins;
   json dims = json::array();
   const std::vector<std::string> keys = records.dimension_keys();
   for (std::size_t j = 0; j < keys.size(); ++j) {
-    const auto g = groups(records.dimension_values(static_cast<int>(j)));
+    const auto g = groups(records.dimension_column(static_cast<int>(j)));
     if (g.size() < 2) continue;
     json d = {{"key", keys[j]}, {"values", json::array()}};
+    Bins b{dims.size(), {}};
     for (const auto& [label, rows] : g) {
       json v = {{"label", label}, {"runs", rows.size()}, {"controllers", json::object()}};
-      for (const std::string& c : controllers)
-        v["controllers"][c] =
-            controller_block(statuses[c], values[c], metrics, rows, run_ids, opt, false);
+      for (std::size_t c = 0; c < controllers.size(); ++c)
+        v["controllers"][controllers[c]] =
+            failures_block(outcomes[c], rows, run_ids, opt.level, false);
       d["values"].push_back(v);
+      b.rows.push_back(rows);
     }
     dims.push_back(d);
+    bins.push_back(std::move(b));
   }
+
+  // the metrics a chunk at a time, every controller's column of each: as many as fit in
+  // kBatchValues numbers, so a small campaign's columns share one bootstrap's draws and a large
+  // one's memory stays bounded (a column is one number per run, never a run's time series)
+  constexpr const char* kCompared[] = {"rms_norm", "max_abs", "control_energy", "chattering"};
+  constexpr std::size_t kComparedCount = std::size(kCompared);
+  const std::size_t n = controllers.size(), pair_count = n < 2 ? 0 : n * (n - 1) / 2;
+  std::vector<std::optional<st::PairedComparison>> compared(pair_count * kComparedCount);
+  const std::size_t chunk =
+      std::max<std::size_t>(1, kBatchValues / std::max<std::size_t>(1, n * run_ids.size()));
+  for (std::size_t first = 0; first < metrics.size(); first += chunk) {
+    const std::size_t last = std::min(metrics.size(), first + chunk);
+    std::vector<std::vector<double>> columns;  // [(k − first)·n + c]
+    for (std::size_t k = first; k < last; ++k)
+      for (std::size_t c = 0; c < n; ++c) {
+        // a run that failed (diverged, non-finite, an error) stopped early or has no valid
+        // metrics: its numbers are not the controller's, so they leave the distributions
+        std::vector<double> v = records.metric(controllers[c], metrics[k].metric, metrics[k].joint);
+        for (std::size_t r = 0; r < v.size(); ++r)
+          if (!finished(outcomes[c][r])) v[r] = std::numeric_limits<double>::quiet_NaN();
+        columns.push_back(std::move(v));
+      }
+    auto put = [&](const std::vector<json>& summaries, json& blocks) {
+      for (std::size_t k = first; k < last; ++k)
+        for (std::size_t c = 0; c < n; ++c)
+          blocks[controllers[c]]["metrics"][metrics[k].name] = summaries[(k - first) * n + c];
+    };
+    put(metric_summaries(columns, opt), by_controller);
+    for (const Bins& b : bins)
+      for (std::size_t v = 0; v < b.rows.size(); ++v) {
+        std::vector<std::vector<double>> part;
+        for (const auto& column : columns) part.push_back(subset(column, b.rows[v]));
+        put(metric_summaries(part, opt), dims[b.dims_index]["values"][v]["controllers"]);
+      }
+    for (std::size_t k = first; k < last; ++k) {
+      const auto m = std::find(std::begin(kCompared), std::end(kCompared), metrics[k].name);
+      if (m == std::end(kCompared)) continue;
+      const std::size_t at = static_cast<std::size_t>(m - std::begin(kCompared));
+      std::size_t pair = 0;
+      for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b, ++pair)
+          compared[pair * kComparedCount + at] =
+              compare_with_failures(columns[(k - first) * n + a], columns[(k - first) * n + b],
+                                    outcomes[a], outcomes[b], opt);
+    }
+  }
+  doc["controllers"] = by_controller;
   doc["by_dimension"] = dims;
 
   json pairs = json::array();
+  std::size_t pair = 0;
   for (std::size_t a = 0; a < controllers.size(); ++a)
-    for (std::size_t b = a + 1; b < controllers.size(); ++b)
-      for (const char* m : {"rms_norm", "max_abs", "control_energy", "chattering"}) {
-        if (!values[controllers[a]].count(m)) continue;
-        const st::PairedComparison p =
-            compare_with_failures(values[controllers[a]][m], values[controllers[b]][m],
-                                  statuses[controllers[a]], statuses[controllers[b]], opt);
+    for (std::size_t b = a + 1; b < controllers.size(); ++b, ++pair)
+      for (std::size_t m = 0; m < kComparedCount; ++m) {
+        const auto& p = compared[pair * kComparedCount + m];
+        if (!p) continue;
         pairs.push_back({{"a", controllers[a]},
                          {"b", controllers[b]},
-                         {"metric", m},
-                         {"pairs", p.pairs},
-                         {"a_better", p.a_better},
-                         {"ties", p.ties},
-                         {"b_better", p.b_better},
-                         {"unpaired", p.unpaired},
-                         {"a_wins", proportion_json(p.a_wins)},
-                         {"mean_difference_ci", interval(p.mean_difference_ci)}});
+                         {"metric", kCompared[m]},
+                         {"pairs", p->pairs},
+                         {"a_better", p->a_better},
+                         {"ties", p->ties},
+                         {"b_better", p->b_better},
+                         {"unpaired", p->unpaired},
+                         {"a_wins", proportion_json(p->a_wins)},
+                         {"mean_difference_ci", interval(p->mean_difference_ci)}});
       }
   doc["comparisons"] = pairs;
   return doc;

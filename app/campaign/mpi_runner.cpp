@@ -148,6 +148,7 @@ bool all_fine(const std::string& problem, const Session& s, std::ostream& err) {
 int work(const Campaign& c, const Registry& registry) {
   int status = kExitOk;
   MPI_Send(nullptr, 0, MPI_CHAR, 0, kAsk, MPI_COMM_WORLD);
+  const RunPlanner planner(c);
   for (;;) {
     std::uint64_t run = 0;
     MPI_Status st;
@@ -155,7 +156,7 @@ int work(const Campaign& c, const Registry& registry) {
     if (st.MPI_TAG == kStop) break;
     std::string record;
     try {
-      record = record_to_json(run_one(c, registry, plan_run(c, run)));
+      record = record_to_json(run_one(c, registry, planner.plan(run)));
     } catch (const std::exception& e) {
       send_text("run " + std::to_string(run) + ": " + e.what(), 0, kFailed);
       status = kExitFailure;
@@ -202,9 +203,10 @@ Dispatched dispatch(const Campaign& c, const Registry& registry,
                     const std::string& execution, Progress& progress, const Session& s) {
   Queue q;
   auto compute = [&] {
+    const RunPlanner planner(c);
     while (const std::optional<std::uint64_t> run = q.take(runs)) {
       try {
-        RunRecord r = run_one(c, registry, plan_run(c, *run));
+        RunRecord r = run_one(c, registry, planner.plan(*run));
         std::lock_guard lock(q.mutex);
         q.finished.push_back(std::move(r));
       } catch (const std::exception& e) {

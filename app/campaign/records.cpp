@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -131,6 +132,15 @@ sqlite3* open_database(const std::string& path, int flags) {
     throw RecordsError(path + ": cannot open the database: " + m);
   }
   sqlite3_busy_timeout(db, 10000);
+  // a bounded page cache (SQLite's default is 2 MiB): a run's write touches a few dozen pages and
+  // the statistics read columns in key order, so a small cache costs no time, and memory stays
+  // the same whatever the number of records
+  try {
+    exec(db, "PRAGMA cache_size=-512", path);
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
   return db;
 }
 
@@ -390,14 +400,29 @@ std::vector<std::string> CampaignRecords::dimension_keys() const {
   return out;
 }
 
-std::vector<DimensionValue> CampaignRecords::dimension_values(int dimension) const {
-  std::vector<DimensionValue> out;
+bool DimensionColumn::labelled() const {
+  return !label.empty() && std::find(label.begin(), label.end(), kNoLabel) == label.end();
+}
+
+DimensionColumn CampaignRecords::dimension_column(int dimension) const {
+  DimensionColumn out;
+  std::map<std::string, std::uint32_t> index;
   Statement s(db_,
-              "SELECT d.key, d.label, d.value FROM runs r LEFT JOIN dimensions d ON d.run = r.run "
+              "SELECT d.label, d.value FROM runs r LEFT JOIN dimensions d ON d.run = r.run "
               "AND d.dimension = ? ORDER BY r.run",
               path_);
   s.bind(1, dimension);
-  while (s.step()) out.push_back({s.text(0), s.text(1), s.real(2)});
+  while (s.step()) {
+    const std::string label = s.text(0);
+    std::uint32_t at = DimensionColumn::kNoLabel;
+    if (!label.empty()) {
+      const auto [it, fresh] = index.try_emplace(label, static_cast<std::uint32_t>(out.labels.size()));
+      if (fresh) out.labels.push_back(label);
+      at = it->second;
+    }
+    out.label.push_back(at);
+    out.value.push_back(s.real(1));
+  }
   return out;
 }
 
@@ -437,16 +462,17 @@ std::optional<RunRecord> CampaignRecords::record(std::uint64_t run) const {
 }
 
 std::string CampaignRecords::digest() const {
-  // every record column in a fixed order: text as text, numbers by their bits, hashed as it is
-  // read (never the whole database in memory)
+  // every record column in a fixed order, each table's primary-key order (so no query needs a
+  // sorter's memory): text as text, numbers by their bits, hashed as it is read (never the whole
+  // database in memory)
   Sha256 hash;
   std::string bytes;
   const char* queries[] = {
       "SELECT run, grid_point, draw, seed, status, message, parameters FROM runs ORDER BY run",
       "SELECT run, dimension, key, label, value FROM dimensions ORDER BY run, dimension",
-      "SELECT run, position, controller, status, message FROM results ORDER BY run, position",
+      "SELECT run, position, controller, status, message FROM results ORDER BY run, controller",
       "SELECT run, controller, metric, joint, value FROM metrics "
-      "ORDER BY run, controller, metric, joint"};
+      "ORDER BY controller, metric, joint, run"};
   for (const char* q : queries) {
     Statement s(db_, q, path_);
     while (s.step()) {

@@ -51,6 +51,18 @@ struct DimensionValue {
   double value = 0.0;  ///< NaN for a set value that is not a number
 };
 
+/// One dimension's value in every run with a record, in run order, compactly (the strings once):
+/// the distinct labels in the order first seen, each run's label as an index into them
+/// (kNoLabel for a drawn number), and each run's number (NaN for a set value that is not one).
+struct DimensionColumn {
+  static constexpr std::uint32_t kNoLabel = 0xffffffffU;
+  std::vector<std::string> labels;
+  std::vector<std::uint32_t> label;
+  std::vector<double> value;
+
+  bool labelled() const;  ///< every run has a label
+};
+
 struct RunRecord {
   std::uint64_t run = 0, grid_point = 0, draw = 0, seed = 0;
   std::string status = "ok";  ///< ok | invalid (the edited scenario did not load)
@@ -109,7 +121,7 @@ class CampaignRecords {
   /// The keys of the dimensions, in the campaign's order.
   std::vector<std::string> dimension_keys() const;
   /// Dimension `dimension`'s label and value per run with a record, in run order.
-  std::vector<DimensionValue> dimension_values(int dimension) const;
+  DimensionColumn dimension_column(int dimension) const;
   /// The record of run i (for --only's comparison and the merge), or nullopt.
   std::optional<RunRecord> record(std::uint64_t run) const;
   /// A SHA-256 over every record in run order (not the timings): equal digests, equal records.

@@ -112,10 +112,11 @@ void execute(const Campaign& c, const Registry& registry, const std::vector<std:
   std::atomic<bool> stop{false};
   const std::size_t capacity = 2 * static_cast<std::size_t>(jobs);
   auto worker = [&] {
+    const RunPlanner planner(c);
     for (std::size_t k; !stop && (k = next++) < runs.size();) {
       RunRecord record;
       try {
-        record = run_one(c, registry, plan_run(c, runs[k]));
+        record = run_one(c, registry, planner.plan(runs[k]));
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();

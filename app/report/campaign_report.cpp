@@ -111,26 +111,22 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
   // per dimension: failure shares per value (labels) or rms against the drawn number
   const std::vector<std::string> keys = records.dimension_keys();
   for (std::size_t j = 0; j < keys.size(); ++j) {
-    const std::vector<DimensionValue> values = records.dimension_values(static_cast<int>(j));
-    std::vector<std::string> labels;
-    bool labelled = true, numbers = true;
-    for (const DimensionValue& v : values) {
-      labelled = labelled && !v.label.empty();
-      numbers = numbers && std::isfinite(v.value);
-      if (!v.label.empty() && std::find(labels.begin(), labels.end(), v.label) == labels.end())
-        labels.push_back(v.label);
-    }
+    const DimensionColumn values = records.dimension_column(static_cast<int>(j));
+    const std::vector<std::string>& labels = values.labels;
+    const bool labelled = values.labelled();
+    const bool numbers = std::all_of(values.value.begin(), values.value.end(),
+                                     [](double v) { return std::isfinite(v); });
     const std::string tag = std::to_string(j);
     if (labelled && labels.size() > 1) {
       // a table: one row per value, one column per controller's failed share [%]
       std::ostringstream block;
       block << "$failures_" << tag << " << EOD\n";
-      for (const std::string& l : labels) {
-        block << '"' << l << '"';
+      for (std::uint32_t l = 0; l < labels.size(); ++l) {
+        block << '"' << labels[l] << '"';
         for (std::size_t k = 0; k < controllers.size(); ++k) {
           std::size_t runs = 0, failed = 0;
-          for (std::size_t r = 0; r < values.size(); ++r)
-            if (values[r].label == l && status[k][r] != "invalid") {
+          for (std::size_t r = 0; r < values.label.size(); ++r)
+            if (values.label[r] == l && status[k][r] != "invalid") {
               ++runs;
               failed += status[k][r] != "ok";
             }
@@ -171,7 +167,7 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
         std::size_t points = 0;
         for (std::size_t r = 0; r < rms.size(); ++r)
           if (finished(status[k][r]) && std::isfinite(rms[r]) && rms[r] > 0.0) {
-            block << values[r].value << ' ' << rms[r] << '\n';
+            block << values.value[r] << ' ' << rms[r] << '\n';
             ++points;
           }
         block << "EOD\n";

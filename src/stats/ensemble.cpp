@@ -11,12 +11,13 @@ namespace robosmc::stats {
 namespace {
 
 // a total order on finite doubles (−0 before +0), so a sorted copy is the same bits whatever
-// the input order and whatever the standard library's sort
-bool total_less(double a, double b) {
+// the input order and whatever the standard library's sort; a function object, so std::sort
+// inlines it (through a function pointer, sorting the bootstrap's means took most of its time)
+constexpr auto total_less = [](double a, double b) {
   if (a < b) return true;
   if (b < a) return false;
   return std::signbit(a) && !std::signbit(b);
-}
+};
 
 std::vector<double> sorted_copy(std::span<const double> values) {
   std::vector<double> out(values.begin(), values.end());
@@ -24,14 +25,13 @@ std::vector<double> sorted_copy(std::span<const double> values) {
   return out;
 }
 
-// the high and low 64-bit words of a·b, written without a 128-bit type
+// the high and low 64-bit words of a·b (GCC's and Clang's 128-bit integer: one multiply, where
+// four 32-bit ones cost the bootstrap half its time)
 void multiply_64x64(std::uint64_t a, std::uint64_t b, std::uint64_t& high, std::uint64_t& low) {
-  const std::uint64_t mask = 0xffffffffULL;
-  const std::uint64_t a_lo = a & mask, a_hi = a >> 32, b_lo = b & mask, b_hi = b >> 32;
-  const std::uint64_t p0 = a_lo * b_lo, p1 = a_lo * b_hi, p2 = a_hi * b_lo, p3 = a_hi * b_hi;
-  const std::uint64_t middle = (p0 >> 32) + (p1 & mask) + (p2 & mask);
-  high = p3 + (p1 >> 32) + (p2 >> 32) + (middle >> 32);
-  low = (middle << 32) | (p0 & mask);
+  __extension__ using u128 = unsigned __int128;
+  const u128 product = static_cast<u128>(a) * b;
+  high = static_cast<std::uint64_t>(product >> 64);
+  low = static_cast<std::uint64_t>(product);
 }
 
 // an index uniform in [0, n), n >= 1: Lemire's multiply-shift with rejection (Lemire 2019,
@@ -56,25 +56,80 @@ bool options_valid(const BootstrapOptions& options) {
   return !options.validate();
 }
 
-// the bootstrap on values already sorted by total_less (every caller sorts first)
-Interval bootstrap_sorted(std::span<const double> sorted, const BootstrapOptions& options) {
-  if (sorted.empty() || !options_valid(options)) return {};
-  const std::size_t m = sorted.size();
-  if (m == 1) return {sorted[0], sorted[0]};
-
-  // B resample means, each a sum in draw order
-  std::mt19937_64 rng(options.seed);
-  std::vector<double> means(static_cast<std::size_t>(options.resamples));
-  for (double& mean : means) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < m; ++i) sum += sorted[draw_index(rng, m)];
-    mean = sum / static_cast<double>(m);
+// The bootstrap of several columns at once, each already sorted by total_less and all of the
+// same length m (every caller sorts first). The resample indices depend only on the seed and m,
+// so one draw serves every column: each column's interval has the bits a bootstrap of it alone
+// would give, at a fraction of the cost (the draws, not the sums, dominate).
+std::vector<Interval> bootstrap_sorted(std::span<const std::span<const double>> sorted,
+                                       const BootstrapOptions& options) {
+  std::vector<Interval> out(sorted.size());
+  if (sorted.empty() || sorted[0].empty() || !options_valid(options)) return out;
+  const std::size_t m = sorted[0].size(), k = sorted.size();
+  if (m == 1) {
+    for (std::size_t c = 0; c < k; ++c) out[c] = {sorted[c][0], sorted[c][0]};
+    return out;
   }
 
-  // the percentile interval of those means
-  std::sort(means.begin(), means.end(), total_less);
+  // B resample means per column, each a sum in draw order
+  const std::size_t resamples = static_cast<std::size_t>(options.resamples);
+  std::mt19937_64 rng(options.seed);
+  std::vector<double> means(k * resamples), sums(k);
+  for (std::size_t b = 0; b < resamples; ++b) {
+    std::fill(sums.begin(), sums.end(), 0.0);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t index = draw_index(rng, m);
+      for (std::size_t c = 0; c < k; ++c) sums[c] += sorted[c][index];
+    }
+    for (std::size_t c = 0; c < k; ++c) means[c * resamples + b] = sums[c] / static_cast<double>(m);
+  }
+
+  // the percentile interval of each column's means
   const double tail = (1.0 - options.level) / 2.0 * 100.0;
-  return {percentile_sorted(means, tail), percentile_sorted(means, 100.0 - tail)};
+  for (std::size_t c = 0; c < k; ++c) {
+    const std::span<double> mine(means.data() + c * resamples, resamples);
+    std::sort(mine.begin(), mine.end(), total_less);
+    out[c] = {percentile_sorted(mine, tail), percentile_sorted(mine, 100.0 - tail)};
+  }
+  return out;
+}
+
+Interval bootstrap_sorted(std::span<const double> sorted, const BootstrapOptions& options) {
+  const std::span<const double> one[] = {sorted};
+  return bootstrap_sorted(one, options)[0];
+}
+
+// Everything of a Summary but its interval, from the finite values sorted by total_less.
+Summary summary_of_sorted(std::span<const double> x, std::size_t count) {
+  Summary s;
+  s.count = count;
+  s.finite = x.size();
+  if (x.empty()) return s;
+
+  // moments, summed in sorted order
+  const double m = static_cast<double>(x.size());
+  s.mean = sum_in_order(x) / m;
+  if (x.size() >= 2) {
+    double squares = 0.0;
+    for (double v : x) squares += (v - s.mean) * (v - s.mean);
+    s.sd = std::sqrt(squares / (m - 1.0));
+  }
+
+  // order statistics
+  s.min = x.front();
+  s.max = x.back();
+  s.median = percentile_sorted(x, 50.0);
+  s.p05 = percentile_sorted(x, 5.0);
+  s.p95 = percentile_sorted(x, 95.0);
+  return s;
+}
+
+std::vector<double> sorted_finite(std::span<const double> values) {
+  std::vector<double> x;
+  x.reserve(values.size());
+  for (double v : values)
+    if (std::isfinite(v)) x.push_back(v);
+  std::sort(x.begin(), x.end(), total_less);
+  return x;
 }
 
 // Φ⁻¹(p) for p in (0, 1): Acklam's rational approximation (relative error 1.15e-9) refined by
@@ -178,33 +233,38 @@ MaybeError BootstrapOptions::validate() const {
 }
 
 Summary summarize(std::span<const double> values, const BootstrapOptions& options) {
-  Summary s;
-  s.count = values.size();
-  std::vector<double> x;
-  x.reserve(values.size());
-  for (double v : values)
-    if (std::isfinite(v)) x.push_back(v);
-  s.finite = x.size();
-  if (x.empty()) return s;
-  std::sort(x.begin(), x.end(), total_less);
-
-  // moments, summed in sorted order
-  const double m = static_cast<double>(x.size());
-  s.mean = sum_in_order(x) / m;
-  if (x.size() >= 2) {
-    double squares = 0.0;
-    for (double v : x) squares += (v - s.mean) * (v - s.mean);
-    s.sd = std::sqrt(squares / (m - 1.0));
-  }
-
-  // order statistics
-  s.min = x.front();
-  s.max = x.back();
-  s.median = percentile_sorted(x, 50.0);
-  s.p05 = percentile_sorted(x, 5.0);
-  s.p95 = percentile_sorted(x, 95.0);
-  s.mean_ci = bootstrap_sorted(x, options);
+  const std::vector<double> x = sorted_finite(values);
+  Summary s = summary_of_sorted(x, values.size());
+  if (!x.empty()) s.mean_ci = bootstrap_sorted(x, options);
   return s;
+}
+
+std::vector<Summary> summarize_each(std::span<const std::span<const double>> columns,
+                                    const BootstrapOptions& options) {
+  std::vector<std::vector<double>> sorted;
+  std::vector<Summary> out;
+  sorted.reserve(columns.size());
+  out.reserve(columns.size());
+  for (std::span<const double> column : columns) {
+    sorted.push_back(sorted_finite(column));
+    out.push_back(summary_of_sorted(sorted.back(), column.size()));
+  }
+  // one bootstrap per number of finite values, shared by the columns that have it
+  std::vector<bool> done(columns.size(), false);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (done[c] || sorted[c].empty()) continue;
+    std::vector<std::size_t> same;
+    std::vector<std::span<const double>> group;
+    for (std::size_t d = c; d < columns.size(); ++d)
+      if (!done[d] && sorted[d].size() == sorted[c].size()) {
+        done[d] = true;
+        same.push_back(d);
+        group.emplace_back(sorted[d]);
+      }
+    const std::vector<Interval> cis = bootstrap_sorted(group, options);
+    for (std::size_t g = 0; g < same.size(); ++g) out[same[g]].mean_ci = cis[g];
+  }
+  return out;
 }
 
 Interval bootstrap_mean_ci(std::span<const double> finite_values, const BootstrapOptions& options) {

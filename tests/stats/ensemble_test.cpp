@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "support/tolerance.hpp"
@@ -258,16 +259,43 @@ TEST(Bootstrap, RecordedValues) {
   EXPECT_EQ(ci.high, 0x1.522cd53ce5c6cp+1);  // 2.64199…
 }
 
-TEST(Bootstrap, TenThousandValuesTwoThousandResamplesIsCheap) {
+// the interval of a large sample is the normal one, half-width 1.96 sd/√m (its cost is in
+// bench/stats_bench.cpp)
+TEST(Bootstrap, TenThousandValuesGiveTheNormalWidth) {
   std::mt19937_64 rng(8);
   const std::vector<double> x = normal_sample(rng, 10000);
-  const auto start = std::chrono::steady_clock::now();
   const Summary s = summarize(x);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RecordProperty("seconds", std::to_string(seconds));
-  EXPECT_LT(seconds, 5.0);  // 2·10^7 draws: well under a second in Release on one core
   EXPECT_TRUE(near(s.mean_ci.high - s.mean_ci.low, 2.0 * 1.96 / 100.0, {0.0, 0.15}));
+}
+
+// summarize_each is summarize on each column, bit for bit: columns of equal and of different
+// finite counts (sharing draws or not), non-finite values, one value, none
+TEST(SummarizeEach, EqualsSummarizeOfEachColumnBitForBit) {
+  std::mt19937_64 rng(21);
+  std::vector<std::vector<double>> columns;
+  for (std::size_t m : std::initializer_list<std::size_t>{50, 50, 37, 50, 1, 0, 37, 200})
+    columns.push_back(normal_sample(rng, m, 1.0, 0.5));
+  columns[1][3] = kInf;  // 49 finite: its own draws
+  columns[3][7] = std::nan("");
+  columns[3].push_back(2.0);  // 50 finite again, shares column 0's draws
+  const std::vector<std::span<const double>> spans(columns.begin(), columns.end());
+  const BootstrapOptions options{.resamples = 500, .level = 0.9, .seed = 5};
+  const std::vector<Summary> each = summarize_each(spans, options);
+  ASSERT_EQ(each.size(), columns.size());
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    SCOPED_TRACE("column " + std::to_string(c));
+    const Summary one = summarize(columns[c], options);
+    EXPECT_EQ(each[c].count, one.count);
+    EXPECT_EQ(each[c].finite, one.finite);
+    for (auto field : {&Summary::mean, &Summary::sd, &Summary::median, &Summary::p05,
+                       &Summary::p95, &Summary::min, &Summary::max})
+      EXPECT_TRUE(same(each[c].*field, one.*field));
+    EXPECT_TRUE(same_bits(each[c].mean_ci, one.mean_ci));
+  }
+  EXPECT_TRUE(std::isnan(each[5].mean_ci.low));  // no values
+  EXPECT_EQ(each[4].mean_ci.low, each[4].mean);  // one value
+  EXPECT_TRUE(summarize_each({}, options).empty());
 }
 
 TEST(Bootstrap, BadInputGivesNaNNeverACrash) {

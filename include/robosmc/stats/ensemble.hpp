@@ -45,6 +45,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "robosmc/core/error.hpp"
 
@@ -99,6 +100,12 @@ struct Summary {
 
 /// The Summary of `values` (any of them may be non-finite: those are counted, not used).
 Summary summarize(std::span<const double> values, const BootstrapOptions& options = {});
+
+/// summarize() of each column, the same numbers bit for bit, in less time: columns with the
+/// same number of finite values share their bootstrap's draws (which depend only on the seed and
+/// that number), so k such columns cost one set of draws instead of k.
+std::vector<Summary> summarize_each(std::span<const std::span<const double>> columns,
+                                    const BootstrapOptions& options = {});
 
 /// The percentile-bootstrap CI of the mean of `finite_values` (definition in the file comment).
 /// NaN interval when there are no values, when any value is not finite, or for invalid options.
