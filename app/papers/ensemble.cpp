@@ -15,6 +15,7 @@
 #include "app/campaign/run_campaign.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/papers/catalog.hpp"
+#include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/yaml_node.hpp"
 
@@ -286,6 +287,27 @@ void record_ensemble(const std::string& output_folder, const nlohmann::json& ens
   nlohmann::json summary = nlohmann::json::parse(in);
   summary["ensemble"] = ensemble;
   write_file_atomic(path, summary.dump(2) + "\n");
+}
+
+int reproduce_ensemble(const std::string& paper, const std::string& campaign,
+                       const ReproduceOptions& options, double seconds_per_draw,
+                       const std::string& folder, EnsembleSection section, std::ostream& out,
+                       std::ostream& err) {
+  EnsembleOptions e;
+  e.campaign_file = bundled_path(campaign);
+  e.out_dir = (std::filesystem::path(options.out_dir) / "ensemble").string();
+  e.jobs = options.jobs;
+  e.draws = options.draws;
+  e.seconds_per_draw = seconds_per_draw;
+  try {  // the records are read back from the database: a disk error ends up here
+    nlohmann::json verdicts;
+    if (int status = section(e, out, err, &verdicts)) return status;
+    record_ensemble((std::filesystem::path(options.out_dir) / folder).string(), verdicts);
+  } catch (const std::exception& ex) {
+    err << "robosmc reproduce " << paper << ": " << ex.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 }  // namespace robosmc::app

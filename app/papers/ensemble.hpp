@@ -117,4 +117,17 @@ std::optional<Ensemble> run_ensemble(const EnsembleOptions& options, const std::
 /// single-run folder of the same scenario), so `robosmc report` lists the verdicts beside it.
 void record_ensemble(const std::string& output_folder, const nlohmann::json& ensemble);
 
+/// A paper's ensemble section (ensemble_wang2020 and the like): prints and returns the verdicts.
+using EnsembleSection = int (*)(const EnsembleOptions&, std::ostream&, std::ostream&,
+                                nlohmann::json*);
+
+/// The ensemble step of `robosmc reproduce PAPER`: runs `section` on the bundled campaign
+/// `campaign` (a path under the bundled data) into options.out_dir/ensemble with options' jobs and
+/// draws, then records its verdicts in options.out_dir/`folder`/summary.json (the single run of
+/// the same scenario). Errors go to `err` after "robosmc reproduce PAPER: ". Returns an exit status.
+int reproduce_ensemble(const std::string& paper, const std::string& campaign,
+                       const ReproduceOptions& options, double seconds_per_draw,
+                       const std::string& folder, EnsembleSection section, std::ostream& out,
+                       std::ostream& err);
+
 }  // namespace robosmc::app

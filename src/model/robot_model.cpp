@@ -18,7 +18,9 @@ void RobotModel::init_dof(Eigen::Index n) {
   h_ = Vector::Zero(n);
   f_ = Vector::Zero(n);
   rhs_ = Vector::Zero(n);
-  llt_ = Eigen::LLT<Matrix>(n);
+  // factorized once here (of I), so its storage is sized and every member set: LLT(n) leaves
+  // its ComputationInfo uninitialised, which a move-assignment would read (UBSan: invalid load)
+  llt_.compute(Matrix::Identity(n, n));
 }
 
 void RobotModel::bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) {

@@ -16,7 +16,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -247,27 +246,51 @@ TEST(SoeOperator, NonFiniteInputUsesTheLastFiniteSample) {
   EXPECT_EQ(a.non_finite_inputs(), 22u);
 }
 
-TEST(SoeOperator, CostPerUpdateIsIndependentOfHistory) {
-  // informational: ns per update for 50-term GL and the fast operator (docs/fractional.md)
-  const double h = 2e-3;
-  auto time_it = [](auto& op, long n) {
-    double acc = 0.0;
+// Nanoseconds per update of `op` over `n` updates starting at history `start` (after reset and
+// `start` untimed updates), the fastest of 5 tries: the minimum is what the code costs, the rest
+// is the shared machine.
+template <class Op>
+double ns_per_update(Op& op, std::size_t start, std::size_t n) {
+  double best = std::numeric_limits<double>::infinity(), acc = 0.0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    op.reset();
+    for (std::size_t k = 0; k < start; ++k) acc += op.update(std::sin(1e-3 * static_cast<double>(k)));
     const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < n; ++k) acc += op.update(std::sin(1e-3 * static_cast<double>(k)));
+    for (std::size_t k = start; k < start + n; ++k)
+      acc += op.update(std::sin(1e-3 * static_cast<double>(k)));
     const auto t1 = std::chrono::steady_clock::now();
-    EXPECT_TRUE(std::isfinite(acc));
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(n);
-  };
-  robosmc::GrunwaldLetnikov window;
+    best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() /
+                              static_cast<double>(n));
+  }
+  EXPECT_TRUE(std::isfinite(acc));
+  return best;
+}
+
+// The fast operator's update costs the same after three horizons of history as after none (a
+// ratio with a generous bound: each update is K0 + 2n multiply-adds, n fixed at configure), while
+// full-memory GL, whose update sums over the whole history, costs tens of times more: the same
+// measurement tells them apart. The ns per update themselves: bench/fractional_bench.cpp (BM_Soe).
+TEST(SoeOperator, CostPerUpdateIsIndependentOfHistory) {
+  const double h = 2e-3;
+  const std::size_t horizon = 18750;
+  for (double tol : {1e-6, 1e-9}) {
+    SoeOperator fast = make(0.7, h, tol, horizon);
+    const double early = ns_per_update(fast, 0, 20000);
+    const double late = ns_per_update(fast, 3 * horizon, 20000);
+    EXPECT_LT(late, 2.0 * early) << "tol " << tol << ": " << early << " ns, then " << late;
+    RecordProperty(tol > 1e-7 ? "fast_ns_tol_1e-6" : "fast_ns_tol_1e-9", std::to_string(early) + " then " + std::to_string(late));
+  }
+  robosmc::GrunwaldLetnikov full;
   robosmc::GlParams p;
   p.order = 0.7;
   p.sample_time = h;
-  ASSERT_FALSE(window.configure(p));
-  for (double tol : {1e-6, 1e-9}) {
-    SoeOperator fast = make(0.7, h, tol, 18750);
-    std::printf("order 0.7, L 18750, tol %.0e: 50-term GL %.1f ns, fast (%zu exp.) %.1f ns\n", tol,
-                time_it(window, 200000), fast.num_exponentials(), time_it(fast, 200000));
-  }
+  p.memory = robosmc::GlMemory::full(4.0 * horizon * h);
+  ASSERT_FALSE(full.configure(p));
+  // its first 2000 updates sum 1000 weights on average, 2000 updates at 20,000 about 21 times more
+  const double early = ns_per_update(full, 0, 2000);
+  const double late = ns_per_update(full, 20000, 2000);
+  EXPECT_GT(late, 5.0 * early) << early << " ns, then " << late;
+  RecordProperty("gl_ns", std::to_string(early) + " then " + std::to_string(late));
 }
 
 TEST(SoeOperator, ConfigureRejectsBadParametersWithAMessage) {

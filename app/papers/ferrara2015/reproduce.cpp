@@ -382,21 +382,11 @@ int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, st
     err << "robosmc reproduce ferrara2015: " << e.what() << "\n";
     return 2;
   }
-  EnsembleOptions e;
-  e.campaign_file = bundled_path("scenarios/campaigns/ferrara2015_table3_ensemble.yaml");
-  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
-  e.jobs = options.jobs;
-  e.draws = options.draws;
-  e.seconds_per_draw = seconds_per_draw;
-  try {  // the records are read back from the database: a disk error ends up here
-    nlohmann::json verdicts;
-    if (int st = ensemble_ferrara2015(e, out, err, &verdicts)) return st;
-    record_ensemble(out_dir + "/table2_held_noise", verdicts);
-  } catch (const std::exception& ex) {
-    err << "robosmc reproduce ferrara2015: " << ex.what() << '\n';
-    return kExitFailure;
-  }
-  out << "ensemble: " << e.out_dir << "/; its verdicts also in " << out_dir
+  if (int status = reproduce_ensemble(
+          "ferrara2015", "scenarios/campaigns/ferrara2015_table3_ensemble.yaml", options,
+          seconds_per_draw, "table2_held_noise", ensemble_ferrara2015, out, err))
+    return status;
+  out << "ensemble: " << out_dir << "/ensemble/; its verdicts also in " << out_dir
       << "/table2_held_noise/summary.json\n";
   return kExitOk;
 }

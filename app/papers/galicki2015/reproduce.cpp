@@ -386,21 +386,11 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     err << "reproduce galicki2015: " << e.what() << "\n";
     return 2;
   }
-  EnsembleOptions e;
-  e.campaign_file = bundled_path("scenarios/campaigns/galicki2015_experiment3_ensemble.yaml");
-  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
-  e.jobs = options.jobs;
-  e.draws = options.draws;
-  e.seconds_per_draw = seconds_per_draw;
-  try {  // the records are read back from the database: a disk error ends up here
-    nlohmann::json verdicts;
-    if (int st = ensemble_galicki2015(e, out, err, &verdicts)) return st;
-    record_ensemble((std::filesystem::path(out_dir) / "experiment3").string(), verdicts);
-  } catch (const std::exception& ex) {
-    err << "reproduce galicki2015: " << ex.what() << "\n";
-    return kExitFailure;
-  }
-  out << "\nThe ensemble in " << e.out_dir << "/; its verdicts also in " << out_dir
+  if (int status = reproduce_ensemble(
+          "galicki2015", "scenarios/campaigns/galicki2015_experiment3_ensemble.yaml", options,
+          seconds_per_draw, "experiment3", ensemble_galicki2015, out, err))
+    return status;
+  out << "\nThe ensemble in " << out_dir << "/ensemble/; its verdicts also in " << out_dir
       << "/experiment3/summary.json\n";
   return kExitOk;
 }

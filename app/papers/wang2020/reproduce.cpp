@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -494,23 +495,15 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
   if (int st = sensitivity(dir + "/panda_7dof.yaml", arm, out_dir, out, err)) return st;
   out << '\n';
 
-  EnsembleOptions e;
-  e.campaign_file = bundled_path("scenarios/campaigns/wang2020_table2_ensemble.yaml");
-  e.out_dir = (std::filesystem::path(out_dir) / "ensemble").string();
-  e.jobs = options.jobs;
-  e.draws = options.draws;
   // one draw = the campaign's five controllers; the run above had every controller of the file
-  if (!arm.runs.empty())
-    e.seconds_per_draw =
-        arm_seconds / static_cast<double>(arm.runs.size()) * static_cast<double>(kOrder.size());
-  try {  // the records are read back from the database: a disk error ends up here
-    nlohmann::json verdicts;
-    if (int st = ensemble_wang2020(e, out, err, &verdicts)) return st;
-    record_ensemble(out_dir + "/panda_7dof", verdicts);
-  } catch (const std::exception& ex) {
-    err << "robosmc reproduce wang2020: " << ex.what() << '\n';
-    return kExitFailure;
-  }
+  const double seconds_per_draw =
+      arm.runs.empty() ? std::numeric_limits<double>::quiet_NaN()
+                       : arm_seconds / static_cast<double>(arm.runs.size()) *
+                             static_cast<double>(kOrder.size());
+  if (int status = reproduce_ensemble("wang2020",
+                                      "scenarios/campaigns/wang2020_table2_ensemble.yaml", options,
+                                      seconds_per_draw, "panda_7dof", ensemble_wang2020, out, err))
+    return status;
   out << "outputs in " << out_dir
       << "/ (the ensemble's verdicts also in panda_7dof/summary.json)\n";
   return kExitOk;

@@ -19,56 +19,16 @@
 #include "app/papers/catalog.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
+#include "tiny_campaign.hpp"
 
 namespace robosmc::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-// the tiny scenario of run_campaign_test.cpp, a little longer
-const char* kScenario = R"(name: tiny
-plant:
-  type: planar_arm
-  lengths: [1.0, 0.8]
-  masses: [2.0, 1.8]
-  torque_limit: [60.0, 30.0]
-trajectory:
-  type: quintic
-  q1: [0.5, 0.5]
-  duration: 0.1
-sample_time: 0.001
-duration: 0.2
-sensors:
-  position_noise_std: 1.0e-4
-controllers:
-  - name: pd
-    type: pd
-    kp: 400.0
-    kd: 40.0
-    gravity_compensation: true
-    model: &nominal
-      type: planar_arm
-      lengths: [1.0, 0.8]
-      masses: [2.0, 1.5]
-  - name: ct
-    type: computed_torque
-    kp: 400.0
-    kd: 40.0
-    model: *nominal
-)";
-
-const char* kCampaign = R"(name: tiny_mpi
-scenario: tiny.yaml
-seed: 11
-draws: 12
-error_bound: 0.7
-vary:
-  - key: plant.masses
-    scale: {uniform: [0.8, 1.2]}
-    per_element: true
-  - key: sensors.position_noise_std
-    set: [1.0e-5, 1.0e-3]
-)";  // 24 runs
+// the tiny campaign, a little longer: 24 runs
+const std::string kScenario = test_campaign::scenario("0.2");
+const std::string kCampaign = test_campaign::campaign("tiny_mpi", 11, 12, "0.7");
 
 struct Result {
   int status = -1;

@@ -20,54 +20,17 @@
 #include "app/papers/catalog.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
+#include "tiny_campaign.hpp"
 
 namespace robosmc::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-const char* kScenario = R"(name: tiny
-plant:
-  type: planar_arm
-  lengths: [1.0, 0.8]
-  masses: [2.0, 1.8]
-  torque_limit: [60.0, 30.0]
-trajectory:
-  type: quintic
-  q1: [0.5, 0.5]
-  duration: 0.1
-sample_time: 0.001
-duration: 0.08
-sensors:
-  position_noise_std: 1.0e-4
-controllers:
-  - name: pd
-    type: pd
-    kp: 400.0
-    kd: 40.0
-    gravity_compensation: true
-    model: &nominal
-      type: planar_arm
-      lengths: [1.0, 0.8]
-      masses: [2.0, 1.5]
-  - name: ct
-    type: computed_torque
-    kp: 400.0
-    kd: 40.0
-    model: *nominal
-)";
+const std::string kScenario = test_campaign::scenario("0.08");
 
 std::string campaign_text(int draws) {
-  return "name: tiny_campaign\nscenario: tiny.yaml\nseed: 5\ndraws: " + std::to_string(draws) +
-         R"(
-error_bound: 0.5
-vary:
-  - key: plant.masses
-    scale: {uniform: [0.8, 1.2]}
-    per_element: true
-  - key: sensors.position_noise_std
-    set: [1.0e-5, 1.0e-3]
-)";
+  return test_campaign::campaign("tiny_campaign", 5, draws, "0.5");
 }
 
 class Campaigns : public ::testing::Test {

@@ -62,7 +62,8 @@ TEST(CompareCommand, MatrixHasAnEntryPerControllerAndFilesAgree) {
   for (std::size_t i = 0; i < entries.size(); ++i) {
     EXPECT_EQ(entries[i].controller, s.controllers[i].name);
     EXPECT_NE(sout.str().find(entries[i].controller), std::string::npos);
-    if (entries[i].status == "diverged") continue;
+    // every family tracks the axis (a diverged run is a failure here, never skipped)
+    EXPECT_EQ(entries[i].status, "ok") << entries[i].controller;
     // one joint: ||e||_RMS = rms(e) >= mean|e| = MAE (Cauchy-Schwarz)
     EXPECT_GE(entries[i].rms_norm, entries[i].mae_max) << entries[i].controller;
     EXPECT_GT(entries[i].max_abs_tau, 0.0);
