@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "robosmc/model/siso_axis.hpp"
 #include "robosmc/sim/simulator.hpp"
@@ -64,17 +67,71 @@ struct ClassicTsmc {
   }
 };
 
-// drives both with the same pseudo-random measurements and references; returns the worst |Δτ|
-// relative to |τ|
-double compare_with_classic(const std::string& preset, FractionalMemory memory) {
+// Law (27) evaluated directly: each fractional term its Grünwald–Letnikov sum over the whole
+// history since t0 (or the last `terms` samples), the weights by the recursion of eq. (34)
+// written out here, not the library's operators:
+//   s = h^−α Σ w^α_j (e_{k−j} − e_0) + λ sig(e_k)^r1                                  (18)
+//   ū = [h^−(2−β−α) Σ w_j g_{k−j} − h^−(2−α) Σ w_j (f_{k−j} − f_0) − Ψ̂ + ẍ_d − k3 sgn s]/η (27)
+// with g = −k1 s − k2 sig(s)^r2, f = λ sig(e)^r1, and τ = M_o η ū + C_o ẋ (14).
+struct DirectLaw27 {
+  FfotsmcSpoParams p;
+  std::size_t terms = 0;  // 0: full memory
+  SlidingPerturbationObserver spo;
+  std::vector<double> e, f, g;  // every sample since t0
+  double ubar = 0.0, psi = 0.0;
+
+  // h^−q Σ_{j < n} w_j (x_{k−j} − offset), n = k + 1 or `terms`
+  double gl(const std::vector<double>& x, double q, double offset) const {
+    const std::size_t k = x.size() - 1, n = terms ? std::min(terms, x.size()) : x.size();
+    double w = 1.0, sum = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j > 0) w *= 1.0 - (q + 1.0) / static_cast<double>(j);
+      sum += w * (x[k - j] - offset);
+    }
+    return sum / std::pow(p.sample_time, q);
+  }
+  void reset(double q0, double qd0) {
+    EXPECT_FALSE(spo.configure(p.observer(0)));
+    spo.reset(q0, qd0, 0.0);
+    e.clear();
+    f.clear();
+    g.clear();
+    psi = 0.0;
+  }
+  double update(double q, double qdot, double qd, double qdd) {
+    const double alpha = p.alpha[0], beta = p.beta[0];
+    e.push_back(q - qd);
+    f.push_back(p.lambda1[0] * sig(e.back(), p.r1[0]));
+    if (e.size() > 1) {
+      (void)spo.update(q, ubar, qdot);
+      psi = spo.psi_hat();
+    }
+    const double s = gl(e, alpha, e.front()) + f.back();
+    g.push_back(-p.k1[0] * s - p.k2[0] * sig(s, p.r2[0]));
+    const double u = (gl(g, 2.0 - beta - alpha, 0.0) - gl(f, 2.0 - alpha, f.front()) - psi + qdd -
+                      p.k3[0] * sgn(s)) /
+                     p.eta[0];
+    ubar = u;
+    return p.m_o[0] * p.eta[0] * u + p.c_o[0] * qdot;
+  }
+};
+
+// Table 1's `preset` on one joint of the hydraulic axis' identified model, with `memory`
+FfotsmcSpoParams axis_preset(const std::string& preset, FractionalMemory memory) {
   FfotsmcSpoParams p = table1(preset, 1);
   p.m_o[0] = 6.7;
   p.c_o[0] = 2400.0;
   p.memory = memory;
   p.memory_duration = 1.0;
+  return p;
+}
+
+// drives the controller of `p` and `ref` with the same pseudo-random measurements and
+// references for 400 samples; returns the worst |Δτ| relative to max(1, |τ|)
+template <class Law>
+double worst_difference(const FfotsmcSpoParams& p, Law& ref) {
   FfotsmcSpoController c;
   EXPECT_FALSE(c.configure(p));
-  ClassicTsmc ref{p, {}};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
   JointState x(1);
@@ -97,6 +154,19 @@ double compare_with_classic(const std::string& preset, FractionalMemory memory) 
   return worst;
 }
 
+double compare_with_classic(const std::string& preset, FractionalMemory memory) {
+  const FfotsmcSpoParams p = axis_preset(preset, memory);
+  ClassicTsmc ref{p, {}};
+  return worst_difference(p, ref);
+}
+
+// against DirectLaw27 with the memory's own history: full, or the 50-term window
+double compare_with_direct(const std::string& preset, FractionalMemory memory) {
+  const FfotsmcSpoParams p = axis_preset(preset, memory);
+  DirectLaw27 ref{p, memory == FractionalMemory::window ? p.window_terms : 0, {}, {}, {}, {}};
+  return worst_difference(p, ref);
+}
+
 TEST(FfotsmcSpo, SmcPresetIsTheClassicSmcWithSpo) {
   // β = α = 1, r1 = r2 = 1: D^0 is the identity and D^1 the backward difference exactly, with
   // every memory (the 50-term window, full, fast)
@@ -107,6 +177,22 @@ TEST(FfotsmcSpo, SmcPresetIsTheClassicSmcWithSpo) {
 TEST(FfotsmcSpo, TsmcPresetIsTheClassicTsmcWithSpo) {
   for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast})
     EXPECT_LT(compare_with_classic("TSMCSPO", m), 1e-12) << to_string(m);
+}
+
+// the fractional presets (α = 0.7; β = 0.9 for FFOTSMCSPO) against law (27) summed directly: the
+// exact sums agree to rounding (measured ≤ 3e-12 of τ); the fast operator, 1e-6 of each
+// operator's output, to ≤ 6e-5 of τ (the terms are large and cancel)
+TEST(FfotsmcSpo, FractionalPresetsAreLaw27SummedDirectly) {
+  for (std::string preset : {"FOSMCSPO", "FOTSMCSPO", "FFOTSMCSPO"}) {
+    SCOPED_TRACE(preset);
+    EXPECT_LT(compare_with_direct(preset, FractionalMemory::full), 1e-9);
+    EXPECT_LT(compare_with_direct(preset, FractionalMemory::window), 1e-9);
+    EXPECT_LT(compare_with_direct(preset, FractionalMemory::fast), 1e-4);
+  }
+  // and the comparison can fail: the 50-term window is not the full sum
+  const FfotsmcSpoParams p = axis_preset("FFOTSMCSPO", FractionalMemory::window);
+  DirectLaw27 full{p, 0, {}, {}, {}, {}};
+  EXPECT_GT(worst_difference(p, full), 1e-6);
 }
 
 TEST(FfotsmcSpo, FractionalPresetsDifferFromTheClassicLaw) {
