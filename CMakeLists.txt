@@ -5,6 +5,7 @@ option(ROBOSMC_BUILD_TESTS "Build the test suite" ON)
 option(ROBOSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(ROBOSMC_BUILD_APP "Build the robosmc command-line tool" ON)
 option(ROBOSMC_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROBOSMC_TSAN "Build with ThreadSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
 option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
 
@@ -42,9 +43,26 @@ add_library(robosmc_warnings INTERFACE)
 target_compile_options(robosmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>)
+# Sanitizers: every report is an error that stops the test (-fno-sanitize-recover). GCC's
+# -Wmaybe-uninitialized is off there: the instrumentation makes it fire inside the standard
+# library (std::regex under -Werror), where the same code is clean in every other build.
+if(ROBOSMC_SANITIZERS AND ROBOSMC_TSAN)
+  message(FATAL_ERROR "ROBOSMC_SANITIZERS and ROBOSMC_TSAN: ThreadSanitizer does not combine with AddressSanitizer; build them in two folders")
+endif()
+# The tests' allocation counter under a sanitizer has Eigen check its allocations: the whole
+# build must agree on EIGEN_RUNTIME_NO_MALLOC (tests/support/alloc_counter_new.cpp).
+if(ROBOSMC_SANITIZERS OR ROBOSMC_TSAN)
+  add_compile_definitions(EIGEN_RUNTIME_NO_MALLOC)
+endif()
 if(ROBOSMC_SANITIZERS)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(ROBOSMC_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # --- the library: layers core, stats, fractional, model, estimation, control, sim ------------

@@ -1,12 +1,57 @@
 #!/usr/bin/env bash
-# Installs missing packages, builds with tests (and benchmarks, so they keep compiling), runs ctest.
+# Installs missing packages, then three passes, each in its own build folder:
+#   1. build/test: Release, every test and benchmark (so they keep compiling), the whole ctest;
+#   2. build/asan: the library and its tests under AddressSanitizer + UndefinedBehaviorSanitizer
+#      (ctest -L library; any report fails the test);
+#   3. build/tsan: the tests that run threads under ThreadSanitizer (ctest -L threads).
+# Each pass prints how long it took. ROBOSMC_TEST_PASSES="release" (or "release asan", …) runs
+# fewer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
 robosmc_install_packages
 
-build=build/test
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
-  -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON
-cmake --build "$build" -j"$(nproc)"
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+jobs=$(nproc)
+passes=${ROBOSMC_TEST_PASSES:-release asan tsan}
+timings=()
+
+timed() {  # timed NAME COMMAND...: runs, then records NAME's wall time
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  timings+=("$name $((SECONDS - start)) s")
+}
+
+release_pass() {
+  local build=build/test
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
+    -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON
+  cmake --build "$build" -j"$jobs"
+  ctest --test-dir "$build" --output-on-failure -j"$jobs"
+}
+
+# -O1 -g1: sanitizer reports with file and line at a fraction of a debug build's cost; asserts on
+# (no NDEBUG), Eigen's bounds checks included
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1"
+                 -DROBOSMC_BUILD_TESTS=ON -DROBOSMC_BUILD_BENCHMARKS=OFF)
+
+asan_pass() {
+  local build=build/asan
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_SANITIZERS=ON -DROBOSMC_BUILD_APP=OFF
+  cmake --build "$build" -j"$jobs"
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library
+}
+
+tsan_pass() {
+  local build=build/tsan
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON
+  cmake --build "$build" -j"$jobs" --target thread_safety_test parallel_runs_test run_campaign_test
+  TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L threads
+}
+
+for pass in $passes; do
+  timed "$pass" "${pass}_pass"
+done
+echo "robosmc: test passes: ${timings[*]}"

@@ -11,27 +11,43 @@ target_compile_definitions(robosmc_test_support INTERFACE
   ROBOSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOSMC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# The allocation counter interposes malloc; AddressSanitizer owns malloc, so it is left out there
-# and the allocation tests skip themselves (ROBOSMC_ALLOC_COUNTER undefined).
-if(NOT ROBOSMC_SANITIZERS)
+# The allocation counter interposes malloc; in a sanitizer build, which owns malloc, it counts
+# operator new and has Eigen assert on its allocations instead (support/alloc_counter_new.cpp).
+if(ROBOSMC_SANITIZERS OR ROBOSMC_TSAN)
+  add_library(robosmc_alloc_counter STATIC support/alloc_counter_new.cpp)
+  target_link_libraries(robosmc_alloc_counter PUBLIC Eigen3::Eigen)
+else()
   add_library(robosmc_alloc_counter STATIC support/alloc_counter.cpp)
-  target_include_directories(robosmc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(robosmc_alloc_counter PUBLIC ROBOSMC_ALLOC_COUNTER=1)
-  target_link_libraries(robosmc_test_support INTERFACE robosmc_alloc_counter)
 endif()
+target_include_directories(robosmc_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(robosmc_alloc_counter PUBLIC ROBOSMC_ALLOC_COUNTER=1)
+target_link_libraries(robosmc_test_support INTERFACE robosmc_alloc_counter)
 
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
 list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
+# Labels (ctest -L): `library` for a test of the library alone, `app` for one that includes app/
+# headers (it links the app, and is left out of a build without it: the sanitizer passes of
+# scripts/test.sh), and `threads` for the tests that run threads (the ThreadSanitizer pass).
+set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
+  file(STRINGS ${src} app_includes REGEX "^#include \"app/")
+  if(app_includes AND NOT TARGET robosmc_app)
+    continue()
+  endif()
   add_executable(${name} ${src})
-  if(TARGET robosmc_app)
+  set(labels library)
+  if(app_includes)
     target_link_libraries(${name} PRIVATE robosmc_app)
+    set(labels app)
+  endif()
+  if(name IN_LIST threaded_tests)
+    list(APPEND labels threads)
   endif()
   target_link_libraries(${name} PRIVATE robosmc::robosmc robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endforeach()
 
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
@@ -50,12 +66,15 @@ if(TARGET robosmc_cli)
                        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
-# The installed package, consumed by an outside project (tests/packaging).
+# The installed package, consumed by an outside project (tests/packaging); not in a sanitizer
+# build, whose static library an unsanitized consumer cannot link.
+if(NOT ROBOSMC_SANITIZERS AND NOT ROBOSMC_TSAN)
 add_test(NAME packaging.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/packaging -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/packaging/run_packaging_test.cmake)
 set_tests_properties(packaging.find_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 
 # The installed robosmc, moved away from its prefix, finds its bundled data (app/scenario/bundled_data.hpp).
 if(TARGET robosmc_cli)

@@ -272,7 +272,6 @@ TEST(FfotsmcSpo, SaturatesAndTellsTheObserver) {
 }
 
 TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
-#ifdef ROBOSMC_ALLOC_COUNTER
   for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast}) {
     auto p = table1("FFOTSMCSPO", 7);
     p.memory = m;
@@ -292,9 +291,6 @@ TEST(FfotsmcSpo, UpdateDoesNotAllocateWithAnyMemory) {
     EXPECT_EQ(scope.count(), 0u) << to_string(m);
     EXPECT_TRUE(tau.allFinite());
   }
-#else
-  GTEST_SKIP() << "allocation counter not available";
-#endif
 }
 
 }  // namespace

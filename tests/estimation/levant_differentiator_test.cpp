@@ -520,9 +520,6 @@ TEST(LevantDifferentiator, ResetSetsTheOutputsAndClearsTheCounters) {
 }
 
 TEST(LevantDifferentiator, ResetAndUpdateDoNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
-#else
   for (int n = 1; n <= 7; ++n) {
     for (auto disc : {kImplicit, kExplicit}) {
       auto d = make(params(n, 1.1, 1e-3, disc));
@@ -545,7 +542,6 @@ TEST(LevantDifferentiator, ResetAndUpdateDoNotAllocate) {
       EXPECT_EQ(scope.count(), 0u) << "n = " << n;
     }
   }
-#endif
 }
 
 }  // namespace

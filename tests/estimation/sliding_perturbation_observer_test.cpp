@@ -490,7 +490,6 @@ TEST(Spo, NonFiniteInputHoldsTheEstimate) {
 }
 
 TEST(Spo, UpdateDoesNotAllocate) {
-#ifdef ROBOSMC_ALLOC_COUNTER
   for (SpoMethod m : {SpoMethod::explicit_euler, SpoMethod::exact}) {
     SlidingPerturbationObserver spo;
     SpoParams p = stand_in(35.5, 2e-3, m, SpoFeed::quadratic);
@@ -501,9 +500,6 @@ TEST(Spo, UpdateDoesNotAllocate) {
     for (int k = 0; k < 200; ++k) (void)spo.update(0.1 * std::sin(0.01 * k), 0.5, 0.0);
     EXPECT_EQ(scope.count(), 0u);
   }
-#else
-  GTEST_SKIP() << "allocation counter not available";
-#endif
 }
 
 }  // namespace

@@ -78,9 +78,6 @@ TEST(Composite, FullChainEqualsTheSingleOperatorForFractionalAlpha) {
 }
 
 TEST(Composite, NoAllocationInTheChain) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
-#else
   robosmc::GlChain chain;
   ASSERT_FALSE(chain.configure(0.7, 2e-3, GlMemory::window(50)));
   robosmc::test::AllocationScope scope;
@@ -89,7 +86,6 @@ TEST(Composite, NoAllocationInTheChain) {
   for (int k = 0; k < 500; ++k) acc += chain.update(signal(k, 2e-3));
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_TRUE(std::isfinite(acc));
-#endif
 }
 
 }  // namespace

@@ -66,9 +66,7 @@ TEST(FractionalRandom, NeverNonFiniteNeverAllocating) {
     ASSERT_FALSE(e2) << where << ": " << e2->message;
     ASSERT_FALSE(chain.configure(std::abs(q), h, gp.memory)) << where;
     const double x0 = random_sample(rng, 0, h);
-#ifdef ROBOSMC_ALLOC_COUNTER
     robosmc::test::AllocationScope scope;
-#endif
     gl.reset(x0);
     soe.reset(x0);
     chain.reset(x0);
@@ -79,9 +77,7 @@ TEST(FractionalRandom, NeverNonFiniteNeverAllocating) {
                std::isfinite(chain.update(f)) && std::isfinite(soe.peek(f)) &&
                std::isfinite(gl.peek(f));
     }
-#ifdef ROBOSMC_ALLOC_COUNTER
     EXPECT_EQ(scope.count(), 0u) << where;
-#endif
     EXPECT_TRUE(finite) << where;
     EXPECT_GT(gl.non_finite_inputs(), 0u) << where;
   }

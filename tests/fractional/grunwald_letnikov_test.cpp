@@ -225,9 +225,6 @@ TEST(GrunwaldLetnikov, ConfigureRejectsBadParametersWithAMessage) {
 }
 
 TEST(GrunwaldLetnikov, NoAllocationInResetAndUpdate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
-#else
   GrunwaldLetnikov w = make(0.7, 2e-3, GlMemory::window(50));
   GrunwaldLetnikov f = make(1.3, 2e-3, GlMemory::full(0.5), true);
   robosmc::test::AllocationScope scope;
@@ -240,7 +237,6 @@ TEST(GrunwaldLetnikov, NoAllocationInResetAndUpdate) {
   acc += w.update(std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_TRUE(std::isfinite(acc));
-#endif
 }
 
 }  // namespace

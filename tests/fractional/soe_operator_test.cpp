@@ -326,9 +326,6 @@ TEST(SoeOperator, ConfigureRejectsBadParametersWithAMessage) {
 }
 
 TEST(SoeOperator, NoAllocationInResetUpdateAndPeek) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
-#else
   SoeOperator a = make(0.7, 2e-3, 1e-6, 100000, true);
   SoeOperator b = make(-1.3, 2e-3, 1e-9, 100000);
   SoeOperator c = make(1.3, 2e-3, 1e-6, 100, true);
@@ -344,7 +341,6 @@ TEST(SoeOperator, NoAllocationInResetUpdateAndPeek) {
   acc += a.update(std::numeric_limits<double>::infinity());
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_TRUE(std::isfinite(acc));
-#endif
 }
 
 }  // namespace

@@ -116,9 +116,6 @@ TEST(Edda, ValidationNamesTheRule) {
 }
 
 TEST(Edda, QueriesDoNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable";
-#endif
   EddaModel edda;
   const Vector q = kQ0, qdot{{0.5, -0.5}}, tau{{1.0, 2.0}};
   Vector out(2);

@@ -1,6 +1,8 @@
 #include "robosmc/model/mujoco_model.hpp"
 
 #include <gtest/gtest.h>
+
+#include <vector>
 #include <mujoco/mujoco.h>
 
 #include <cstring>
@@ -98,9 +100,6 @@ TEST_P(MujocoRobot, EnergyConservedWithoutFrictionAndTorque) {
 }
 
 TEST_P(MujocoRobot, QueriesDoNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not available (sanitizer build)";
-#else
   const Eigen::Index n = model->dof();
   const Vector q = Vector::LinSpaced(n, 0.3, -0.5), qd = Vector::LinSpaced(n, 1.0, -2.0);
   const Vector tau = Vector::Ones(n);
@@ -120,13 +119,12 @@ TEST_P(MujocoRobot, QueriesDoNotAllocate) {
     EXPECT_EQ(scope.count(), 0u);
   }
   {
-    test::AllocationScope scope;  // the counter is live
-    Vector v = Vector::Constant(64, sink);
-    sink += v.sum();
+    test::AllocationScope scope;  // the counter is live (a std::vector: both counters see it)
+    const std::vector<double> v(64, sink);
+    sink += v.back();
     EXPECT_GT(scope.count(), 0u);
   }
   EXPECT_TRUE(std::isfinite(sink));
-#endif
 }
 
 TEST_P(MujocoRobot, CloneIsIndependentAndEqual) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -90,9 +92,6 @@ TEST_P(PlanarArmN, EndEffectorIsTheTipOfTheLastLink) {
 }
 
 TEST_P(PlanarArmN, QueriesDoNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not available (sanitizer build)";
-#else
   const Eigen::Index n = GetParam();
   PlanarArm arm(varied(n));
   const Vector q = Vector::LinSpaced(n, 0.3, -0.5), qd = Vector::LinSpaced(n, 1.0, -2.0);
@@ -112,13 +111,12 @@ TEST_P(PlanarArmN, QueriesDoNotAllocate) {
     EXPECT_EQ(scope.count(), 0u);
   }
   {
-    test::AllocationScope scope;  // the counter is live
-    Vector v = Vector::Constant(64, sink);
-    sink += v.sum();
+    test::AllocationScope scope;  // the counter is live (a std::vector: both counters see it)
+    const std::vector<double> v(64, sink);
+    sink += v.back();
     EXPECT_GT(scope.count(), 0u);
   }
   EXPECT_TRUE(std::isfinite(sink));
-#endif
 }
 
 // ---- closed forms ------------------------------------------------------------------------------

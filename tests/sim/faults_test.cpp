@@ -508,9 +508,6 @@ TEST(Faults, PdHoldsAFiniteCommandOnANonFiniteReading) {
 }
 
 TEST(Faults, TheLoopDoesNotAllocatePerSampleWithFaults) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
-#endif
   auto count = [](double duration) {
     SimulationParams p = timing(1e-3, duration);
     p.sensors.position_noise_std = Vector::Constant(1, 1e-3);

@@ -252,9 +252,6 @@ TEST(Metrics, ArraysGiveTheStreamingResult) {
 }
 
 TEST(Metrics, ResetAndAddDoNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not available";
-#endif
   MetricsAccumulator acc;
   ASSERT_FALSE(acc.configure(7, 1e-3, true));
   Vector e = Vector::Constant(7, 0.01), tau = Vector::Constant(7, 2.0);

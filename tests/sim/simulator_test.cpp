@@ -456,9 +456,6 @@ TEST(Simulator, TaskErrorIsTheKinematicsOfTheLoggedJointsInEveryRun) {
 }
 
 TEST(Simulator, TheLoopDoesNotAllocatePerSample) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
-#endif
   // a run allocates its log and buffers up front: the count must not grow with the duration
   auto count = [](double duration) {
     SimulationParams p;

@@ -399,9 +399,6 @@ TEST(Trajectory, NanTimeGivesNanAndWrongSizedReferenceIsResized) {
 }
 
 TEST(Trajectory, EvaluateDoesNotAllocate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter not available";
-#endif
   ConstantTrajectory constant(ConstantParams{vec({1.0, 2.0})});
   CubicTrajectory cubic(point_to_point());
   QuinticTrajectory quintic(point_to_point());

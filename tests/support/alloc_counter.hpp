@@ -4,7 +4,8 @@
 ///
 /// Link `alloc_counter.cpp` into a test executable: it interposes malloc/calloc/realloc and the
 /// aligned variants (glibc), which also catches operator new (libstdc++ calls malloc) and Eigen's
-/// dynamic allocations. Not usable under AddressSanitizer, which owns malloc itself.
+/// dynamic allocations. Under a sanitizer, which owns malloc, `alloc_counter_new.cpp` counts
+/// operator new and makes an Eigen allocation fail an assertion while counting.
 
 #include <cstddef>
 
