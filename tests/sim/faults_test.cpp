@@ -521,7 +521,7 @@ TEST(Faults, TheLoopDoesNotAllocatePerSampleWithFaults) {
     Simulator sim = make(p, rod());
     PdController c;
     (void)c.configure(PdParams::defaults(1));
-    test::AllocationScope scope;
+    test::AllocationScope scope(test::Uncounted::ignored);  // the log, up front
     const RunResult r = sim.run(c);
     EXPECT_EQ(r.status, RunStatus::ok);
     EXPECT_GT(r.faults_injected, 0);

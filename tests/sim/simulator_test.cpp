@@ -472,7 +472,7 @@ TEST(Simulator, TheLoopDoesNotAllocatePerSample) {
     g.kd = Vector::Constant(1, 1.0);
     PdController c;
     (void)c.configure(g);
-    test::AllocationScope scope;
+    test::AllocationScope scope(test::Uncounted::ignored);  // the log, up front
     sim.run(c);
     return scope.count();
   };

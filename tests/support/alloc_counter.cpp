@@ -21,7 +21,7 @@ inline void note() noexcept {
 namespace robosmc::test {
 std::size_t allocation_count() noexcept { return count; }
 void reset_allocation_count() noexcept { count = 0; }
-void set_counting(bool on) noexcept { counting = on; }
+void set_counting(bool on, bool) noexcept { counting = on; }
 }  // namespace robosmc::test
 
 extern "C" {

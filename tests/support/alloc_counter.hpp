@@ -15,12 +15,22 @@ namespace robosmc::test {
 std::size_t allocation_count() noexcept;
 void reset_allocation_count() noexcept;
 /// Turns counting on or off for this thread (off by default, so gtest's own work is not counted).
-void set_counting(bool on) noexcept;
+/// `forbid_eigen`: in a sanitizer build, where Eigen's allocations cannot be counted, one of them
+/// while counting fails an assertion instead (ignored elsewhere: they are counted).
+void set_counting(bool on, bool forbid_eigen = true) noexcept;
+
+/// What a scope does with an allocation it cannot count (sanitizer builds, see set_counting).
+enum class Uncounted { forbidden, ignored };
 
 /// Counts allocations during its lifetime: `{ AllocationScope s; f(); EXPECT_EQ(s.count(), 0u); }`.
+/// A scope that compares counts (the same work at two sizes) and tolerates a fixed number of
+/// allocations passes Uncounted::ignored.
 class AllocationScope {
  public:
-  AllocationScope() noexcept { reset_allocation_count(); set_counting(true); }
+  explicit AllocationScope(Uncounted uncounted = Uncounted::forbidden) noexcept {
+    reset_allocation_count();
+    set_counting(true, uncounted == Uncounted::forbidden);
+  }
   ~AllocationScope() { set_counting(false); }
   std::size_t count() const noexcept { return allocation_count(); }
   AllocationScope(const AllocationScope&) = delete;

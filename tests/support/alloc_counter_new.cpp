@@ -34,9 +34,9 @@ void* allocate_aligned(std::size_t n, std::align_val_t alignment) {
 namespace robosmc::test {
 std::size_t allocation_count() noexcept { return count; }
 void reset_allocation_count() noexcept { count = 0; }
-void set_counting(bool on) noexcept {
+void set_counting(bool on, bool forbid_eigen) noexcept {
   counting = on;
-  Eigen::internal::set_is_malloc_allowed(!on);
+  Eigen::internal::set_is_malloc_allowed(!(on && forbid_eigen));
 }
 }  // namespace robosmc::test
 
