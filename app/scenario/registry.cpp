@@ -2,6 +2,7 @@
 
 #include "app/scenario/keys.hpp"
 #include "app/scenario/payload_keys.hpp"
+#include "app/scenario/smc_baselines.hpp"
 
 #include <filesystem>
 
@@ -201,6 +202,7 @@ Registry Registry::builtin() {
       "computed_torque", "inverse dynamics of the nominal model with PD on the acceleration",
       computed_torque,
       [] { return describe_keys(computed_torque_keys(), ComputedTorqueParams::defaults(1)); }});
+  register_smc_baselines(r);
   return r;
 }
 

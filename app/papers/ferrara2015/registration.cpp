@@ -1,6 +1,7 @@
 // Ferrara & Incremona 2015: ISSOSM, SSOSM and PD with an inverse-dynamics inner loop: the plants,
 // controllers and reproduction this paper adds to the tool.
 #include "app/papers/ferrara2015/ferrara2015.hpp"
+#include "app/scenario/inner_loop_keys.hpp"
 #include "app/scenario/keys.hpp"
 #include "app/scenario/payload_keys.hpp"
 #include "robosmc/control/inner_loop.hpp"
@@ -56,36 +57,6 @@ std::unique_ptr<RobotModel> comau_smart3(const YamlNode& node, const std::string
   arm.torque_limit = k.torque_limit;
   if (auto err = arm.validate()) node.fail(*err);
   return std::make_unique<PlanarArm>(arm);
-}
-
-// n̂ of the inner loop (33): nhat_* keys shared by the three controllers (P has .inner_loop)
-template <typename P>
-std::vector<Key<P>> inner_loop_keys() {
-  auto flag = [](std::string name, bool InnerLoopParams::*member, std::string rule) {
-    return Key<P>{
-        name, "", std::move(rule),
-        [name, member](const YamlNode& node, P& p, Eigen::Index) {
-          p.inner_loop.*member = node.boolean(name, p.inner_loop.*member);
-        },
-        [member](const P& p) { return std::string(p.inner_loop.*member ? "true" : "false"); }};
-  };
-  return {
-      flag("nhat_coriolis_gravity", &InnerLoopParams::coriolis_gravity,
-           "n_hat includes C(q, q') q' + g(q), eq. (33)"),
-      flag("nhat_viscous_friction", &InnerLoopParams::viscous_friction, "n_hat includes F_v q'"),
-      flag("nhat_static_friction", &InnerLoopParams::static_friction,
-           "n_hat includes F_s sgn(q') (left out, as in the paper)"),
-      Key<P>{"nhat_scale", "-", "finite, n_hat = nhat_scale x (the terms above)",
-             [](const YamlNode& node, P& p, Eigen::Index) {
-               p.inner_loop.scale = node.number("nhat_scale", p.inner_loop.scale);
-             },
-             [](const P& p) { return key_text(p.inner_loop.scale); }}};
-}
-
-template <typename P>
-std::vector<Key<P>> with_inner_loop(std::vector<Key<P>> keys) {
-  for (auto& k : inner_loop_keys<P>()) keys.push_back(std::move(k));
-  return keys;
 }
 
 std::unique_ptr<Controller> configured(std::unique_ptr<Controller> c, MaybeError err,
