@@ -6,9 +6,11 @@
 #  - sensors: Gaussian noise sigma = 1e-5 rad on q, 1e-3 rad/s on q';
 #  - torque disturbance 2 sin 5t N m on every joint;
 #  - model knowledge: pd (gravity), computed_torque, first_order_smc, galicki_tsm, inner_loop_pd,
-#    ssosm, issosm use the plant's own model (the default nominal model); ffotsmc_spo
-#    knows only a diagonal part: M_o = diag M(q0) = [1.80572, 0.3658] kg m^2 and
-#    C_o = 0 (EDDA has no friction) (read off the plant, not identified).
+#    ssosm, issosm, super_twisting, adaptive_super_twisting (inner loop: viscous friction in,
+#    Coulomb out), boundary_layer_smc and adaptive_smc (no friction, as first_order_smc) use the
+#    plant's own model (the default nominal model); ffotsmc_spo knows only a diagonal part: M_o =
+#    diag M(q0) = [1.80572, 0.3658] kg m^2 and C_o = 0 (EDDA has no friction) (read off the plant,
+#    not identified).
 # Gain rule (a practitioner's, one bandwidth omega = 10 rad/s for every law):
 #  - computed_torque, inner_loop_pd: kp = omega^2, kd = 2 omega (double pole at -omega);
 #  - pd (+ gravity compensation): kp = M_ii(q0) omega^2, kd = 2 M_ii(q0) omega - c_i, the
@@ -20,6 +22,15 @@
 #    finite-time law, no linear bandwidth to match) with implicit u_r and exact derivatives;
 #    its bounds c1..c5 are Galicki's EDDA values (defaults), its disturbance bound
 #    alpha0 = 2, alpha1 = 10 (|d| and |d'|);
+#  - super_twisting (explicit and implicit): Lambda = omega, L_i = 2 |d'| sum_j |M^-1(q0)|_ij
+#    (the bound on |d rho_i/dt| for rho = M^-1 d, x 2 for the motion and the sampling): L =
+#    2 x 10 x (7.41, 17.25); k1 = 2 sqrt(L), k2 = 1.1 L (the default rule);
+#  - adaptive_super_twisting: Lambda = omega and the defaults (mu = 0.01 rad/s, 10 x the velocity
+#    noise; no perturbation bound); implicit;
+#  - boundary_layer_smc: Lambda = omega, K as first_order_smc, phi = h K lambda_max(M^-1(q0)) =
+#    1e-3 x 4 x 14.38 (twice the smallest layer the sampled loop holds);
+#  - adaptive_smc: Lambda = omega, the defaults (K0 = 1 N m, Kbar = 2000, mu = 0.1 N m) with the
+#    band epsilon = 0.05 rad/s (the sampled relay's swing h K lambda_max(M^-1) must stay inside it);
 #  - ssosm, issosm: surface slope m = omega, alpha* = 0.9, U_max = 630 rad/s^3 (Ferrara's
 #    Table I joint 1) on every joint, t0 = 0.1 s; issosm's transient ends at tf = 1 s with
 #    sdot(t0) = 0 (the differentiator's value is mostly noise, docs/ferrara2015.md).
@@ -67,3 +78,10 @@ controllers:
   - {name: ssosm, type: ssosm, m: 10.0, alpha_star: 0.9, u_max: 630.0, t0: 0.1}
   - {name: issosm, type: issosm, m: 10.0, alpha_star: 0.9, u_max: 630.0, t0: 0.1, tf: 1.0,
      sdot_start: zero}
+  - {name: super_twisting_explicit, type: super_twisting, discretization: explicit,
+     Lambda: 10.0, L: [148, 345]}
+  - {name: super_twisting_implicit, type: super_twisting, discretization: implicit,
+     Lambda: 10.0, L: [148, 345]}
+  - {name: adaptive_super_twisting, type: adaptive_super_twisting, Lambda: 10.0}
+  - {name: boundary_layer_smc, type: boundary_layer_smc, Lambda: 10.0, K: 4, phi: 0.0575}
+  - {name: adaptive_smc, type: adaptive_smc, Lambda: 10.0, epsilon: 0.05}

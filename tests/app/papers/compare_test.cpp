@@ -19,8 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // the controller families every plant's file must hold (by type)
-const std::set<std::string> kFamilies = {"pd", "computed_torque", "ffotsmc_spo", "galicki_tsm",
-                                         "first_order_smc", "inner_loop_pd", "ssosm", "issosm"};
+const std::set<std::string> kFamilies = {
+    "pd", "computed_torque", "ffotsmc_spo", "galicki_tsm", "first_order_smc", "inner_loop_pd",
+    "ssosm", "issosm", "super_twisting", "adaptive_super_twisting", "boundary_layer_smc",
+    "adaptive_smc"};
 
 TEST(CompareCommand, EveryPlantFileLoadsWithEveryFamily) {
   const auto files = compare_scenarios();
@@ -38,6 +40,7 @@ TEST(CompareCommand, EveryPlantFileLoadsWithEveryFamily) {
     }
     EXPECT_EQ(types, kFamilies);
     EXPECT_TRUE(names.count("FFOTSMCSPO") && names.count("SMCSPO"));
+    EXPECT_TRUE(names.count("super_twisting_explicit") && names.count("super_twisting_implicit"));
   }
   EXPECT_EQ(plants, (std::set<std::string>{"siso_axis", "edda", "comau_smart3", "mujoco"}));
 }

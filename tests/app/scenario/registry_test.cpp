@@ -21,6 +21,9 @@ TEST(Registry, BuiltinHoldsOnlyTheBaselineTypes) {
   const Registry builtin = Registry::builtin();
   EXPECT_TRUE(has_type(builtin.controllers(), "pd"));
   EXPECT_TRUE(has_type(builtin.controllers(), "computed_torque"));
+  for (const char* type :
+       {"super_twisting", "adaptive_super_twisting", "boundary_layer_smc", "adaptive_smc"})
+    EXPECT_TRUE(has_type(builtin.controllers(), type)) << type;
   EXPECT_TRUE(has_type(builtin.plants(), "planar_arm"));
   EXPECT_FALSE(has_type(builtin.controllers(), "ffotsmc_spo"));
   EXPECT_FALSE(has_type(builtin.plants(), "edda"));
