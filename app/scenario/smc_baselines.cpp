@@ -12,11 +12,11 @@ namespace robosmc::app {
 namespace {
 
 template <typename P>
-Key<P> discretization_key(SuperTwistingDiscretization P::*member) {
+Key<P> discretization_key(SwitchingDiscretization P::*member) {
   return enum_key("discretization", member,
-                  {{"explicit", SuperTwistingDiscretization::explicit_euler},
-                   {"implicit", SuperTwistingDiscretization::implicit_euler}},
-                  "Levant's explicit Euler, or the implicit step on the predicted s");
+                  {{"explicit", SwitchingDiscretization::explicit_euler},
+                   {"implicit", SwitchingDiscretization::implicit_euler}},
+                  "the law at the sample s_k, or at the predicted s_{k+1} solved exactly");
 }
 
 const std::vector<Key<SuperTwistingParams>>& super_twisting_keys() {
@@ -75,6 +75,7 @@ const std::vector<Key<BoundaryLayerSmcParams>>& boundary_layer_smc_keys() {
       number_key("Lambda", &P::Lambda, "1/s", "> 0, slope of s = e' + Lambda e"),
       number_key("K", &P::K, "N m", "> 0, switching gain on every joint"),
       number_key("phi", &P::phi, "rad/s", "> 0, boundary-layer half width: -K sat(s/phi)"),
+      discretization_key(&P::discretization),
   };
   return keys;
 }
@@ -83,6 +84,7 @@ std::unique_ptr<Controller> boundary_layer_smc(const YamlNode& node,
                                                const ControllerContext& ctx) {
   BoundaryLayerSmcParams p;
   read_keys(node, boundary_layer_smc_keys(), p, ctx.dof);
+  p.sample_time = ctx.sample_time;
   auto c = std::make_unique<BoundaryLayerSmcController>();
   if (auto err = c->configure(p, ctx.nominal_model())) node.fail(*err);
   return c;
@@ -96,6 +98,7 @@ const std::vector<Key<AdaptiveSmcParams>>& adaptive_smc_keys() {
       number_key("Kbar", &P::Kbar, "N m/rad", "> 0, K' = Kbar |s| sign(|s| - epsilon)"),
       number_key("epsilon", &P::epsilon, "rad/s", "> 0, the band |s| <= epsilon of the adaptation"),
       number_key("mu", &P::mu, "N m", "> 0, K's floor (and K' there, N m/s)"),
+      discretization_key(&P::discretization),
   };
   return keys;
 }
@@ -126,12 +129,14 @@ void register_smc_baselines(Registry& r) {
       [] { return describe_keys(adaptive_super_twisting_keys(), AdaptiveSuperTwistingParams{}); }});
   r.add(ControllerType{
       "boundary_layer_smc",
-      "first_order_smc with a boundary layer: tau = M(qdd_d - Lambda e') + h - K sat(s/phi)",
+      "first_order_smc with a boundary layer: tau = M(qdd_d - Lambda e') + h - K sat(s/phi); "
+      "explicit or implicit",
       boundary_layer_smc,
       [] { return describe_keys(boundary_layer_smc_keys(), BoundaryLayerSmcParams{}); }});
   r.add(ControllerType{
       "adaptive_smc",
-      "adaptive-gain first-order SMC (Plestan et al. 2010): K' = Kbar |s| sign(|s| - epsilon)",
+      "adaptive-gain first-order SMC (Plestan et al. 2010): K' = Kbar |s| sign(|s| - epsilon); "
+      "explicit or implicit relay",
       adaptive_smc, [] { return describe_keys(adaptive_smc_keys(), AdaptiveSmcParams{}); }});
 }
 

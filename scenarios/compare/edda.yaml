@@ -25,12 +25,14 @@
 #  - super_twisting (explicit and implicit): Lambda = omega, L_i = 2 |d'| sum_j |M^-1(q0)|_ij
 #    (the bound on |d rho_i/dt| for rho = M^-1 d, x 2 for the motion and the sampling): L =
 #    2 x 10 x (7.41, 17.25); k1 = 2 sqrt(L), k2 = 1.1 L (the default rule);
-#  - adaptive_super_twisting: Lambda = omega and the defaults (mu = 0.01 rad/s, 10 x the velocity
-#    noise; no perturbation bound); implicit;
-#  - boundary_layer_smc: Lambda = omega, K as first_order_smc, phi = h K lambda_max(M^-1(q0)) =
-#    1e-3 x 4 x 14.38 (twice the smallest layer the sampled loop holds);
-#  - adaptive_smc: Lambda = omega, the defaults (K0 = 1 N m, Kbar = 2000, mu = 0.1 N m) with the
-#    band epsilon = 0.05 rad/s (the sampled relay's swing h K lambda_max(M^-1) must stay inside it);
+#  - adaptive_super_twisting (explicit and implicit): Lambda = omega and the defaults
+#    (mu = 0.01 rad/s, 10 x the velocity noise; no perturbation bound);
+#  - boundary_layer_smc (explicit and implicit): Lambda = omega, K as first_order_smc,
+#    phi = h K lambda_max(M^-1(q0)) = 1e-3 x 4 x 14.38 (twice the smallest layer the explicit
+#    law holds);
+#  - adaptive_smc (explicit and implicit relay): Lambda = omega, the defaults (K0 = 1 N m,
+#    Kbar = 2000, mu = 0.1 N m) with the band epsilon = 0.05 rad/s (the sampled relay's swing
+#    h K lambda_max(M^-1) must stay inside it);
 #  - ssosm, issosm: surface slope m = omega, alpha* = 0.9, U_max = 630 rad/s^3 (Ferrara's
 #    Table I joint 1) on every joint, t0 = 0.1 s; issosm's transient ends at tf = 1 s with
 #    sdot(t0) = 0 (the differentiator's value is mostly noise, docs/ferrara2015.md).
@@ -82,6 +84,15 @@ controllers:
      Lambda: 10.0, L: [148, 345]}
   - {name: super_twisting_implicit, type: super_twisting, discretization: implicit,
      Lambda: 10.0, L: [148, 345]}
-  - {name: adaptive_super_twisting, type: adaptive_super_twisting, Lambda: 10.0}
-  - {name: boundary_layer_smc, type: boundary_layer_smc, Lambda: 10.0, K: 4, phi: 0.0575}
-  - {name: adaptive_smc, type: adaptive_smc, Lambda: 10.0, epsilon: 0.05}
+  - {name: adaptive_super_twisting_explicit, type: adaptive_super_twisting,
+     discretization: explicit, Lambda: 10.0}
+  - {name: adaptive_super_twisting_implicit, type: adaptive_super_twisting,
+     discretization: implicit, Lambda: 10.0}
+  - {name: boundary_layer_smc_explicit, type: boundary_layer_smc, discretization: explicit,
+     Lambda: 10.0, K: 4, phi: 0.0575}
+  - {name: boundary_layer_smc_implicit, type: boundary_layer_smc, discretization: implicit,
+     Lambda: 10.0, K: 4, phi: 0.0575}
+  - {name: adaptive_smc_explicit, type: adaptive_smc, discretization: explicit, Lambda: 10.0,
+     epsilon: 0.05}
+  - {name: adaptive_smc_implicit, type: adaptive_smc, discretization: implicit, Lambda: 10.0,
+     epsilon: 0.05}

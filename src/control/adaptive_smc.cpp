@@ -31,6 +31,7 @@ MaybeError AdaptiveSmcController::configure(const AdaptiveSmcParams& params,
   model_ = std::move(model);
   s_ = K_ = K_next_ = a_ = h_ = Vector::Zero(n);
   M_ = Matrix::Zero(n, n);
+  implicit_.resize(n);
   std::vector<std::string> names;
   for (Eigen::Index i = 1; i <= n; ++i) names.push_back("s_" + std::to_string(i));
   for (Eigen::Index i = 1; i <= n; ++i) names.push_back("K_" + std::to_string(i));
@@ -42,6 +43,7 @@ void AdaptiveSmcController::do_reset(const JointState&, double) noexcept {
   s_.setZero();
   K_.setZero();
   K_next_.setConstant(params_.K0);
+  implicit_.reset();
 }
 
 Status AdaptiveSmcController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
@@ -55,9 +57,11 @@ Status AdaptiveSmcController::compute(const ControlInput& in, Eigen::Ref<Vector>
   model_->bias(x.q, x.qdot, h_);
   tau.noalias() = M_ * a_;
   tau += h_;
+  K_ = K_next_;
+  if (p.discretization == SwitchingDiscretization::implicit_euler)
+    tau -= implicit_.step(M_, s_, p.sample_time, K_, 0.0);  // K Sign(s_{k+1}), predicted
   for (Eigen::Index i = 0; i < s_.size(); ++i) {
-    K_[i] = K_next_[i];
-    tau[i] -= K_[i] * sgn(s_[i]);
+    if (p.discretization == SwitchingDiscretization::explicit_euler) tau[i] -= K_[i] * sgn(s_[i]);
     // Plestan et al. 2010: K̇ = K̄ |s| sign(|s| − ε) above μ, μ at the floor; explicit Euler,
     // not below the floor (the continuous law slides on K = μ there, K̇ = μ > 0 below it)
     const double a = std::abs(s_[i]);

@@ -37,9 +37,9 @@ MaybeError check_super_twisting_gains(double k1, double k2, double L, Eigen::Ind
   return std::nullopt;
 }
 
-double super_twisting_step(SuperTwistingDiscretization d, double s, double rho_hat, double k1,
+double super_twisting_step(SwitchingDiscretization d, double s, double rho_hat, double k1,
                            double k2, double h, double& v) noexcept {
-  if (d == SuperTwistingDiscretization::explicit_euler) {
+  if (d == SwitchingDiscretization::explicit_euler) {
     // Levant 1993: w_k = −k1 |s_k|^½ sign s_k + v_k, v_{k+1} = v_k − h k2 sign s_k
     const double w = -k1 * std::sqrt(std::abs(s)) * sgn(s) + v;
     v -= h * k2 * sgn(s);

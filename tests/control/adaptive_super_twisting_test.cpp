@@ -43,7 +43,7 @@ TEST(AdaptiveSuperTwisting, FirstSampleByHand) {
   p.alpha0 = 3.0;
   p.epsilon = 0.5;
   p.lambda = 2.0;
-  p.discretization = SuperTwistingDiscretization::explicit_euler;
+  p.discretization = SwitchingDiscretization::explicit_euler;
   AdaptiveSuperTwistingController c;
   ASSERT_FALSE(c.configure(p, test::rod()));
   JointState x(1);
@@ -62,7 +62,7 @@ TEST(AdaptiveSuperTwisting, FirstSampleByHand) {
 }
 
 // ρ = A sin 10t with A = 5 for t < 20 s, then 20: per window of 1 s the largest α
-std::vector<double> alpha_peaks(SuperTwistingDiscretization d) {
+std::vector<double> alpha_peaks(SwitchingDiscretization d) {
   AdaptiveSuperTwistingParams p;
   p.discretization = d;
   AdaptiveSuperTwistingController c;
@@ -82,9 +82,9 @@ std::vector<double> alpha_peaks(SuperTwistingDiscretization d) {
 // grows back), so "bounded" is about its peaks: after the first seconds no stretch of 10 s tops
 // the stretch before it (to 1 %); when ρ steps up ×4, the peaks grow well past their old level
 TEST(AdaptiveSuperTwisting, GainStopsGrowingAndGrowsWhenThePerturbationStepsUp) {
-  for (auto d : {SuperTwistingDiscretization::implicit_euler,
-                 SuperTwistingDiscretization::explicit_euler}) {
-    SCOPED_TRACE(d == SuperTwistingDiscretization::implicit_euler ? "implicit" : "explicit");
+  for (auto d : {SwitchingDiscretization::implicit_euler,
+                 SwitchingDiscretization::explicit_euler}) {
+    SCOPED_TRACE(d == SwitchingDiscretization::implicit_euler ? "implicit" : "explicit");
     const auto peaks = alpha_peaks(d);
     auto peak_over = [&peaks](int from, int to) {
       return *std::max_element(peaks.begin() + from, peaks.begin() + to);

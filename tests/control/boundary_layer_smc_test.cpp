@@ -57,6 +57,24 @@ TEST(BoundaryLayerSmc, SettlesAtTheClosedFormInsideTheLayer) {
   EXPECT_LT(test::max_abs(s, 1000), p.phi);  // inside the layer, not on s = 0
 }
 
+// φ four times below the sampled layer's stability limit (h K/φ = 4 > 2): the explicit law
+// swings across the layer, the implicit one still settles at s = φρ/K
+TEST(BoundaryLayerSmc, ImplicitHoldsALayerTheExplicitLawCannot) {
+  const double rho = 7.0, h = 1e-3;
+  auto run = [&](SwitchingDiscretization d) {
+    BoundaryLayerSmcParams p;
+    p.phi = 0.005;  // K = 20: h K/φ = 4
+    p.discretization = d;
+    BoundaryLayerSmcController c;
+    EXPECT_FALSE(c.configure(p, test::rod()));
+    return test::sliding_loop(c, p.Lambda, h, 3000, 1.0, [rho](double, double) { return rho; });
+  };
+  const auto implicit = run(SwitchingDiscretization::implicit_euler);
+  EXPECT_TRUE(near(implicit.back(), 0.005 * rho / 20.0, {1e-12, 0.0}));
+  const auto explicit_ = run(SwitchingDiscretization::explicit_euler);
+  EXPECT_GT(test::max_abs(explicit_, 2000), 0.005);  // out of the layer, every few samples
+}
+
 TEST(BoundaryLayerSmc, Validation) {
   BoundaryLayerSmcParams p;
   EXPECT_FALSE(p.validate());

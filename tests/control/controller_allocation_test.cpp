@@ -1,8 +1,13 @@
 // The real-time contract: no heap allocation in reset() and update() after configure(), for every
-// controller registered in the app (so a new controller is covered as soon as it is registered).
+// controller registered in the app, in each variant its enumeration keys name (so a new controller
+// and a new discretization are covered as soon as they are registered).
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/papers/catalog.hpp"
 #include "robosmc/model/mujoco_model.hpp"
@@ -81,26 +86,49 @@ TEST(ControllerAllocation, DetectorCatchesAnAllocatingUpdate) {
   EXPECT_GT(allocations_in_loop(c, 3, 10), 0u);
 }
 
+// The type's defaults, and each word of each of its enumeration keys ("one of a, b" in the key
+// table), e.g. every discretization.
+std::vector<YAML::Node> variants(const app::ControllerType& type) {
+  YAML::Node base;
+  base["type"] = type.type;
+  if (type.type == "pd") base["gravity_compensation"] = true;
+  std::vector<YAML::Node> nodes{base};
+  for (const app::KeyDoc& k : type.keys()) {
+    const auto at = k.rule.find("one of ");
+    if (at == std::string::npos) continue;
+    const std::string list = k.rule.substr(at + 7);
+    std::stringstream words(list.substr(0, list.find(';')));
+    for (std::string w; std::getline(words, w, ',');) {
+      YAML::Node node = YAML::Clone(base);
+      node[k.name] = w.substr(w.find_first_not_of(' '));
+      nodes.push_back(node);
+    }
+  }
+  return nodes;
+}
+
 TEST(ControllerAllocation, NoRegisteredControllerAllocatesAfterConfigure) {
 #ifndef ROBOSMC_ALLOC_COUNTER
   GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
 #endif
   ASSERT_FALSE(app::registry().controllers().empty());
+  std::size_t checked = 0;
   for (const auto& plant : plants()) {
     const Eigen::Index n = plant.model()->dof();
     for (const auto& type : app::registry().controllers()) {
-      SCOPED_TRACE(std::string(plant.name) + ": " + type.type);
-      // the type's defaults, with gravity compensation on where the controller has it
-      YAML::Node node;
-      node["type"] = type.type;
-      if (type.type == "pd") node["gravity_compensation"] = true;
-      app::ControllerContext ctx{n, 1e-3, plant.model};
-      std::unique_ptr<Controller> c;
-      ASSERT_NO_THROW(c = app::registry().make_controller(app::YamlNode(node, "", "test"), ctx));
-      ASSERT_TRUE(c && c->configured());
-      EXPECT_EQ(allocations_in_loop(*c, n, 200), 0u);
+      for (const YAML::Node& node : variants(type)) {
+        ++checked;
+        SCOPED_TRACE(std::string(plant.name) + ": " + YAML::Dump(node));
+        app::ControllerContext ctx{n, 1e-3, plant.model};
+        std::unique_ptr<Controller> c;
+        ASSERT_NO_THROW(c = app::registry().make_controller(app::YamlNode(node, "", "test"), ctx));
+        ASSERT_TRUE(c && c->configured());
+        EXPECT_EQ(allocations_in_loop(*c, n, 200), 0u);
+      }
     }
   }
+  // the variants are there: more than three per type on each plant
+  EXPECT_GT(checked, 2 * 3 * app::registry().controllers().size());
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace {
 
 using test::max_abs;
 using test::near;
-using D = SuperTwistingDiscretization;
+using D = SwitchingDiscretization;
 
 // ---- the gain condition -------------------------------------------------------------------------
 

@@ -16,13 +16,17 @@
 /// keeps growing.
 ///
 /// Discretization: K by explicit Euler, K_{k+1} = max(μ, K_k + h K̇_k), K_k applied at sample k
-/// (the floor is where the continuous law slides: K̇ = μ > 0 below it).
+/// (the floor is where the continuous law slides: K̇ = μ > 0 below it); the relay either
+/// explicit (literal: sign(s_k)) or implicit: K_k Sign(s_{k+1}) at the predicted s_{k+1},
+/// coupled through M̂⁻¹ and solved exactly (control/implicit_switching.hpp), which holds s at 0
+/// without switching while K_k suffices. The adaptation reads the measured |s_k| in both.
 ///
 /// Real-time contract: configure() validates and sizes; reset() and update() never allocate.
 
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/implicit_switching.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/model/robot_model.hpp"
 
@@ -34,6 +38,7 @@ struct AdaptiveSmcParams {
   double Kbar = 2000.0;     ///< K̄ > 0: adaptation rate [N·m/rad] (K̇ = K̄|s|)
   double epsilon = 0.02;    ///< ε > 0: the band |s| <= ε the adaptation aims at [rad/s]
   double mu = 0.1;          ///< μ > 0: K's floor [N·m] and its rate there [N·m/s]
+  SwitchingDiscretization discretization = SwitchingDiscretization::explicit_euler;
   double sample_time = 1e-3;  ///< h [s], the controller period, > 0
 
   MaybeError validate() const;
@@ -56,6 +61,7 @@ class AdaptiveSmcController final : public Controller {
  private:
   AdaptiveSmcParams params_;
   std::unique_ptr<RobotModel> model_;
+  ImplicitSwitching implicit_;
   Vector s_, K_, K_next_, a_, h_;
   Matrix M_;
 };

@@ -38,7 +38,7 @@ struct AdaptiveSuperTwistingParams {
   double eta = 10.0;        ///< η > 0: α̇ at the floor α <= α_m
   double epsilon = 1.0;     ///< ε > 0 in β = 2εα + λ + 4ε²
   double lambda = 1.0;      ///< λ > 0 in β = 2εα + λ + 4ε²
-  SuperTwistingDiscretization discretization = SuperTwistingDiscretization::implicit_euler;
+  SwitchingDiscretization discretization = SwitchingDiscretization::implicit_euler;
   double sample_time = 1e-3;  ///< h [s], the controller period, > 0
   InnerLoopParams inner_loop;  ///< what n̂ holds (default: C q̇ + g + F_v q̇, no Coulomb)
 

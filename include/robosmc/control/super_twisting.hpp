@@ -52,15 +52,11 @@
 
 #include <memory>
 
+#include "robosmc/control/implicit_switching.hpp"
 #include "robosmc/control/inner_loop.hpp"
 #include "robosmc/core/error.hpp"
 
 namespace robosmc {
-
-enum class SuperTwistingDiscretization : std::uint8_t {
-  explicit_euler,  ///< Levant's sampled STA
-  implicit_euler,  ///< the set-valued implicit step on the predicted s (Brogliato et al. 2020)
-};
 
 /// Checks k1 > 0 and the quadratic strict-Lyapunov condition above for one joint; the message
 /// names k1[i] or k2[i], their values, L[i] and the rule.
@@ -72,7 +68,7 @@ double super_twisting_k2_bound(double k1, double L) noexcept;
 
 /// One STA sample of one joint: returns w_k [rad/s²] and advances `v` to v_{k+1}. `rho_hat` is
 /// used only by the implicit step. Real-time safe.
-double super_twisting_step(SuperTwistingDiscretization d, double s, double rho_hat, double k1,
+double super_twisting_step(SwitchingDiscretization d, double s, double rho_hat, double k1,
                            double k2, double h, double& v) noexcept;
 
 struct SuperTwistingParams {
@@ -87,7 +83,7 @@ struct SuperTwistingParams {
   Vector L;              ///< bound on |ρ̇_i| per joint [rad/s³], > 0
   Vector k1;             ///< [rad^½/s^{3/2}] per joint; empty = 2√L
   Vector k2;             ///< [rad/s³] per joint; empty = 1.1 L
-  SuperTwistingDiscretization discretization = SuperTwistingDiscretization::implicit_euler;
+  SwitchingDiscretization discretization = SwitchingDiscretization::implicit_euler;
   double sample_time = 1e-3;  ///< h [s], the controller period, > 0
   InnerLoopParams inner_loop;  ///< what n̂ holds (default: C q̇ + g + F_v q̇, no Coulomb)
 

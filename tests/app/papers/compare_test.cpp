@@ -40,7 +40,10 @@ TEST(CompareCommand, EveryPlantFileLoadsWithEveryFamily) {
     }
     EXPECT_EQ(types, kFamilies);
     EXPECT_TRUE(names.count("FFOTSMCSPO") && names.count("SMCSPO"));
-    EXPECT_TRUE(names.count("super_twisting_explicit") && names.count("super_twisting_implicit"));
+    for (const char* law :
+         {"super_twisting", "adaptive_super_twisting", "boundary_layer_smc", "adaptive_smc"})
+      for (const char* form : {"_explicit", "_implicit"})  // each with both discretizations
+        EXPECT_TRUE(names.count(std::string(law) + form)) << law << form;
   }
   EXPECT_EQ(plants, (std::set<std::string>{"siso_axis", "edda", "comau_smart3", "mujoco"}));
 }
