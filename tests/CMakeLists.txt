@@ -93,4 +93,16 @@ if(TARGET robosmc_cli)
                    list planar_arm)
   robosmc_cli_test(list_unknown_type_exits_2 2 "no controller or plant type 'pdd' \\(known: zero_torque, pd" list pdd)
   robosmc_cli_test(version 0 "0\\.1\\.0" --version)
+  # a stated stability condition violated: exit 2 naming value, index and rule, nothing written
+  robosmc_cli_test(super_twisting_gains_exit_2 2
+                   "k2\\[0\\] = 110 must be > 117.013888889 with k1\\[0\\] = 15, L\\[0\\] = 100 \\(strict quadratic Lyapunov function of Moreno & Osorio 2012"
+                   run ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_super_twisting.yaml
+                   --set controllers.sta_implicit.k1=15 --set controllers.sta_implicit.k2=[110,300]
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_sta)
+  robosmc_cli_test(boundary_layer_phi_exit_2 2 "controllers\\[1\\]: phi = 0 must be > 0"
+                   run ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_boundary_layer_smc.yaml
+                   --set controllers.narrow_layer.phi=0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_bl)
+  robosmc_cli_test(adaptation_rate_exit_2 2 "controllers\\[0\\]: eta = -1 must be > 0"
+                   run ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_adaptive_super_twisting.yaml
+                   --set controllers.adaptive_sta.eta=-1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out_asta)
 endif()

@@ -52,7 +52,10 @@ ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder, bool keep_logs)
 void print_summary_table(const ScenarioRuns& s, std::ostream& out) {
   out << "scenario " << s.scenario << ": plant " << s.plant << ", " << s.dof
       << " dof, h = " << s.sample_time << " s, duration " << s.duration << " s\n";
-  const Table table({{"controller", 22},
+  // the controller column as wide as the longest name, with at least one space after it
+  std::size_t name_width = 22;
+  for (const auto& run : s.runs) name_width = std::max(name_width, run.controller.size() + 1);
+  const Table table({{"controller", name_width},
                      {"status", 10},
                      {"rms|e| rad", 13, Align::right},
                      {"max MAE rad", 13, Align::right},

@@ -28,5 +28,5 @@ torque_disturbances:
     frequency: [6.0, 9.0]       # rad/s
 controllers:
   - {name: relay, type: first_order_smc, K: 8.0}
-  - {name: layer_0.05, type: boundary_layer_smc, K: 8.0, phi: 0.05}
-  - {name: layer_0.2, type: boundary_layer_smc, K: 8.0, phi: 0.2}
+  - {name: narrow_layer, type: boundary_layer_smc, K: 8.0, phi: 0.05}
+  - {name: wide_layer, type: boundary_layer_smc, K: 8.0, phi: 0.2}
