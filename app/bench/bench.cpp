@@ -88,6 +88,14 @@ std::vector<UpdateCase> update_cases() {
       {"pd", "gravity_compensation: true", "panda (7)", panda, 1e-3,
        "{gravity_compensation: true}"},
       {"computed_torque", "defaults", "panda (7)", panda, 1e-3, ""},
+      {"super_twisting", "discretization: explicit", "panda (7)", panda, 1e-3,
+       "{discretization: explicit}"},
+      {"super_twisting", "discretization: implicit (the default)", "panda (7)", panda, 1e-3, ""},
+      {"adaptive_super_twisting", "defaults", "panda (7)", panda, 1e-3, ""},
+      {"boundary_layer_smc", "discretization: implicit (box QP)", "panda (7)", panda, 1e-3,
+       "{discretization: implicit}"},
+      {"adaptive_smc", "discretization: implicit (box QP)", "panda (7)", panda, 1e-3,
+       "{discretization: implicit}"},
   };
 }
 
@@ -294,13 +302,13 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   out << "update() time, each call timed alone (steady_clock), " << j["update_calls"].get<int>()
       << " calls after " << j["update_warmup"].get<int>()
       << " warm-up; max includes preemption on a shared machine\n";
-  std::snprintf(line, sizeof(line), "  %-16s %-40s %-17s %10s %10s  %s\n", "controller", "variant",
+  std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s  %s\n", "controller", "variant",
                 "plant", "median us", "max us", "target (7 DOF: median < 2 us)");
   out << line;
   for (const auto& u : j["update"]) {
     const std::string target =
         u.contains("target_met") ? verdict(u["target_met"].get<bool>()) : "-";
-    std::snprintf(line, sizeof(line), "  %-16s %-40s %-17s %10s %10s  %s\n",
+    std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s  %s\n",
                   u["controller"].get<std::string>().c_str(),
                   u["variant"].get<std::string>().c_str(), u["plant"].get<std::string>().c_str(),
                   fixed(u["median_us"].get<double>(), 3).c_str(),

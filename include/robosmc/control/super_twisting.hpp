@@ -15,10 +15,12 @@
 /// \f$A_\theta = \begin{pmatrix}-k_1/2 & 1/2\\ -k_2+\theta L & 0\end{pmatrix}\f$,
 /// θ = sign(s) ρ̇/L ∈ [−1, 1], and certify it with a quadratic V = ζᵀPζ. A strict one exists for
 /// every |ρ̇| <= L iff A₊₁ and A₋₁ (Hurwitz iff k1 > 0, k2 > L) have a common quadratic Lyapunov
-/// function; their difference has rank one, so (Shorten & Narendra 2003) iff A₊₁A₋₁ has no
-/// negative real eigenvalue. Its trace is k1²/4 − k2 and its determinant (k2² − L²)/4, which
-/// gives, in closed form (the least conservative test of Moreno & Osorio's quadratic family: any
-/// pair meeting their explicit inequalities passes it),
+/// function (V̇ is linear in θ). For a pair of Hurwitz 2×2 matrices that holds iff A₊₁A₋₁ and
+/// A₊₁A₋₁⁻¹ have no negative real eigenvalue (Shorten & Narendra; for a rank-one difference, as
+/// here, the first suffices). A₊₁A₋₁⁻¹ = diag(1, (k2 − L)/(k2 + L)) has none; A₊₁A₋₁ has trace
+/// k1²/4 − k2 and determinant (k2² − L²)/4, which gives, in closed form (the least conservative
+/// test of Moreno & Osorio's quadratic family: any pair meeting their explicit inequalities
+/// passes it; tests/control/super_twisting_test.cpp checks it against a search for P),
 /// \f[ k_2 > L \quad\text{and}\quad \big(k_1^2 \ge 4L \ \text{ or }\ k_2 > k_1^2/8 + 2L^2/k_1^2\big). \f]
 /// The default rule k1 = 2√L, k2 = 1.1 L is the smallest k1 at which every k2 > L passes.
 /// **The often quoted k1 = 1.5√L, k2 = 1.1 L (Levant 1998's differentiator gains) does not pass:**

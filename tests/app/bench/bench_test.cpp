@@ -46,12 +46,15 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
   EXPECT_EQ(j, result);
   EXPECT_TRUE(j["quick"].get<bool>());
 
-  // every controller of the brief on its paper's plant, FFOTSMCSPO on the Panda twice
+  // every controller of the brief on its paper's plant, FFOTSMCSPO on the Panda twice, the
+  // standard baselines on the Panda (super-twisting in both discretizations)
   std::multiset<std::string> expected = {
       "ffotsmc_spo/siso_axis",    "ffotsmc_spo/panda (7)",    "ffotsmc_spo/panda (7)",
       "galicki_tsm/edda (2)",     "first_order_smc/edda (2)", "inner_loop_pd/comau_smart3 (3)",
       "ssosm/comau_smart3 (3)",   "issosm/comau_smart3 (3)",  "pd/panda (7)",
-      "computed_torque/panda (7)"};
+      "computed_torque/panda (7)", "super_twisting/panda (7)", "super_twisting/panda (7)",
+      "adaptive_super_twisting/panda (7)", "boundary_layer_smc/panda (7)",
+      "adaptive_smc/panda (7)"};
   std::multiset<std::string> got;
   for (const auto& u : j["update"]) {
     got.insert(u["controller"].get<std::string>() + "/" + u["plant"].get<std::string>());

@@ -160,7 +160,8 @@ TEST(Keys, EveryDocumentedControllerDefaultIsTheDefault) {
 // The comparison above can fail: a value other than the default changes the torques.
 TEST(Keys, AnotherValueThanTheDefaultChangesTheTorques) {
   for (const auto& [type, key, value] : std::vector<std::tuple<std::string, std::string, double>>{
-           {"pd", "kp", 150.0}, {"ffotsmc_spo", "k3", 0.02}, {"galicki_tsm", "Lambda", 12.0}}) {
+           {"pd", "kp", 150.0}, {"ffotsmc_spo", "k3", 0.02}, {"galicki_tsm", "Lambda", 12.0},
+           {"super_twisting", "L", 150.0}, {"boundary_layer_smc", "phi", 1.0}}) {
     SCOPED_TRACE(type + "." + key);
     YAML::Node node = controller_node(type);
     node[key] = value;
