@@ -26,8 +26,7 @@ const std::vector<Key<SuperTwistingParams>>& super_twisting_keys() {
       joint_key("L", &P::L, "rad/s^3", "> 0, bound on |d rho_i/dt|, rho the perturbation of s'"),
       joint_key("k1", &P::k1, "rad^0.5/s^1.5", "> 0", "2 sqrt(L)"),
       joint_key("k2", &P::k2, "rad/s^3",
-                "> L and (k1^2 >= 4 L or > k1^2/8 + 2 L^2/k1^2) (Moreno & Osorio 2012)",
-                "1.1 L"),
+                "> L and (k1^2 >= 4 L or > k1^2/8 + 2 L^2/k1^2) (Moreno & Osorio 2012)", "1.1 L"),
       discretization_key(&P::discretization),
   });
   return keys;
@@ -80,8 +79,7 @@ const std::vector<Key<BoundaryLayerSmcParams>>& boundary_layer_smc_keys() {
   return keys;
 }
 
-std::unique_ptr<Controller> boundary_layer_smc(const YamlNode& node,
-                                               const ControllerContext& ctx) {
+std::unique_ptr<Controller> boundary_layer_smc(const YamlNode& node, const ControllerContext& ctx) {
   BoundaryLayerSmcParams p;
   read_keys(node, boundary_layer_smc_keys(), p, ctx.dof);
   p.sample_time = ctx.sample_time;

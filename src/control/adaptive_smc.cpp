@@ -7,7 +7,9 @@
 namespace robosmc {
 namespace {
 
-double sgn(double x) noexcept { return (x > 0.0) - (x < 0.0); }
+double sgn(double x) noexcept {
+  return (x > 0.0) - (x < 0.0);
+}
 
 }  // namespace
 

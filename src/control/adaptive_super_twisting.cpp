@@ -8,16 +8,16 @@
 namespace robosmc {
 
 MaybeError AdaptiveSuperTwistingParams::validate() const {
-  if (auto e = first_error(require_positive("Lambda", Lambda), require_positive("mu", mu),
-                           require_positive("alpha_min", alpha_min),
-                           require_positive("omega1", omega1), require_positive("gamma1", gamma1),
-                           require_positive("eta", eta), require_positive("epsilon", epsilon),
-                           require_positive("lambda", lambda),
-                           require_positive("sample_time", sample_time), inner_loop.validate()))
+  if (auto e =
+          first_error(require_positive("Lambda", Lambda), require_positive("mu", mu),
+                      require_positive("alpha_min", alpha_min), require_positive("omega1", omega1),
+                      require_positive("gamma1", gamma1), require_positive("eta", eta),
+                      require_positive("epsilon", epsilon), require_positive("lambda", lambda),
+                      require_positive("sample_time", sample_time), inner_loop.validate()))
     return e;
   if (!(alpha0 >= alpha_min) || !std::isfinite(alpha0))
-    return Error{"alpha0 = " + format_number(alpha0) + " must be >= alpha_min = " +
-                 format_number(alpha_min) + " and finite"};
+    return Error{"alpha0 = " + format_number(alpha0) +
+                 " must be >= alpha_min = " + format_number(alpha_min) + " and finite"};
   return std::nullopt;
 }
 

@@ -8,7 +8,9 @@
 namespace robosmc {
 namespace {
 
-double sgn(double x) noexcept { return (x > 0.0) - (x < 0.0); }
+double sgn(double x) noexcept {
+  return (x > 0.0) - (x < 0.0);
+}
 
 std::string at(std::string_view name, Eigen::Index i) {
   return std::string(name) + "[" + std::to_string(i) + "]";
@@ -67,7 +69,9 @@ Vector SuperTwistingParams::gain_k1() const {
   return k1.size() ? k1 : Vector(2.0 * L.cwiseSqrt());
 }
 
-Vector SuperTwistingParams::gain_k2() const { return k2.size() ? k2 : Vector(1.1 * L); }
+Vector SuperTwistingParams::gain_k2() const {
+  return k2.size() ? k2 : Vector(1.1 * L);
+}
 
 MaybeError SuperTwistingParams::validate(Eigen::Index dof) const {
   if (auto e = first_error(require_positive("Lambda", Lambda), require_size("L", L, dof),

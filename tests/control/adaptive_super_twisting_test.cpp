@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "support/sim_fixtures.hpp"
@@ -82,8 +82,8 @@ std::vector<double> alpha_peaks(SwitchingDiscretization d) {
 // grows back), so "bounded" is about its peaks: after the first seconds no stretch of 10 s tops
 // the stretch before it (to 1 %); when ρ steps up ×4, the peaks grow well past their old level
 TEST(AdaptiveSuperTwisting, GainStopsGrowingAndGrowsWhenThePerturbationStepsUp) {
-  for (auto d : {SwitchingDiscretization::implicit_euler,
-                 SwitchingDiscretization::explicit_euler}) {
+  for (auto d :
+       {SwitchingDiscretization::implicit_euler, SwitchingDiscretization::explicit_euler}) {
     SCOPED_TRACE(d == SwitchingDiscretization::implicit_euler ? "implicit" : "explicit");
     const auto peaks = alpha_peaks(d);
     auto peak_over = [&peaks](int from, int to) {

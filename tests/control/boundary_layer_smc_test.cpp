@@ -52,7 +52,8 @@ TEST(BoundaryLayerSmc, SettlesAtTheClosedFormInsideTheLayer) {
   BoundaryLayerSmcController c;
   ASSERT_FALSE(c.configure(p, test::rod()));
   const double rho = 7.0, h = 1e-3;
-  const auto s = test::sliding_loop(c, p.Lambda, h, 3000, 1.0, [rho](double, double) { return rho; });
+  const auto s =
+      test::sliding_loop(c, p.Lambda, h, 3000, 1.0, [rho](double, double) { return rho; });
   EXPECT_TRUE(near(s.back(), p.phi * rho / p.K, {1e-12, 0.0}));
   EXPECT_LT(test::max_abs(s, 1000), p.phi);  // inside the layer, not on s = 0
 }

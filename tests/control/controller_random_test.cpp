@@ -64,8 +64,7 @@ TEST(ControllerRandom, NeverANonFiniteTorqueAndNonFiniteInputsHold) {
           r.qdddot[i] = random_value(rng, -0.2 * std::cos(t));
         }
         const bool finite_input = x.q.allFinite() && x.qdot.allFinite() && r.q.allFinite() &&
-                                  r.qdot.allFinite() && r.qddot.allFinite() &&
-                                  r.qdddot.allFinite();
+                                  r.qdot.allFinite() && r.qddot.allFinite() && r.qdddot.allFinite();
         const Status st = c->update({t, x, r}, tau);
         ASSERT_TRUE(tau.allFinite()) << "step " << step;
         if (!finite_input) {

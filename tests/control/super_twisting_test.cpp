@@ -23,7 +23,9 @@ using D = SwitchingDiscretization;
 
 // Is there P = [[1, p], [p, q]] > 0 with A_θᵀP + P A_θ < 0 for θ = ±1 (L = 1)? A grid search.
 bool quadratic_certificate_found(double k1, double k2) {
-  auto negative_definite = [](double a, double b, double d) { return a < 0.0 && a * d - b * b > 0.0; };
+  auto negative_definite = [](double a, double b, double d) {
+    return a < 0.0 && a * d - b * b > 0.0;
+  };
   for (int i = 0; i <= 400; ++i) {
     const double p = -4.0 + 8.0 * i / 400.0;
     for (int j = 0; j <= 400; ++j) {
@@ -155,8 +157,8 @@ TEST(SuperTwistingLoop, ImplicitReachesZeroInFinitelyManyStepsUnderAConstantPert
   for (double s0 : {-2.0, 0.05, 1.0}) {
     SCOPED_TRACE("s0 = " + std::to_string(s0));
     std::vector<double> v;
-    const auto s = closed_loop(D::implicit_euler, h, L, 2000, s0,
-                               [rho](double, double) { return rho; }, &v);
+    const auto s = closed_loop(
+        D::implicit_euler, h, L, 2000, s0, [rho](double, double) { return rho; }, &v);
     std::size_t first_zero = s.size();
     for (std::size_t k = 0; k < s.size(); ++k)
       if (max_abs(s, k) <= 1e-13) {
@@ -168,8 +170,8 @@ TEST(SuperTwistingLoop, ImplicitReachesZeroInFinitelyManyStepsUnderAConstantPert
     EXPECT_TRUE(near(v.back(), -rho, {1e-9, 0.0}));  // the perturbation only shifts v
   }
   // the explicit form under the same perturbation keeps switching: s never settles at 0
-  const auto s = closed_loop(D::explicit_euler, h, L, 2000, 1.0,
-                             [rho](double, double) { return rho; });
+  const auto s =
+      closed_loop(D::explicit_euler, h, L, 2000, 1.0, [rho](double, double) { return rho; });
   EXPECT_GT(max_abs(s, 1500), 1e-9);
 }
 

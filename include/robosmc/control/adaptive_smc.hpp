@@ -33,11 +33,11 @@
 namespace robosmc {
 
 struct AdaptiveSmcParams {
-  double Lambda = 10.0;     ///< Λ > 0: slope of the sliding surface [1/s]
-  double K0 = 1.0;          ///< K(t0) >= mu on every joint [N·m]
-  double Kbar = 2000.0;     ///< K̄ > 0: adaptation rate [N·m/rad] (K̇ = K̄|s|)
-  double epsilon = 0.02;    ///< ε > 0: the band |s| <= ε the adaptation aims at [rad/s]
-  double mu = 0.1;          ///< μ > 0: K's floor [N·m] and its rate there [N·m/s]
+  double Lambda = 10.0;   ///< Λ > 0: slope of the sliding surface [1/s]
+  double K0 = 1.0;        ///< K(t0) >= mu on every joint [N·m]
+  double Kbar = 2000.0;   ///< K̄ > 0: adaptation rate [N·m/rad] (K̇ = K̄|s|)
+  double epsilon = 0.02;  ///< ε > 0: the band |s| <= ε the adaptation aims at [rad/s]
+  double mu = 0.1;        ///< μ > 0: K's floor [N·m] and its rate there [N·m/s]
   SwitchingDiscretization discretization = SwitchingDiscretization::explicit_euler;
   double sample_time = 1e-3;  ///< h [s], the controller period, > 0
 

@@ -39,7 +39,7 @@ struct AdaptiveSuperTwistingParams {
   double epsilon = 1.0;     ///< ε > 0 in β = 2εα + λ + 4ε²
   double lambda = 1.0;      ///< λ > 0 in β = 2εα + λ + 4ε²
   SwitchingDiscretization discretization = SwitchingDiscretization::implicit_euler;
-  double sample_time = 1e-3;  ///< h [s], the controller period, > 0
+  double sample_time = 1e-3;   ///< h [s], the controller period, > 0
   InnerLoopParams inner_loop;  ///< what n̂ holds (default: C q̇ + g + F_v q̇, no Coulomb)
 
   MaybeError validate() const;

@@ -11,17 +11,20 @@
 /// Units: s [rad/s], w, v [rad/s²], L and k2 [rad/s³], k1 [rad^½/s^{3/2}].
 ///
 /// **Gain condition** (validate()). Moreno & Osorio 2012 (strict Lyapunov functions for the STA)
-/// write the loop in ζ = (|s|^½ sign s, v + ρ): \f$\dot\zeta = |\zeta_1|^{-1}(A_\theta\zeta)\f$ with
+/// write the loop in ζ = (|s|^½ sign s, v + ρ):
+/// \f$\dot\zeta = |\zeta_1|^{-1}(A_\theta\zeta)\f$ with
 /// \f$A_\theta = \begin{pmatrix}-k_1/2 & 1/2\\ -k_2+\theta L & 0\end{pmatrix}\f$,
-/// θ = sign(s) ρ̇/L ∈ [−1, 1], and certify it with a quadratic V = ζᵀPζ. A strict one exists for
-/// every |ρ̇| <= L iff A₊₁ and A₋₁ (Hurwitz iff k1 > 0, k2 > L) have a common quadratic Lyapunov
-/// function (V̇ is linear in θ). For a pair of Hurwitz 2×2 matrices that holds iff A₊₁A₋₁ and
-/// A₊₁A₋₁⁻¹ have no negative real eigenvalue (Shorten & Narendra; for a rank-one difference, as
-/// here, the first suffices). A₊₁A₋₁⁻¹ = diag(1, (k2 − L)/(k2 + L)) has none; A₊₁A₋₁ has trace
-/// k1²/4 − k2 and determinant (k2² − L²)/4, which gives, in closed form (the least conservative
-/// test of Moreno & Osorio's quadratic family: any pair meeting their explicit inequalities
-/// passes it; tests/control/super_twisting_test.cpp checks it against a search for P),
-/// \f[ k_2 > L \quad\text{and}\quad \big(k_1^2 \ge 4L \ \text{ or }\ k_2 > k_1^2/8 + 2L^2/k_1^2\big). \f]
+/// θ = sign(s) ρ̇/L ∈ [−1, 1], and certify it with a quadratic V = ζᵀPζ. A strict one exists
+/// for every |ρ̇| <= L iff A₊₁ and A₋₁ (Hurwitz iff k1 > 0, k2 > L) have a common quadratic
+/// Lyapunov function (V̇ is linear in θ). For a pair of Hurwitz 2×2 matrices that holds iff
+/// A₊₁A₋₁ and A₊₁A₋₁⁻¹ have no negative real eigenvalue (Shorten & Narendra; for a rank-one
+/// difference, as here, the first suffices). A₊₁A₋₁⁻¹ = diag(1, (k2 − L)/(k2 + L)) has none;
+/// A₊₁A₋₁ has trace k1²/4 − k2 and determinant (k2² − L²)/4, which gives, in closed form (the
+/// least conservative test of Moreno & Osorio's quadratic family: any pair meeting their
+/// explicit inequalities passes it; tests/control/super_twisting_test.cpp checks it against a
+/// search for P),
+/// \f[ k_2 > L \quad\text{and}\quad
+///     \big(k_1^2 \ge 4L \ \text{ or }\ k_2 > k_1^2/8 + 2L^2/k_1^2\big). \f]
 /// The default rule k1 = 2√L, k2 = 1.1 L is the smallest k1 at which every k2 > L passes.
 /// **The often quoted k1 = 1.5√L, k2 = 1.1 L (Levant 1998's differentiator gains) does not pass:**
 /// at k1 = 1.5√L the bound is k2 > 1.170 L. Seeber & Horn 2017 prove that pair stable with a
@@ -86,7 +89,7 @@ struct SuperTwistingParams {
   Vector k1;             ///< [rad^½/s^{3/2}] per joint; empty = 2√L
   Vector k2;             ///< [rad/s³] per joint; empty = 1.1 L
   SwitchingDiscretization discretization = SwitchingDiscretization::implicit_euler;
-  double sample_time = 1e-3;  ///< h [s], the controller period, > 0
+  double sample_time = 1e-3;   ///< h [s], the controller period, > 0
   InnerLoopParams inner_loop;  ///< what n̂ holds (default: C q̇ + g + F_v q̇, no Coulomb)
 
   /// Sizes, signs and the gain condition for every joint.
