@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include "app/papers/catalog.hpp"
+#include "app/scenario/scenario.hpp"
 #include "support/sim_fixtures.hpp"
 #include "support/sliding_loop.hpp"
 #include "support/tolerance.hpp"
@@ -194,6 +196,46 @@ TEST(SuperTwistingLoop, SlidingAccuracyIsSecondOrderInTheStep) {
     }
     EXPECT_LT(sup.back(), 10.0 * L * 5e-4 * 5e-4);  // s = O(L h²)
   }
+}
+
+// ---- on the arm ---------------------------------------------------------------------------------
+
+struct ArmRun {
+  double sup_s = 0.0;  ///< max over joints and t >= 1 s of |s_i|
+  double tv = 0.0;     ///< total variation of τ over the run, summed over joints [N·m]
+};
+
+// scenarios/basics/planar2_super_twisting.yaml (no sensor noise) at sample time h
+ArmRun arm_run(const std::string& controller, double h) {
+  app::LoadOptions options;
+  options.overrides = {"sample_time=" + std::to_string(h)};
+  options.controllers = {controller};
+  app::Scenario sc = app::load_scenario(
+      ROBOSMC_SOURCE_DIR "/scenarios/basics/planar2_super_twisting.yaml", app::registry(), options);
+  const RunResult res = sc.simulator.run(*sc.controllers[0].controller);
+  EXPECT_EQ(res.status, RunStatus::ok);
+  const Matrix& d = res.log.data;
+  ArmRun out;
+  for (const char* joint : {"1", "2"}) {
+    const Eigen::Index s = *res.log.column(std::string("s_") + joint);
+    const Eigen::Index tau = *res.log.column(std::string("tau_") + joint);
+    for (Eigen::Index k = 1; k < d.rows(); ++k) {
+      if (d(k, 0) >= 1.0) out.sup_s = std::max(out.sup_s, std::abs(d(k, s)));
+      out.tv += std::abs(d(k, tau) - d(k - 1, tau));
+    }
+  }
+  return out;
+}
+
+// Through the sampled plant (ZOH, RK4, the feed-forward held over the sample): s stays O(h²)
+// with the implicit step, and the explicit step's torque variation is mostly its chattering
+TEST(SuperTwistingArm, ImplicitIsSecondOrderAndDoesNotChatter) {
+  const ArmRun coarse = arm_run("sta_implicit", 1e-3), fine = arm_run("sta_implicit", 5e-4);
+  const double order = std::log2(coarse.sup_s / fine.sup_s);
+  EXPECT_GT(order, 1.7) << coarse.sup_s << " -> " << fine.sup_s;
+  EXPECT_LT(order, 2.3) << coarse.sup_s << " -> " << fine.sup_s;
+  const ArmRun explicit_ = arm_run("sta_explicit", 1e-3);
+  EXPECT_LT(coarse.tv, 0.25 * explicit_.tv) << coarse.tv << " vs " << explicit_.tv;
 }
 
 }  // namespace
