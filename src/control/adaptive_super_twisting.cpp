@@ -55,7 +55,7 @@ Status AdaptiveSuperTwistingController::acceleration(const ControlInput& in,
   for (Eigen::Index i = 0; i < s_.size(); ++i) {
     const double ed = x.qdot[i] - r.qdot[i];
     s_[i] = ed + p.Lambda * (x.q[i] - r.q[i]);  // s = ė + Λ e
-    // the gains of this sample: α_k and β_k = 2εα_k + λ + 4ε² (Shtessel et al. 2012, Theorem 1)
+    // the gains of this sample: α_k and β_k = 2εα_k + λ + 4ε² (Shtessel et al. 2012)
     alpha_[i] = alpha_next_[i];
     beta_[i] = 2.0 * p.epsilon * alpha_[i] + p.lambda + 4.0 * p.epsilon * p.epsilon;
     const double rho_hat = first_ ? 0.0 : (s_[i] - s_prev_[i]) / h - w_prev_[i];

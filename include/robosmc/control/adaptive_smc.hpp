@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Adaptive-gain first-order sliding-mode control (Plestan, Shtessel, Brégeault & Poznyak 2010,
-/// *New methodologies for adaptive sliding mode control*, Int. J. Control 83(9), the law of their
-/// Theorem 1): today's first_order_smc (control/first_order_smc.hpp) with its fixed K replaced
+/// *New methodologies for adaptive sliding mode control*, Int. J. Control 83(9); cited without an
+/// equation number, the paper's text was not at hand): today's first_order_smc (control/first_order_smc.hpp) with its fixed K replaced
 /// by a gain adapted per joint, so no bound on the perturbation is needed:
 /// \f[ s = \dot e + \Lambda e,\qquad
 ///     \tau = \hat M(q)(\ddot q_d - \Lambda\dot e) + \hat C(q,\dot q)\dot q + \hat g(q)
@@ -36,7 +36,7 @@ struct AdaptiveSmcParams {
   double Lambda = 10.0;   ///< Λ > 0: slope of the sliding surface [1/s]
   double K0 = 1.0;        ///< K(t0) >= mu on every joint [N·m]
   double Kbar = 2000.0;   ///< K̄ > 0: adaptation rate [N·m/rad] (K̇ = K̄|s|)
-  double epsilon = 0.02;  ///< ε > 0: the band |s| <= ε the adaptation aims at [rad/s]
+  double epsilon = 0.05;  ///< ε > 0: the band |s| <= ε the adaptation aims at [rad/s]
   double mu = 0.1;        ///< μ > 0: K's floor [N·m] and its rate there [N·m/s]
   SwitchingDiscretization discretization = SwitchingDiscretization::explicit_euler;
   double sample_time = 1e-3;  ///< h [s], the controller period, > 0

@@ -4,7 +4,8 @@
 /// adaptive-gain supertwisting sliding mode controller*, Automatica 48(5)) on the same sliding
 /// variable and inner loop as control/super_twisting.hpp: no bound on the perturbation is needed.
 ///
-/// Per joint, s = ė + Λe, τ = M̂(q̈_d − Λė + w) + n̂ and (their Theorem 1's law)
+/// Per joint, s = ė + Λe, τ = M̂(q̈_d − Λė + w) + n̂ and the paper's adaptive law (cited without
+/// an equation number: the paper's text was not at hand when this was written)
 /// \f[ w = -\alpha |s|^{1/2}\mathrm{sign}(s) + v,\qquad \dot v = -\beta\,\mathrm{sign}(s),\qquad
 ///     \beta = 2\varepsilon\alpha + \lambda + 4\varepsilon^2, \f]
 /// \f[ \dot\alpha = \begin{cases} \omega_1\sqrt{\gamma_1/2}\ \mathrm{sign}(|s| - \mu) &
