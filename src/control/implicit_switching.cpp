@@ -25,7 +25,9 @@ int implicit_switching_step(const Matrix& m_inv, double h, const Vector& p, cons
 }
 
 void ImplicitSwitching::resize(Eigen::Index n) {
-  llt_ = Eigen::LLT<Matrix>(n);
+  // factorized once (of I) so that its storage is sized and every member set: LLT(n) leaves its
+  // ComputationInfo uninitialised
+  llt_.compute(Matrix::Identity(n, n));
   m_inv_ = Matrix::Zero(n, n);
   y_ = p_ = s_prev_ = a_prev_ = Vector::Zero(n);
   first_ = true;
