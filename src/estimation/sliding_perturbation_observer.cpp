@@ -15,8 +15,11 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 Matrix6 expm(const Matrix6& a) noexcept {
   const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
   int squarings = 0;
-  if (norm > 0.25) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.25)));
-  if (squarings > 60) squarings = 60;
+  if (norm > 0.25) {
+    // capped before the conversion: an infinite norm (a huge input) would not fit an int
+    const double needed = std::ceil(std::log2(norm / 0.25));
+    squarings = needed >= 60.0 ? 60 : static_cast<int>(needed);
+  }
   const Matrix6 x = a / std::ldexp(1.0, squarings);
   Matrix6 term = Matrix6::Identity();
   Matrix6 sum = Matrix6::Identity();
@@ -84,8 +87,11 @@ Precise6 precise_expm(Precise6 a) {
 Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) noexcept {
   const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
   int squarings = 0;
-  if (norm > 0.25) squarings = static_cast<int>(std::ceil(std::log2(norm / 0.25)));
-  if (squarings > 60) squarings = 60;
+  if (norm > 0.25) {
+    // capped before the conversion: an infinite norm (a huge input) would not fit an int
+    const double needed = std::ceil(std::log2(norm / 0.25));
+    squarings = needed >= 60.0 ? 60 : static_cast<int>(needed);
+  }
   // a / 2^s as a product by 2^-s: the same number
   const double scale = std::ldexp(1.0, -squarings);
   const double a00 = a(0, 0) * scale, a01 = a(0, 1) * scale, a10 = a(1, 0) * scale,
