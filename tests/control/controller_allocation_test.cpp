@@ -78,9 +78,6 @@ std::vector<PlantCase> plants() {
 }
 
 TEST(ControllerAllocation, DetectorCatchesAnAllocatingUpdate) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
-#endif
   AllocatingController c;
   c.configure(3);
   EXPECT_GT(allocations_in_loop(c, 3, 10), 0u);
@@ -108,9 +105,6 @@ std::vector<YAML::Node> variants(const app::ControllerType& type) {
 }
 
 TEST(ControllerAllocation, NoRegisteredControllerAllocatesAfterConfigure) {
-#ifndef ROBOSMC_ALLOC_COUNTER
-  GTEST_SKIP() << "allocation counter unavailable (sanitizer build)";
-#endif
   ASSERT_FALSE(app::registry().controllers().empty());
   std::size_t checked = 0;
   for (const auto& plant : plants()) {
