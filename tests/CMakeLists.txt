@@ -26,9 +26,10 @@ target_link_libraries(robosmc_test_support INTERFACE robosmc_alloc_counter)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
 list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
-# Labels (ctest -L): `library` for a test of the library alone, `app` for one that includes app/
-# headers (it links the app, and is left out of a build without it: the sanitizer passes of
-# scripts/test.sh), and `threads` for the tests that run threads (the ThreadSanitizer pass).
+# One label per test (ctest -L takes a regular expression): `library` for a test of the library
+# alone, `app` for one that includes app/ headers (it links the app, and is left out of a build
+# without it: the sanitizer passes of scripts/test.sh), with `-threads` for the tests that run
+# threads (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
 set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -37,17 +38,17 @@ foreach(src ${test_sources})
     continue()
   endif()
   add_executable(${name} ${src})
-  set(labels library)
+  set(label library)
   if(app_includes)
     target_link_libraries(${name} PRIVATE robosmc_app)
-    set(labels app)
+    set(label app)
   endif()
   if(name IN_LIST threaded_tests)
-    list(APPEND labels threads)
+    string(APPEND label -threads)
   endif()
   target_link_libraries(${name} PRIVATE robosmc::robosmc robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endforeach()
 
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
