@@ -61,6 +61,12 @@ MaybeError SimulationParams::validate(Eigen::Index dof) const {
     return err;
   if (duration < sample_time)
     return Error{"duration = " + std::to_string(duration) + " is shorter than one sample_time"};
+  // the sample count must be a whole number samples() can hold (2^53: exact in a double)
+  if (!(duration / sample_time < 9007199254740992.0))
+    return Error{"duration = " + format_number(duration) + " s at sample_time = " +
+                 format_number(sample_time) + " s is " + format_number(duration / sample_time) +
+                 " samples, more than 2^53"};
+  if (auto err = with_context(metrics.validate(), "metrics.")) return err;
   if (substeps < 0) return Error{"substeps = " + std::to_string(substeps) + " must be >= 0"};
   if (actuation_delay < 0)
     return Error{"actuation_delay = " + std::to_string(actuation_delay) + " must be >= 0"};
@@ -151,6 +157,20 @@ void Simulator::sense(const JointState& x, JointState& y) noexcept {
   }
 }
 
+std::vector<std::string> Simulator::log_columns(const Controller& controller) const {
+  // t, then per joint q_i, qd_i, e_i, tau_i, then the controller's signals, its truth signals
+  // and the task error
+  std::vector<std::string> columns = {"t"};
+  for (Eigen::Index i = 1; i <= plant_->dof(); ++i)
+    for (const char* c : {"q_", "qd_", "e_", "tau_"}) columns.push_back(c + std::to_string(i));
+  for (const auto& s : controller.signal_names()) columns.push_back(s);
+  if (const auto* truth = dynamic_cast<const TruthSignalSource*>(&controller))
+    for (const auto& s : truth->truth_signal_names()) columns.push_back(s);
+  if (kinematics_)
+    for (const char* c : {"ee_err_x", "ee_err_y", "ee_err_z"}) columns.push_back(c);
+  return columns;
+}
+
 Simulator::SampleFaults Simulator::inject_faults(Eigen::Index k, JointState& y,
                                                  const JointState& received,
                                                  long& injected) noexcept {
@@ -183,19 +203,12 @@ RunResult Simulator::run(Controller& controller) {
   const Eigen::Index N = params_.samples();
   const bool has_task = kinematics_ != nullptr;
 
-  // columns: t, then per joint q_i, qd_i, e_i, tau_i, then the controller's signals
   const auto& signal_names = controller.signal_names();
-  result.log.columns = {"t"};
-  for (Eigen::Index i = 1; i <= n; ++i)
-    for (const char* c : {"q_", "qd_", "e_", "tau_"}) result.log.columns.push_back(c + std::to_string(i));
-  for (const auto& s : signal_names) result.log.columns.push_back(s);
   // simulation-only signals, when the controller defines some: looked up once per run
   static const std::vector<std::string> kNoTruthSignals;
   const auto* truth_source = dynamic_cast<const TruthSignalSource*>(&controller);
   const auto& truth_names = truth_source ? truth_source->truth_signal_names() : kNoTruthSignals;
-  for (const auto& s : truth_names) result.log.columns.push_back(s);
-  if (has_task)
-    for (const char* c : {"ee_err_x", "ee_err_y", "ee_err_z"}) result.log.columns.push_back(c);
+  result.log.columns = log_columns(controller);
   const Eigen::Index cols = static_cast<Eigen::Index>(result.log.columns.size());
   Matrix& log = result.log.data;
   log.resize(N, cols);

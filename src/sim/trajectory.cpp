@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 namespace robosmc {
@@ -291,6 +292,13 @@ MaybeError check_within_limits(const Trajectory& trajectory, const Vector& q_min
         return Error{q + " < q_min[" + std::to_string(i) + "] = " + format_number(q_min[i]) + at};
       return Error{q + " > q_max[" + std::to_string(i) + "] = " + format_number(q_max[i]) + at};
     }
+    // the derivatives the controllers use must be finite too
+    for (const auto& [name, v] : {std::pair<const char*, const Vector&>{"qdot", ref.qdot},
+                                  {"qddot", ref.qddot}, {"qdddot", ref.qdddot}})
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!std::isfinite(v[i]))
+          return Error{std::string(name) + "[" + std::to_string(i) + "] = " + format_number(v[i]) +
+                       " is not finite at t = " + format_number(t) + " s"};
     return std::nullopt;
   };
   // t_k = k dt for k = 0..floor(t_end / dt), then t_end itself

@@ -90,6 +90,8 @@ TEST(RunLog, ColumnIsTheIndexOfANameOrNone) {
   ASSERT_TRUE(r.log.column("measured_q_1").has_value());
   EXPECT_EQ(r.log.columns[static_cast<std::size_t>(*r.log.column("measured_q_1"))], "measured_q_1");
   EXPECT_EQ(r.log.column("q_2"), std::nullopt);
+  // the columns are known before the run (a caller checks the log's size with them)
+  EXPECT_EQ(sim.log_columns(c), r.log.columns);
 }
 
 TEST(Simulator, HeldRampTorqueGivesTheStaircaseSolution) {
@@ -359,6 +361,22 @@ TEST(Simulator, ValidationRejectsBadTiming) {
   err = sim.configure(p, std::make_unique<AnalyticPlant>(rod()), hold(1), JointState(1));
   ASSERT_TRUE(err);
   EXPECT_NE(err->message.find("sensors.delay"), std::string::npos);
+}
+
+TEST(Simulator, ValidationRejectsASampleCountItCannotHoldAndABadSettlingBand) {
+  SimulationParams p;
+  p.duration = 1e16;  // 1e19 samples at 1 ms: llround would overflow
+  auto err = p.validate(1);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message,
+            "duration = 1e+16 s at sample_time = 0.001 s is 1e+19 samples, more than 2^53");
+  p.duration = 1e12;  // 1e15 samples: countable (the app's limits refuse it, not the library)
+  EXPECT_FALSE(p.validate(1));
+  p.duration = 1.0;
+  p.metrics.settling_band = -1e-3;  // would mark every run diverged
+  err = p.validate(1);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message, "metrics.settling_band = -0.001 must be > 0 and finite");
 }
 
 /// Largest |q_analytic − q_mujoco| over a PD run on the two-link arm (RK4 at 0.1 ms in both).

@@ -369,6 +369,26 @@ TEST(CheckWithinLimits, NamesJointTimeValueAndLimitOfTheFirstViolation) {
   EXPECT_TRUE(check_within_limits(traj, q_max, q_min, 4.0, dt));
 }
 
+TEST(CheckWithinLimits, ADerivativeMustBeFiniteToo) {
+  // sin(ω t) is finite for any ω, its derivatives A ω^k overflow: the controllers would see inf
+  SinusoidParams p;
+  p.offset = vec({0.0});
+  p.amplitude = vec({0.1});
+  p.omega = vec({1e300});
+  p.phase = vec({0.0});
+  SinusoidTrajectory traj(p);
+  const Vector wide = vec({1e3});
+  auto err = check_within_limits(traj, -wide, wide, 1.0, 0.01);
+  ASSERT_TRUE(err);  // q̇ = A ω = 1e299 is finite, q̈ = −A ω² sin 0 = inf · 0 is not
+  EXPECT_EQ(err->message.rfind("qddot[0] = ", 0), 0u) << err->message;
+  EXPECT_NE(err->message.find(" is not finite at t = 0 s"), std::string::npos) << err->message;
+  p.omega = vec({1e100});  // A ω, A ω² finite, A ω³ = 1e310 not
+  p.amplitude = vec({1e10});
+  err = check_within_limits(SinusoidTrajectory(p), -wide, wide, 1.0, 0.01);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->message.rfind("qdddot[0] = ", 0), 0u) << err->message;
+}
+
 TEST(CheckWithinLimits, SamplesTheEndTimeToo) {
   // ends at 1.0 exactly at t_end = 1.05, which a step of 0.1 would skip
   PointToPointParams p;

@@ -112,6 +112,9 @@ class Simulator {
   MaybeError configure(const SimulationParams& params, std::unique_ptr<Plant> plant,
                        std::unique_ptr<Trajectory> trajectory, const JointState& x0);
   RunResult run(Controller& controller);
+  /// The log's columns for `controller` (the CSV contract's header); run() logs N = samples()
+  /// rows of them. After configure.
+  std::vector<std::string> log_columns(const Controller& controller) const;
 
   Plant& plant() noexcept { return *plant_; }
   const Plant& plant() const noexcept { return *plant_; }

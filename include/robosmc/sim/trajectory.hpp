@@ -218,7 +218,8 @@ class ViaPointTrajectory final : public Trajectory {
 
 /// Samples the trajectory at t = 0, dt, 2dt, ... and at t_end and returns an error at the first
 /// sample where some q_i leaves [q_min_i, q_max_i] (or is not finite), naming the joint index, the
-/// time, the value and the limit, e.g. `"q[1] = 1.6 > q_max[1] = 1.5 at t = 0.35 s"`. Also an error
+/// time, the value and the limit, e.g. `"q[1] = 1.6 > q_max[1] = 1.5 at t = 0.35 s"`, or where a
+/// derivative is not finite (`"qddot[0] = inf is not finite at t = 0.5 s"`). Also an error
 /// for bad arguments (sizes, q_min > q_max, dt <= 0, t_end < 0). Not real-time safe.
 MaybeError check_within_limits(const Trajectory& trajectory, const Vector& q_min,
                                const Vector& q_max, double t_end, double dt);
