@@ -9,18 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/scenario/limits.hpp"
 #include "app/scenario/yaml_node.hpp"
 
 namespace robosmc::app {
 namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // the shortest text that reads back as the same double
 std::string shortest(double v) {
@@ -351,7 +344,7 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
                        std::uint64_t draws_override) {
   Campaign c;
   c.file = path;
-  c.text = read_bytes(path);
+  c.text = read_input_file(path, "campaign file");
   c.sha256 = sha256_hex(c.text);
   YAML::Node tree;
   try {
@@ -370,7 +363,7 @@ Campaign load_campaign(const std::string& path, const Registry& registry,
       std::filesystem::path(scenario).is_absolute() ? scenario : (base / scenario).string();
   if (!std::filesystem::is_regular_file(c.scenario_file))
     root.fail("scenario", "no scenario file at " + c.scenario_file);
-  c.scenario_text = read_bytes(c.scenario_file);
+  c.scenario_text = read_input_file(c.scenario_file, "scenario file");
   for (const YamlNode& name : root.sequence("controllers", false)) {
     if (!name.raw().IsScalar()) name.fail("", "expected a controller's name");
     c.controllers.push_back(name.raw().Scalar());

@@ -15,9 +15,11 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -70,7 +72,13 @@ Key<P> integer_key(std::string name, T P::*member, std::string unit, std::string
                    std::optional<long> min = std::nullopt) {
   return {name, std::move(unit), std::move(rule),
           [name, member, min](const YamlNode& node, P& p, Eigen::Index) {
-            const long v = node.integer(name, static_cast<long>(p.*member));
+            // in T's range, so that the cast cannot wrap (2^32 + 1 into an int)
+            constexpr long lowest =
+                std::is_signed_v<T> ? static_cast<long>(std::numeric_limits<T>::min()) : 0L;
+            constexpr long highest = sizeof(T) < sizeof(long)
+                                         ? static_cast<long>(std::numeric_limits<T>::max())
+                                         : std::numeric_limits<long>::max();
+            const long v = node.integer(name, static_cast<long>(p.*member), lowest, highest);
             if (min && v < *min) node.fail(name, "must be >= " + std::to_string(*min));
             p.*member = static_cast<T>(v);
           },

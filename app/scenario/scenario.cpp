@@ -9,15 +9,65 @@
 #include <set>
 #include <sstream>
 
+#include "app/scenario/limits.hpp"
+
 namespace robosmc::app {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+constexpr long kMaxInt = std::numeric_limits<int>::max();
+
+/// The scenario's `limits:` (limits.hpp), each a whole number >= 1.
+Limits limits(const YamlNode& root) {
+  Limits l;
+  if (root.has("limits")) {
+    const YamlNode node = root.child("limits");
+    constexpr long most = 1'000'000'000'000'000;  // what integer() reads exactly
+    l.max_samples = node.integer("max_samples", l.max_samples, 1, most);
+    l.max_steps = node.integer("max_steps", l.max_steps, 1, most);
+    l.max_delay = node.integer("max_delay", l.max_delay, 1, most);
+    l.max_log_values = node.integer("max_log_values", l.max_log_values, 1, most);
+    node.reject_unknown_keys();
+  }
+  root.accept("limits");
+  return l;
+}
+
+/// The sizes known before the plant and the controllers are built: samples (when the sample time
+/// and the duration are valid; validate() says what is wrong with them otherwise) and delays.
+void check_sizes(const YamlNode& root, const SimulationParams& sim, const Limits& l) {
+  const double samples = std::round(sim.duration / sim.sample_time);  // as samples() counts
+  if (sim.sample_time > 0.0 && std::isfinite(sim.duration) &&
+      samples > static_cast<double>(l.max_samples))
+    root.fail("duration", "duration " + format_number(sim.duration) + " s / sample_time " +
+                              format_number(sim.sample_time) + " s = " + format_number(samples) +
+                              " samples per run, " + over_the_limit(l.max_samples, "max_samples"));
+  if (sim.actuation_delay > l.max_delay)
+    root.fail("actuation_delay", std::to_string(sim.actuation_delay) + " samples, " +
+                                     over_the_limit(l.max_delay, "max_delay"));
+  if (sim.sensors.delay > l.max_delay)
+    root.child("sensors").fail("delay", std::to_string(sim.sensors.delay) + " samples, " +
+                                            over_the_limit(l.max_delay, "max_delay"));
+}
+
+/// The sizes known once it is built: integrator steps and each controller's log.
+void check_run_sizes(const YamlNode& root, const Scenario& sc, const Limits& l) {
+  const Simulator& sim = sc.simulator;
+  const long samples = static_cast<long>(sim.params().samples());
+  const long substeps = sim.substeps();
+  if (samples > l.max_steps / substeps)
+    root.fail(root.has("substeps") ? "substeps" : "duration",
+              std::to_string(samples) + " samples × " + std::to_string(substeps) +
+                  " substeps = " + format_number(double(samples) * double(substeps)) +
+                  " integrator steps per run, " + over_the_limit(l.max_steps, "max_steps"));
+  for (const auto& [name, controller] : sc.controllers) {
+    const long columns = static_cast<long>(sim.log_columns(*controller).size());
+    if (samples > l.max_log_values / columns)
+      root.fail("duration", "controller '" + name + "': " + std::to_string(samples) +
+                                " samples × " + std::to_string(columns) + " log columns = " +
+                                format_number(double(samples) * double(columns)) +
+                                " logged values per run, " +
+                                over_the_limit(l.max_log_values, "max_log_values"));
+  }
 }
 
 PerturbationParams perturbation(const YamlNode& node, Eigen::Index n) {
@@ -99,7 +149,7 @@ SensorParams sensors(const YamlNode& node, Eigen::Index n) {
   s.velocity = node.enumeration("velocity", s.velocity,
                                 {{"state", VelocitySource::state},
                                  {"backward_difference", VelocitySource::backward_difference}});
-  s.delay = static_cast<int>(node.integer("delay", s.delay));
+  s.delay = static_cast<int>(node.integer("delay", s.delay, 0, kMaxInt));
   if (auto err = s.validate(n)) node.fail(*err);
   node.reject_unknown_keys();
   return s;
@@ -176,7 +226,7 @@ std::string Sha256::hex() {
 
 Scenario load_scenario(const std::string& path, const Registry& registry,
                        const LoadOptions& options) {
-  return load_scenario_text(read_file(path), path, registry, options);
+  return load_scenario_text(read_input_file(path, "scenario file"), path, registry, options);
 }
 
 Scenario load_scenario_text(const std::string& text, const std::string& path,
@@ -195,12 +245,16 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
                         ": not valid YAML: " + e.msg);
   }
   if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of scenario keys at the top");
-  for (const auto& o : options.overrides) apply_override(tree, o, path);
-  const YamlNode root(tree, "", path);
+  auto overrides = std::make_shared<std::vector<OverrideValue>>();
+  for (const auto& o : options.overrides) overrides->push_back(apply_override(tree, o, path));
+  const YamlNode root(tree, "", path, overrides);
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
 
   sc.name = root.string("name");
+  if (auto err = check_file_name(sc.name, "the output folder out/<name>"))
+    root.fail("name", err->message);
   sc.description = root.string("description", "");
+  const Limits lim = limits(root);
 
   // plant (validated once here; controllers' nominal models are built from the same node)
   const YamlNode plant_node = root.child("plant");
@@ -218,6 +272,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
     const YamlNode init = root.child("initial_state");
     x0.q = init.vector("q", n, x0.q);
     x0.qdot = init.vector("qdot", n, x0.qdot);
+    if (auto err = first_error(require_finite("q", x0.q), require_finite("qdot", x0.qdot)))
+      init.fail(*err);
     init.reject_unknown_keys();
   }
   root.accept("initial_state");
@@ -226,11 +282,12 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   SimulationParams sim;
   sim.sample_time = root.number("sample_time");
   sim.duration = root.number("duration");
-  sim.substeps = static_cast<int>(root.integer("substeps", sim.substeps));
+  sim.substeps = static_cast<int>(root.integer("substeps", sim.substeps, 0, kMaxInt));
   sim.seed = root.unsigned_integer("seed", sim.seed);
   if (root.has("sensors")) sim.sensors = sensors(root.child("sensors"), n);
   root.accept("sensors");
-  sim.actuation_delay = static_cast<int>(root.integer("actuation_delay", sim.actuation_delay));
+  sim.actuation_delay =
+      static_cast<int>(root.integer("actuation_delay", sim.actuation_delay, 0, kMaxInt));
   sim.saturate = root.boolean("saturate", sim.saturate);
   for (const auto& d : root.sequence("torque_disturbances", false))
     sim.torque_disturbances.push_back(perturbation(d, n));
@@ -241,15 +298,20 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
     const YamlNode d = root.child("divergence");
     sim.runaway_position = d.number("position", sim.runaway_position);
     sim.runaway_velocity = d.number("velocity", sim.runaway_velocity);
+    if (auto err = first_error(require_positive("position", sim.runaway_position),
+                               require_positive("velocity", sim.runaway_velocity)))
+      d.fail(*err);
     d.reject_unknown_keys();
   }
   root.accept("divergence");
   if (root.has("metrics")) {
     const YamlNode m = root.child("metrics");
     sim.metrics.settling_band = m.number("settling_band", sim.metrics.settling_band);
+    if (auto err = sim.metrics.validate()) m.fail(*err);
     m.reject_unknown_keys();
   }
   root.accept("metrics");
+  check_sizes(root, sim, lim);
   if (auto err = sim.validate(n)) root.fail(*err);
 
   // reference, checked against the joint limits
@@ -257,8 +319,14 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   std::unique_ptr<Trajectory> trajectory = make_trajectory(traj_node, x0.q);
   traj_node.reject_unknown_keys();
   if (auto err = check_within_limits(*trajectory, plant->model().q_min(), plant->model().q_max(),
-                                     sim.duration, sim.sample_time))
-    traj_node.fail(Error{"leaves the plant's joint limits: " + err->message});
+                                     sim.duration, sim.sample_time)) {
+    const bool position = err->message.rfind("q[", 0) == 0;  // else a derivative not finite
+    traj_node.fail(Error{(position ? "leaves the plant's joint limits: " : "") + err->message});
+  }
+  // a reference beyond the divergence bound would end every run at once
+  const Vector bound = Vector::Constant(n, sim.runaway_position);
+  if (auto err = check_within_limits(*trajectory, -bound, bound, sim.duration, sim.sample_time))
+    traj_node.fail(Error{"leaves the divergence bound (divergence.position): " + err->message});
 
   // controllers, each with its nominal model
   std::set<std::string> names;
@@ -268,8 +336,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
     const std::string name = spec.string("name", spec.has("type") ? spec.string("type") : "");
     if (name.empty()) spec.fail("name", "missing key 'name'");
     if (!names.insert(name).second) spec.fail("name", "duplicate controller name '" + name + "'");
-    if (name.find_first_of("/\\ ") != std::string::npos)
-      spec.fail("name", "'" + name + "' must not contain '/', '\\' or spaces (it names a file)");
+    if (auto err = check_file_name(name, "a file")) spec.fail("name", err->message);
+    if (name.find(' ') != std::string::npos)
+      spec.fail("name", "'" + name + "' must not contain spaces (it names a file)");
     ControllerContext ctx;
     ctx.dof = n;
     ctx.sample_time = sim.sample_time;
@@ -299,6 +368,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   root.reject_unknown_keys();
   if (auto err = sc.simulator.configure(sim, std::move(plant), std::move(trajectory), x0))
     root.fail(*err);
+  check_run_sizes(root, sc, lim);
   return sc;
 }
 

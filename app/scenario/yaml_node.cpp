@@ -37,15 +37,43 @@ std::optional<double> number_of(const YAML::Node& node) {
   return ok ? std::optional<double>(v) : std::nullopt;
 }
 
-YamlNode::YamlNode(YAML::Node node, std::string path, std::string file)
+YamlNode::YamlNode(YAML::Node node, std::string path, std::string file,
+                   std::shared_ptr<const std::vector<OverrideValue>> overrides)
     : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)),
-      used_(std::make_shared<std::set<std::string>>()) {}
+      used_(std::make_shared<std::set<std::string>>()), overrides_(std::move(overrides)) {}
+
+namespace {
+// whether `n` is `tree` or inside it (the same node, not an equal one)
+bool within(const YAML::Node& tree, const YAML::Node& n) {
+  if (tree.is(n)) return true;
+  if (tree.IsSequence())
+    for (const auto& e : tree)
+      if (within(e, n)) return true;
+  if (tree.IsMap())
+    for (const auto& kv : tree)
+      if (within(kv.first, n) || within(kv.second, n)) return true;
+  return false;
+}
+}  // namespace
+
+const OverrideValue* YamlNode::override_of(const YAML::Node& n) const {
+  const OverrideValue* set = nullptr;
+  if (overrides_)  // the last assignment wins, as in the tree
+    for (const auto& o : *overrides_)
+      if (within(o.value, n)) set = &o;
+  return set;
+}
 
 std::string YamlNode::where(const YAML::Node& n, const std::string& key) const {
   std::ostringstream os;
   os << file_ << ": ";
-  const YAML::Mark mark = n.IsDefined() ? n.Mark() : node_.Mark();
-  if (mark.line >= 0) os << "line " << mark.line + 1 << ": ";
+  const YAML::Node& at = n.IsDefined() ? n : node_;
+  const OverrideValue* set = override_of(at);
+  const YAML::Mark mark = at.Mark();
+  if (set)
+    os << "--set " << set->assignment << ": ";
+  else if (mark.line >= 0)
+    os << "line " << mark.line + 1 << ": ";
   const std::string full = key.empty() ? path_ : join(path_, key);
   if (!full.empty()) os << full << ": ";
   return os.str();
@@ -89,14 +117,14 @@ YAML::Node YamlNode::get(const std::string& key) const {
 }
 
 YamlNode YamlNode::child(const std::string& key) const {
-  return YamlNode(get(key), join(path_, key), file_);
+  return YamlNode(get(key), join(path_, key), file_, overrides_);
 }
 
 std::vector<YamlNode> YamlNode::elements() const {
   if (!node_.IsSequence()) fail("", "expected a list");
   std::vector<YamlNode> out;
   for (std::size_t i = 0; i < node_.size(); ++i)
-    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_);
+    out.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", file_, overrides_);
   return out;
 }
 
@@ -130,6 +158,14 @@ long YamlNode::integer(const std::string& key) const {
 long YamlNode::integer(const std::string& key, long fallback) const {
   used_->insert(key);
   return has(key) ? integer(key) : fallback;
+}
+
+long YamlNode::integer(const std::string& key, long fallback, long min, long max) const {
+  const long v = integer(key, fallback);
+  if (v < min || v > max)
+    fail(key, "expected a whole number from " + std::to_string(min) + " to " +
+                  std::to_string(max) + ", got " + std::to_string(v));
+  return v;
 }
 
 std::uint64_t YamlNode::unsigned_integer(const std::string& key, std::uint64_t fallback) const {
@@ -224,12 +260,15 @@ void YamlNode::reject_unknown_keys() const {
     if (used_->count(key)) continue;
     std::string known;
     for (const auto& k : *used_) known += (known.empty() ? "" : ", ") + k;
-    throw ScenarioError(where(kv.first, key) + "unknown key '" + key + "'" +
+    // a key a --set added has no line: name the assignment
+    const YAML::Node& at = override_of(kv.second) ? kv.second : kv.first;
+    throw ScenarioError(where(at, key) + "unknown key '" + key + "'" +
                         (known.empty() ? "" : " (known keys here: " + known + ")"));
   }
 }
 
-void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file) {
+OverrideValue apply_override(YAML::Node& root, const std::string& assignment,
+                             const std::string& file) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ScenarioError("--set " + assignment + ": expected key=value");
@@ -268,7 +307,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
     } else if (node.IsMap() || !node.IsDefined() || node.IsNull()) {
       if (last) {
         node[part] = value;
-        return;
+        return {assignment, node[part]};
       }
       next = node[part];
     } else {
@@ -276,6 +315,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, const std::
     }
     node.reset(next);
   }
+  throw ScenarioError(file + ": --set " + assignment + ": expected key=value");
 }
 
 }  // namespace robosmc::app

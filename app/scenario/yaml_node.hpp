@@ -27,9 +27,18 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A value a `--set key=value` put into a scenario tree (apply_override); a message about it or
+/// anything inside it names the assignment instead of a line of the file.
+struct OverrideValue {
+  std::string assignment;  ///< "key=value" as given
+  YAML::Node value;        ///< the node in the tree
+};
+
 class YamlNode {
  public:
-  YamlNode(YAML::Node node, std::string path, std::string file);
+  /// `overrides`: the --set values in `node`'s tree, for the messages (none by default).
+  YamlNode(YAML::Node node, std::string path, std::string file,
+           std::shared_ptr<const std::vector<OverrideValue>> overrides = nullptr);
 
   const std::string& path() const noexcept { return path_; }
   const std::string& file() const noexcept { return file_; }
@@ -47,6 +56,8 @@ class YamlNode {
   double number(const std::string& key, double fallback) const;
   long integer(const std::string& key) const;
   long integer(const std::string& key, long fallback) const;
+  /// A whole number in [min, max], e.g. one stored as an int (no wrap: 2^32 + 1 fails here).
+  long integer(const std::string& key, long fallback, long min, long max) const;
   /// A whole number >= 0 read exactly (all 64 bits, e.g. a seed; integer() goes through double).
   std::uint64_t unsigned_integer(const std::string& key, std::uint64_t fallback) const;
   bool boolean(const std::string& key, bool fallback) const;
@@ -93,10 +104,12 @@ class YamlNode {
   [[noreturn]] void fail_enumeration(const std::string& key, const std::string& word,
                                      const std::vector<std::string_view>& known) const;
   std::string where(const YAML::Node& n, const std::string& key) const;
+  const OverrideValue* override_of(const YAML::Node& n) const;  // the --set that put n, or null
   YAML::Node node_;
   std::string path_;
   std::string file_;
   std::shared_ptr<std::set<std::string>> used_;
+  std::shared_ptr<const std::vector<OverrideValue>> overrides_;
 };
 
 /// The number a YAML scalar spells (".inf" and "-.inf" included), or nullopt.
@@ -104,7 +117,9 @@ std::optional<double> number_of(const YAML::Node& node);
 
 /// Applies a `--set key=value` override to a scenario tree. `key` is a dotted path; a segment
 /// that addresses a list is an index or, for a list of maps, the `name` of an element
-/// (`controllers.pd.kp=[50,50]`). `value` is parsed as YAML.
-void apply_override(YAML::Node& root, const std::string& assignment, const std::string& file);
+/// (`controllers.pd.kp=[50,50]`). `value` is parsed as YAML. Returns the value as placed in the
+/// tree.
+OverrideValue apply_override(YAML::Node& root, const std::string& assignment,
+                             const std::string& file);
 
 }  // namespace robosmc::app

@@ -36,6 +36,7 @@ struct Params {
   bool flag = false;
   enum class Mode { a, b } mode = Mode::a;
   long count = 3;
+  int terms = 50;
 };
 
 const std::vector<Key<Params>> kKeys = {
@@ -44,6 +45,7 @@ const std::vector<Key<Params>> kKeys = {
     bool_key("flag", &Params::flag, ""),
     enum_key("mode", &Params::mode, {{"a", Params::Mode::a}, {"b", Params::Mode::b}}),
     integer_key("count", &Params::count, "", ">= 1", 1L),
+    integer_key("terms", &Params::terms, "", ">= 1", 1L),
 };
 
 TEST(Keys, AbsentKeysKeepTheStructsDefaultsAndPresentOnesAreRead) {
@@ -64,7 +66,7 @@ TEST(Keys, AbsentKeysKeepTheStructsDefaultsAndPresentOnesAreRead) {
 
 TEST(Keys, DescribeShowsTheDefaultsUnitsAndRules) {
   const auto docs = describe_keys(kKeys, Params{});
-  ASSERT_EQ(docs.size(), 5u);
+  ASSERT_EQ(docs.size(), 6u);
   EXPECT_EQ(docs[0].name, "gain");
   EXPECT_EQ(docs[0].value, "2");
   EXPECT_EQ(docs[0].unit, "N m");
@@ -87,6 +89,10 @@ TEST(Keys, BadValuesFailNamingFileLineKeyAndRule) {
   };
   EXPECT_EQ(message("{mode: c}"), "f.yaml: line 1: controllers[0].mode: expected a or b, got 'c'");
   EXPECT_EQ(message("{count: 0}"), "f.yaml: line 1: controllers[0].count: must be >= 1");
+  // an int key reads within an int's range (2^32 + 1 used to wrap to 1)
+  EXPECT_EQ(message("{terms: 4294967297}"),
+            "f.yaml: line 1: controllers[0].terms: expected a whole number from -2147483648 to "
+            "2147483647, got 4294967297");
   EXPECT_NE(message("{per_joint: [1, 2, 3]}").find("expected 2 values"), std::string::npos);
   const auto required_key = required(number_key("gain", &Params::gain, "", ""));
   EXPECT_EQ(required_key.show(Params{}), "required");
