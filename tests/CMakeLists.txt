@@ -98,7 +98,29 @@ function(robosmc_cli_test name status regex)
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:robosmc_cli>;${ARGN}"
            -DSTATUS=${status} "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
 endfunction()
+# Bad input (docs/scenarios.md, "Limits" and "Output folders"): exit 2, the message, and the
+# output folder OUT not written.
+function(robosmc_cli_bad_input_test name regex out)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:robosmc_cli>;${ARGN}"
+           -DSTATUS=2 "-DREGEX=${regex}" "-DABSENT=${out}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
+endfunction()
 if(TARGET robosmc_cli)
+  set(planar2 ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_pd_vs_computed_torque.yaml)
+  robosmc_cli_bad_input_test(run_dev_zero_exits_2
+                             "/dev/zero: the scenario file is larger than the limit of 4 MiB"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_dev_zero
+                             run /dev/zero --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dev_zero)
+  robosmc_cli_bad_input_test(run_delay_over_the_limit_exits_2
+                             "--set actuation_delay=1000000000: actuation_delay: 1000000000 samples, over the limit of 100000 \\(limits.max_delay"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_delay
+                             run ${planar2} --set actuation_delay=1000000000
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_delay)
+  robosmc_cli_bad_input_test(run_substeps_do_not_wrap_exits_2
+                             "--set substeps=4294967297: substeps: expected a whole number from 0 to 2147483647"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap
+                             run ${planar2} --set substeps=4294967297
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)

@@ -10,8 +10,10 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +22,7 @@
 #include "app/campaign/mpi_runner.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/output/run_scenario.hpp"
+#include "app/output/staged_folder.hpp"
 #include "app/scenario/exit_status.hpp"
 
 namespace robosmc::app {
@@ -168,8 +171,18 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
     return kExitFailure;
   }
   sc.file = c.file + " run " + std::to_string(i);
+  // DIR/runs/i/ staged and replaced whole; DIR a campaign's, or one robosmc may write
   const std::string dir = o.out_dir + "/runs/" + std::to_string(i);
-  OutputFolder folder(dir, sc);
+  const std::string db = o.out_dir + "/campaign.sqlite";
+  std::optional<StagedFolder> staged;
+  try {
+    if (!std::filesystem::exists(db)) check_output_target(o.out_dir);
+    staged.emplace(dir);
+  } catch (const ScenarioError& e) {
+    err << "robosmc: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  OutputFolder folder(staged->path(), sc);
   ScenarioRuns runs = run_controllers(sc, &folder, false);
   folder.summary()["campaign"] = {{"file", c.file},
                                   {"sha256", c.sha256},
@@ -177,11 +190,11 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
                                   {"seed", plan.seed},
                                   {"parameters", nlohmann::json::parse(plan.parameters)}};
   folder.finish();
+  staged->commit();
   if (!o.quiet) {
     print_summary_table(runs, out);
     out << "run " << i << " (seed " << plan.seed << ") in " << dir << "/\n";
   }
-  const std::string db = o.out_dir + "/campaign.sqlite";
   if (!std::filesystem::exists(db)) return kExitOk;
   const CampaignRecords records(db, CampaignRecords::Mode::read);
   if (records.meta("sha256") != c.sha256) return kExitOk;
@@ -281,7 +294,15 @@ CampaignRecords open_campaign_records(const CampaignOptions& o, const Campaign& 
     throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
   if (o.resume && !std::filesystem::exists(db))
     throw RecordsError(db + ": nothing to resume (no campaign database here)");
+  std::error_code ec;
+  if (!o.resume && std::filesystem::exists(o.out_dir) &&
+      !(std::filesystem::is_directory(o.out_dir) && std::filesystem::is_empty(o.out_dir, ec)))
+    throw ScenarioError("output folder " + o.out_dir +
+                        ": is not empty; a campaign starts in a new or an empty folder "
+                        "(--resume continues one)");
   std::filesystem::create_directories(o.out_dir);
+  if (!std::filesystem::exists(o.out_dir + "/" + kOutputMarker))  // robosmc wrote it
+    std::ofstream(o.out_dir + "/" + kOutputMarker) << "robosmc campaign folder\n";
   const auto mode = o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create;
   return CampaignRecords(db, mode, &c);
 }

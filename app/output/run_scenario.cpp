@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/output/staged_folder.hpp"
 #include "app/output/table.hpp"
 #include "app/scenario/exit_status.hpp"
 
@@ -87,10 +88,13 @@ int run_scenario(const Registry& registry, const RunOptions& options, std::ostre
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
   }
+  // the outputs go to a staging folder, moved into place once all are written
   const std::string dir = options.out_dir.empty() ? "out/" + sc.name : options.out_dir;
+  std::optional<StagedFolder> staged;
   std::optional<OutputFolder> folder;
   try {
-    folder.emplace(dir, sc);
+    staged.emplace(dir);
+    folder.emplace(staged->path(), sc);
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitBadInput;
@@ -100,6 +104,10 @@ int run_scenario(const Registry& registry, const RunOptions& options, std::ostre
     runs = run_controllers(sc, &*folder, options.keep_logs);
     if (options.annotate) options.annotate(folder->summary());
     folder->finish();
+    staged->commit();
+  } catch (const ScenarioError& e) {
+    err << "robosmc: " << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::exception& e) {
     err << "robosmc: " << e.what() << '\n';
     return kExitFailure;

@@ -21,7 +21,7 @@ namespace robosmc::app {
 
 struct RunOptions {
   std::string scenario;
-  std::string out_dir;  ///< empty = out/<scenario name>/
+  std::string out_dir;  ///< empty = out/<scenario name>/ (its rules: staged_folder.hpp)
   std::vector<std::string> controllers;
   std::vector<std::string> overrides;
   bool quiet = false;  ///< no table on stdout
@@ -58,9 +58,11 @@ struct ScenarioRuns {
 ScenarioRuns run_controllers(Scenario& scenario, OutputFolder* folder = nullptr,
                              bool keep_logs = true);
 
-/// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs.
-/// Returns the exit status (2 for bad input, with one message on `err`). `runs` receives the
-/// runs when non-null (for `compare`).
+/// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs into a
+/// staging folder moved into place at the end (nothing is left on bad input or failure).
+/// Returns the exit status (2 for bad input, with one message on `err`, also for an output folder
+/// robosmc may not write; 1 for a failure). `runs` receives the runs when non-null (for
+/// `compare`).
 int run_scenario(const Registry& registry, const RunOptions& options, std::ostream& out,
                  std::ostream& err, ScenarioRuns* runs = nullptr);
 

@@ -6,12 +6,14 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/output/output_folder.hpp"
 #include "app/output/run_scenario.hpp"
+#include "app/output/staged_folder.hpp"
 #include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/report/figures.hpp"
@@ -139,6 +141,15 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
         << (options.scenario_dir.empty() ? bundled_dir() : options.scenario_dir) << "\n";
     return 2;
   }
+  // every output goes to a staging folder, moved into place when all is written
+  std::optional<StagedFolder> staged;
+  try {
+    staged.emplace(options.out_dir);
+  } catch (const ScenarioError& e) {
+    err << "robosmc compare: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path dir = staged->path();
   std::vector<CompareEntry> entries;
   std::vector<nlohmann::json> scenarios;
   std::size_t selected = 0;
@@ -150,7 +161,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
     ++selected;
     RunOptions run;
     run.scenario = file;
-    run.out_dir = (fs::path(options.out_dir) / stem).string();
+    run.out_dir = (dir / stem).string();
     run.quiet = true;
     ScenarioRuns runs;
     run.keep_logs = true;  // max |tau| is read from each run's log
@@ -191,27 +202,35 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
          "M_o, C_o read off it (scenarios/compare/*.yaml state the gains and the rule).\n";
   print_matrix(entries, out);
   try {
-    write_file_atomic((fs::path(options.out_dir) / "compare.json").string(),
-                      to_json(entries, scenarios).dump(1) + "\n");
-    write_file_atomic((fs::path(options.out_dir) / "compare.csv").string(), to_csv(entries));
+    write_file_atomic((dir / "compare.json").string(), to_json(entries, scenarios).dump(1) + "\n");
+    write_file_atomic((dir / "compare.csv").string(), to_csv(entries));
   } catch (const std::exception& e) {
     err << "robosmc compare: " << e.what() << "\n";
     return 2;
   }
-  out << "\nwrote " << (fs::path(options.out_dir) / "compare.json").string() << " and "
-      << (fs::path(options.out_dir) / "compare.csv").string() << "\n";
+  bool report = false;
   if (options.report) {
     if (!gnuplot_available()) {
       out << "no report: gnuplot is not installed (the figures need it)\n";
     } else {
       try {
-        out << "report: " << write_report(options.out_dir) << "\n";
+        (void)write_report(dir.string());
+        report = true;
       } catch (const std::exception& e) {
         err << "robosmc compare: report: " << e.what() << "\n";
         return 1;
       }
     }
   }
+  try {
+    staged->commit();
+  } catch (const std::exception& e) {
+    err << "robosmc compare: " << e.what() << "\n";
+    return 1;
+  }
+  out << "\nwrote " << (fs::path(options.out_dir) / "compare.json").string() << " and "
+      << (fs::path(options.out_dir) / "compare.csv").string() << "\n";
+  if (report) out << "report: " << (fs::path(options.out_dir) / "report.html").string() << "\n";
   if (result) *result = std::move(entries);
   return 0;
 }

@@ -44,7 +44,9 @@ struct CompareEntry {
 /// The bundled scenario files (sorted), or those of `dir` when not empty.
 std::vector<std::string> compare_scenarios(const std::string& dir = "");
 
-/// Runs the comparison; returns the exit status (2 for bad input, 1 if the report fails).
+/// Runs the comparison into a staging folder moved to `out_dir` when everything is written
+/// (app/output/staged_folder.hpp: on bad input or failure nothing is left, no scenario's folder
+/// either); returns the exit status (2 for bad input, 1 if the report fails).
 /// `entries` receives the matrix when non-null.
 int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& err,
                 std::vector<CompareEntry>* entries = nullptr);

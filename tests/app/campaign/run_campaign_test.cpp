@@ -160,6 +160,35 @@ TEST_F(Campaigns, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(digest("out"), before);
 }
 
+TEST_F(Campaigns, OutputFoldersFollowTheFolderRules) {
+  const std::string file = write("c.yaml", campaign_text(2));
+  // a fresh campaign starts in a new or an empty folder, not among someone's files
+  fs::create_directory(dir / "mine");
+  std::ofstream(dir / "mine" / "notes.txt") << "keep me\n";
+  EXPECT_EQ(run(options(file, "mine")), kExitBadInput);
+  EXPECT_NE(err_.str().find("mine: is not empty; a campaign starts in a new or an empty folder"),
+            std::string::npos)
+      << err_.str();
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "mine"), {}), 1);
+  fs::create_directory(dir / "empty");
+  ASSERT_EQ(run(options(file, "empty")), kExitOk) << err_.str();
+  EXPECT_TRUE(fs::exists(dir / "empty" / ".robosmc"));
+  // --only I replaces DIR/runs/I/ whole, and is refused in someone's folder
+  CampaignOptions only = options(file, "empty");
+  only.only = 1;
+  ASSERT_EQ(run(only), kExitOk) << err_.str();
+  std::ofstream(dir / "empty" / "runs" / "1" / "stale.csv") << "from before\n";
+  ASSERT_EQ(run(only), kExitOk) << err_.str();
+  EXPECT_FALSE(fs::exists(dir / "empty" / "runs" / "1" / "stale.csv"));
+  EXPECT_TRUE(fs::exists(dir / "empty" / "runs" / "1" / "summary.json"));
+  only.out_dir = (dir / "mine").string();
+  EXPECT_EQ(run(only), kExitBadInput);
+  EXPECT_NE(err_.str().find("mine: is not empty and was not written by robosmc"),
+            std::string::npos)
+      << err_.str();
+  EXPECT_FALSE(fs::exists(dir / "mine" / "runs"));
+}
+
 // Every run in the database has all its rows: a result per controller, the same number of
 // metric rows for each.
 void expect_whole_records(const std::string& db) {

@@ -194,7 +194,57 @@ TEST_F(BadInput, ANameThatIsNotAFolderName) {
              {"name: '..' is not a name"});
 }
 
+TEST_F(BadInput, AnOutFolderRobosmcMayNotReplace) {
+  // someone's folder (as `--out /` would be): refused before anything runs, left as it was
+  fs::create_directory(dir_ / "mine");
+  std::ofstream(dir_ / "mine" / "notes.txt") << "keep me\n";
+  EXPECT_EQ(run(base_, {}, (dir_ / "mine").string()), kExitBadInput);
+  EXPECT_NE(err_.find("mine: is not empty and was not written by robosmc"), std::string::npos)
+      << err_;
+  EXPECT_EQ(test::read_file(dir_ / "mine" / "notes.txt"), "keep me\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "mine"), {}), 1);
+  fs::remove_all(dir_ / "mine");
+  EXPECT_EQ(run(base_, {}, "/"), kExitBadInput);
+  expect_message({"output folder /: is the root folder"});
+  // a folder that cannot be created: exit 2 before simulating
+  std::ofstream(dir_ / "file") << "";
+  EXPECT_EQ(run(base_, {}, (dir_ / "file" / "out").string()), kExitBadInput);
+  EXPECT_NE(err_.find("file/out: cannot create"), std::string::npos) << err_;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 2);  // s.yaml and file
+}
+
+TEST_F(BadInput, AnEarlierOutputIsReplacedWhole) {
+  ASSERT_EQ(run(base_), kExitOk) << err_;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "pd_gravity.csv"));
+  RunOptions o;
+  o.scenario = (dir_ / "s.yaml").string();
+  o.out_dir = (dir_ / "out").string();
+  o.controllers = {"pd"};
+  o.quiet = true;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_scenario(registry(), o, out, err), kExitOk) << err.str();
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir_ / "out"))
+    files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{".robosmc", "pd.csv", "scenario.yaml",
+                                             "summary.json"}));  // no stale pd_gravity.csv
+}
+
 // ---- half-written output ---------------------------------------------------------------------
+
+TEST_F(BadInput, AFailureAfterSimulatingLeavesNothing) {
+  std::ofstream(dir_ / "s.yaml") << base_;
+  RunOptions o;
+  o.scenario = (dir_ / "s.yaml").string();
+  o.out_dir = (dir_ / "out").string();
+  o.quiet = true;
+  o.annotate = [](nlohmann::json&) { throw std::runtime_error("disk full"); };
+  std::ostringstream out, err;
+  EXPECT_EQ(run_scenario(registry(), o, out, err), kExitFailure);  // the CSVs were written
+  err_ = err.str();
+  expect_message({"disk full"});
+}
 
 TEST_F(BadInput, AControllerNameTooLongForAFileFailsAtLoad) {
   expect_bad(edit(base_, "  - name: pd\n", "  - name: " + std::string(300, 'p') + "\n"), {},
