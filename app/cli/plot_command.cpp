@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/report/figures.hpp"
+#include "app/scenario/yaml_node.hpp"
 
 namespace robosmc::app {
 
@@ -24,6 +25,9 @@ int run_plot(const std::string& dir, std::ostream& out, std::ostream& err) {
       for (const auto& f : write_figures(folder))
         out << (std::filesystem::path(folder) / f.png).string() << ' '
             << (std::filesystem::path(folder) / f.svg).string() << '\n';
+  } catch (const ScenarioError& e) {  // a file it read back is not as robosmc writes it
+    err << "robosmc plot: " << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::exception& e) {
     err << "robosmc plot: " << e.what() << '\n';
     return kExitFailure;

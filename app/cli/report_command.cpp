@@ -1,10 +1,13 @@
 // `robosmc report DIR`: figures and DIR/report.html (app/report/report.hpp).
+#include "app/cli/report_command.hpp"
+
 #include <iostream>
 #include <memory>
 
 #include "app/cli/commands.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
+#include "app/scenario/yaml_node.hpp"
 
 namespace robosmc::app {
 
@@ -15,6 +18,9 @@ int run_report(const std::string& dir, std::ostream& out, std::ostream& err) {
   }
   try {
     out << write_report(dir) << '\n';
+  } catch (const ScenarioError& e) {  // a file it read back is not as robosmc writes it
+    err << "robosmc report: " << e.what() << '\n';
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     err << "robosmc report: " << e.what() << '\n';
     return kExitBadInput;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "app/scenario/limits.hpp"
 #include "robosmc/version.hpp"
 
 namespace robosmc::app {
@@ -126,6 +127,107 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                       {"faults_injected", r.faults_injected}};
   if (!r.message.empty()) j["message"] = r.message;
   return j;
+}
+
+namespace {
+
+// the checks of read_summary_file: each names the file and the key
+class SummaryCheck {
+ public:
+  explicit SummaryCheck(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ScenarioError(file_ + ": " + key + ": " + what);
+  }
+  void type(const nlohmann::json& j, const std::string& key, nlohmann::json::value_t t,
+            const char* expected) const {
+    if (j.type() != t && !(t == nlohmann::json::value_t::number_float && j.is_number()))
+      fail(key, std::string("expected ") + expected + ", got " + j.type_name());
+  }
+  // the optional member `key` of object `j`, of type `t`
+  void member(const nlohmann::json& j, const std::string& path, const std::string& key,
+              nlohmann::json::value_t t, const char* expected) const {
+    if (j.contains(key)) type(j[key], join(path, key), t, expected);
+  }
+  void number_or_null(const nlohmann::json& j, const std::string& key) const {
+    if (!j.is_number() && !j.is_null()) fail(key, std::string("expected a number or null, got ") +
+                                                      j.type_name());
+  }
+  void file_name(const nlohmann::json& j, const std::string& key) const {
+    type(j, key, nlohmann::json::value_t::string, "a string");
+    if (auto err = check_file_name(j.get<std::string>(), "a file")) fail(key, err->message);
+  }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+ private:
+  std::string file_;
+};
+
+void check_summary(const nlohmann::json& s, const SummaryCheck& c) {
+  using T = nlohmann::json::value_t;
+  c.type(s, "(top level)", T::object, "an object");
+  for (const char* key : {"scenario", "description", "plant", "integrator"})
+    c.member(s, "", key, T::string, "a string");
+  for (const char* key : {"dof", "sample_time", "duration", "substeps"})
+    c.member(s, "", key, T::number_float, "a number");
+  for (const char* key : {"manifest", "campaign", "ensemble", "statistics", "controllers"})
+    c.member(s, "", key, T::object, "an object");
+  c.member(s, "", "runs", T::array, "a list");
+  c.member(s, "", "figures", T::array, "a list");
+  for (std::size_t i = 0; s.contains("runs") && i < s["runs"].size(); ++i) {
+    const std::string at = "runs[" + std::to_string(i) + "]";
+    const nlohmann::json& r = s["runs"][i];
+    c.type(r, at, T::object, "an object");
+    if (r.contains("controller")) c.file_name(r["controller"], at + ".controller");
+    if (r.contains("timeseries")) c.file_name(r["timeseries"], at + ".timeseries");
+    c.member(r, at, "status", T::string, "a string");
+    c.member(r, at, "message", T::string, "a string");
+    if (r.contains("samples") && !(r["samples"].is_number_integer() && r["samples"] >= 0))
+      c.fail(at + ".samples", "expected a whole number >= 0");
+    c.member(r, at, "saturated_samples", T::array, "a list");
+    for (const auto& v : r.value("saturated_samples", nlohmann::json::array()))
+      if (!v.is_number_integer()) c.fail(at + ".saturated_samples", "expected whole numbers");
+    for (const char* key : {"metrics", "over_seeds", "paper", "held_commands"})
+      c.member(r, at, key, T::object, "an object");
+    const nlohmann::json metrics = r.value("metrics", nlohmann::json::object());
+    for (const auto& [key, v] : metrics.items()) {
+      const std::string m = at + ".metrics." + key;
+      if (v.is_array())
+        for (const auto& x : v) c.number_or_null(x, m);
+      else
+        c.number_or_null(v, m);
+    }
+  }
+  for (std::size_t i = 0; s.contains("figures") && i < s["figures"].size(); ++i) {
+    const std::string at = "figures[" + std::to_string(i) + "]";
+    const nlohmann::json& g = s["figures"][i];
+    c.type(g, at, T::object, "an object");
+    if (g.contains("name")) c.file_name(g["name"], at + ".name");
+    c.member(g, at, "title", T::string, "a string");
+    c.member(g, at, "controllers", T::array, "a list");
+    for (const auto& name : g.value("controllers", nlohmann::json::array()))
+      c.type(name, at + ".controllers", T::string, "a list of strings");
+    if (g.contains("zoom") &&
+        !(g["zoom"].is_array() && g["zoom"].size() == 2 && g["zoom"][0].is_number() &&
+          g["zoom"][1].is_number()))
+      c.fail(at + ".zoom", "expected [begin, end] in seconds");
+  }
+}
+
+}  // namespace
+
+nlohmann::json read_summary_file(const std::string& path) {
+  const std::string text = read_input_file(path, "summary file");
+  nlohmann::json s;
+  try {
+    s = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ScenarioError(path + ": not valid JSON at byte " + std::to_string(e.byte));
+  }
+  check_summary(s, SummaryCheck(path));
+  return s;
 }
 
 }  // namespace robosmc::app

@@ -33,6 +33,13 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& result,
 /// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
 nlohmann::json metrics_json(const Metrics& metrics);
 
+/// An output folder's summary.json read back (by `robosmc report` and `plot`), checked like a
+/// scenario: at most kMaxInputBytes, valid JSON, and every key robosmc reads of the right type
+/// (runs a list of objects, each controller and timeseries a file name, samples a whole number,
+/// metrics numbers, lists of numbers or null, figures as written). Throws ScenarioError (bad
+/// input: exit 2) naming the file, the key and what was expected.
+nlohmann::json read_summary_file(const std::string& path);
+
 /// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
 /// `<controller>.csv` per run, `scenario.yaml` (a copy of the scenario file, headed by where it
 /// came from and the --set overrides) and `summary.json`, written last, so a folder with a

@@ -1,5 +1,7 @@
 #include "app/report/figure_plan.hpp"
 
+#include "app/output/output_folder.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,13 +48,7 @@ std::string gp_number(double v) {
 nlohmann::json read_summary(const fs::path& dir) {
   const fs::path summary = dir / "summary.json";
   if (!fs::exists(summary)) return nlohmann::json::object();
-  nlohmann::json s;
-  try {
-    std::ifstream(summary) >> s;
-  } catch (const std::exception& e) {
-    throw FigureError("cannot read " + summary.string() + ": " + e.what());
-  }
-  return s;
+  return read_summary_file(summary.string());
 }
 
 std::vector<Run> read_runs(const fs::path& dir, const nlohmann::json& summary) {

@@ -305,12 +305,7 @@ std::string write_report(const std::string& dir) {
     compare_matrix(c, fs::relative(file.parent_path(), dir).string(), os);
   }
   for (const auto& folder : folders) {
-    nlohmann::json s;
-    try {
-      std::ifstream(fs::path(folder) / "summary.json") >> s;
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot read " + folder + "/summary.json: " + e.what());
-    }
+    const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
     FigureOptions figure_options;
     figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
     const bool campaign = is_campaign_folder(folder);
