@@ -121,6 +121,11 @@ if(TARGET robosmc_cli)
                              ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap
                              run ${planar2} --set substeps=4294967297
                              --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap)
+  # tests/data is someone's folder: reproduce refuses it before running anything
+  robosmc_cli_bad_input_test(reproduce_into_a_foreign_folder_exits_2
+                             "output folder .*tests/data: is not empty and was not written by robosmc"
+                             ${CMAKE_CURRENT_SOURCE_DIR}/data/wang2020
+                             reproduce wang2020 --out ${CMAKE_CURRENT_SOURCE_DIR}/data)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)

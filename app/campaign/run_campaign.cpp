@@ -288,15 +288,26 @@ CheckedCampaign check_campaign(const Registry& registry, const CampaignOptions& 
   return out;
 }
 
+namespace {
+// absent, or a folder holding nothing but robosmc's marker
+bool empty_but_the_marker(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return true;
+  if (!fs::is_directory(dir, ec)) return false;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().filename() != kOutputMarker) return false;
+  return !ec;
+}
+}  // namespace
+
 CampaignRecords open_campaign_records(const CampaignOptions& o, const Campaign& c) {
   const std::string db = o.out_dir + "/campaign.sqlite";
   if (!o.resume && std::filesystem::exists(db))
     throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
   if (o.resume && !std::filesystem::exists(db))
     throw RecordsError(db + ": nothing to resume (no campaign database here)");
-  std::error_code ec;
-  if (!o.resume && std::filesystem::exists(o.out_dir) &&
-      !(std::filesystem::is_directory(o.out_dir) && std::filesystem::is_empty(o.out_dir, ec)))
+  if (!o.resume && !empty_but_the_marker(o.out_dir))
     throw ScenarioError("output folder " + o.out_dir +
                         ": is not empty; a campaign starts in a new or an empty folder "
                         "(--resume continues one)");

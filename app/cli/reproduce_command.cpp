@@ -1,10 +1,13 @@
 // `robosmc reproduce PAPER [--out DIR] [--jobs N] [--draws N]`: PAPER is one of the registered
 // reproductions or `all`.
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "app/cli/commands.hpp"
+#include "app/output/staged_folder.hpp"
 #include "app/papers/catalog.hpp"
 
 namespace robosmc::app {
@@ -23,13 +26,33 @@ int reproduce(const std::string& paper, const ReproduceOptions& options, std::os
     o.out_dir = (std::filesystem::path(options.out_dir) / p.paper).string();
     return o;
   };
+  // --out and each paper's folder in it new, empty or robosmc's (staged_folder.hpp), checked
+  // before anything runs, then marked as robosmc's
+  auto prepare = [&](const std::vector<const Reproduction*>& chosen) {
+    try {
+      std::vector<std::string> dirs = {options.out_dir};
+      for (const Reproduction* p : chosen) dirs.push_back(for_paper(*p).out_dir);
+      for (const auto& dir : dirs) check_output_target(dir);
+      for (const auto& dir : dirs) {
+        std::filesystem::create_directories(dir);
+        std::ofstream(std::filesystem::path(dir) / kOutputMarker) << "robosmc reproduce\n";
+      }
+    } catch (const std::exception& e) {
+      err << "robosmc reproduce: " << e.what() << '\n';
+      return false;
+    }
+    return true;
+  };
   if (paper != "all") {
     for (const auto& p : papers)
-      if (p.paper == paper) return p.run(for_paper(p), out, err);
+      if (p.paper == paper) return prepare({&p}) ? p.run(for_paper(p), out, err) : kExitBadInput;
     err << "robosmc reproduce: unknown paper '" << paper
         << "' (known: " << (known.empty() ? "none yet" : known + ", all") << ")\n";
     return kExitBadInput;
   }
+  std::vector<const Reproduction*> all;
+  for (const auto& p : papers) all.push_back(&p);
+  if (!prepare(all)) return kExitBadInput;
   int status = kExitOk;
   for (const auto& p : papers) {
     out << "==== " << p.paper << ": " << p.description << " ====\n";

@@ -36,7 +36,8 @@ void check_absolute(const fs::path& p, const std::string& dir) {
   if (fs::is_empty(p, ec) && !ec) return;
   if (fs::exists(p / kOutputMarker, ec)) return;
   throw ScenarioError("output folder " + dir + ": is not empty and was not written by robosmc " +
-                      "(no " + kOutputMarker + " file in it); name a new or an empty folder");
+                      "(no " + kOutputMarker + " file in it); name a new or an empty folder (one " +
+                      "written by a robosmc older than the marker: remove it once)");
 }
 
 }  // namespace

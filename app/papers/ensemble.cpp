@@ -14,6 +14,7 @@
 
 #include "app/campaign/run_campaign.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/output/staged_folder.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -239,11 +240,18 @@ std::optional<Ensemble> run_ensemble(const EnsembleOptions& o, const std::string
   }
   out << '\n' << std::flush;
 
+  // a fresh campaign each time: an earlier ensemble folder (robosmc's) is replaced whole
   namespace fs = std::filesystem;
   const fs::path db = fs::path(o.out_dir) / "campaign.sqlite";
+  try {
+    check_output_target(o.out_dir);
+  } catch (const ScenarioError& e) {
+    err << "robosmc reproduce: " << e.what() << '\n';
+    status = kExitBadInput;
+    return std::nullopt;
+  }
   std::error_code ignored;
-  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix, ignored);
-  fs::remove(fs::path(o.out_dir) / "summary.json", ignored);
+  fs::remove_all(o.out_dir, ignored);
 
   CampaignOptions co;
   co.file = o.campaign_file;

@@ -89,7 +89,8 @@ TEST_F(Staged, RefusesAForeignFolderAFileTheRootAndAnUnwritablePlace) {
   const std::string mine = (dir_ / "mine").string();
   EXPECT_EQ(refusal(mine), "output folder " + mine +
                                ": is not empty and was not written by robosmc (no .robosmc file "
-                               "in it); name a new or an empty folder");
+                               "in it); name a new or an empty folder (one written by a robosmc "
+                               "older than the marker: remove it once)");
   EXPECT_EQ(names_in(dir_ / "mine"), (std::vector<std::string>{"notes.txt"}));
   EXPECT_THROW(check_output_target(mine), ScenarioError);
 
