@@ -16,6 +16,8 @@
 #include "app/report/figures.hpp"
 #include "robosmc/stats/ensemble.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/scenario/limits.hpp"
+#include "app/scenario/yaml_node.hpp"
 #include "robosmc/version.hpp"
 
 namespace robosmc::app {
@@ -145,6 +147,36 @@ void ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
     os << "<li>" << escape(c.value("claim", std::string())) << ": "
        << escape(c.value("text", std::string())) << "</li>\n";
   os << "</ul>\n";
+}
+
+// DIR/compare.json read back, checked like a scenario: the keys compare_matrix reads, of their
+// types (ScenarioError naming the file and the key)
+nlohmann::json read_compare_file(const fs::path& file) {
+  const std::string path = file.string();
+  nlohmann::json c;
+  try {
+    c = nlohmann::json::parse(read_input_file(path, "compare file"));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ScenarioError(path + ": not valid JSON at byte " + std::to_string(e.byte));
+  }
+  auto fail = [&path](const std::string& key, const std::string& what) {
+    throw ScenarioError(path + ": " + key + ": " + what);
+  };
+  if (!c.is_object()) fail("(top level)", "expected an object");
+  if (c.contains("what") && !c["what"].is_string()) fail("what", "expected a string");
+  if (c.contains("matrix") && !c["matrix"].is_array()) fail("matrix", "expected a list");
+  for (std::size_t i = 0; c.contains("matrix") && i < c["matrix"].size(); ++i) {
+    const nlohmann::json& r = c["matrix"][i];
+    const std::string at = "matrix[" + std::to_string(i) + "]";
+    if (!r.is_object()) fail(at, "expected an object");
+    for (const char* key : {"plant", "controller", "status"})
+      if (r.contains(key) && !r[key].is_string()) fail(at + "." + key, "expected a string");
+    for (const char* key :
+         {"rms_norm", "mae_max", "chattering_max", "max_abs_tau", "saturated_share"})
+      if (r.contains(key) && !r[key].is_number() && !r[key].is_null())
+        fail(at + "." + key, "expected a number or null");
+  }
+  return c;
 }
 
 // `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
@@ -295,15 +327,8 @@ std::string write_report(const std::string& dir) {
     if (entry.is_directory() && fs::exists(entry.path() / "compare.json"))
       matrices.push_back(entry.path() / "compare.json");
   std::sort(matrices.begin(), matrices.end());
-  for (const auto& file : matrices) {
-    nlohmann::json c;
-    try {
-      std::ifstream(file) >> c;
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot read " + file.string() + ": " + e.what());
-    }
-    compare_matrix(c, fs::relative(file.parent_path(), dir).string(), os);
-  }
+  for (const auto& file : matrices)
+    compare_matrix(read_compare_file(file), fs::relative(file.parent_path(), dir).string(), os);
   for (const auto& folder : folders) {
     const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
     FigureOptions figure_options;

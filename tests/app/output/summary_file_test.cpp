@@ -107,5 +107,15 @@ TEST_F(SummaryFile, ReportAndPlotExitTwoWithTheMessage) {
   }
 }
 
+TEST_F(SummaryFile, ReportChecksACompareMatrixToo) {
+  std::ofstream(dir_ / "compare.json") << R"({"matrix": [{"plant": "edda", "rms_norm": "low"}]})";
+  std::ostringstream out, err;
+  EXPECT_EQ(run_report(dir_.string(), out, err), kExitBadInput);
+  EXPECT_NE(err.str().find((dir_ / "compare.json").string() +
+                           ": matrix[0].rms_norm: expected a number or null"),
+            std::string::npos)
+      << err.str();
+}
+
 }  // namespace
 }  // namespace robosmc::app
