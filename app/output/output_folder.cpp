@@ -28,13 +28,17 @@ nlohmann::json array(const Vector& v) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  write_file_atomic(path, [&content](std::ostream& out) { out << content; });
+}
+
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path target(path);
   const std::filesystem::path tmp =
       target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
+    write(out);
     out.flush();
     if (!out) {
       std::filesystem::remove(tmp);
@@ -49,15 +53,20 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
-std::string to_csv(const RunLog& log) {
-  std::ostringstream os;
-  os.precision(17);
+void write_csv(std::ostream& os, const RunLog& log) {
+  const auto precision = os.precision(17);
   for (std::size_t j = 0; j < log.columns.size(); ++j) os << (j ? "," : "") << log.columns[j];
   os << '\n';
   for (Eigen::Index i = 0; i < log.data.rows(); ++i) {
     for (Eigen::Index j = 0; j < log.data.cols(); ++j) os << (j ? "," : "") << log.data(i, j);
     os << '\n';
   }
+  os.precision(precision);
+}
+
+std::string to_csv(const RunLog& log) {
+  std::ostringstream os;
+  write_csv(os, log);
   return os.str();
 }
 
@@ -250,7 +259,9 @@ OutputFolder::OutputFolder(std::string dir, const Scenario& sc)
 
 nlohmann::json& OutputFolder::add(const std::string& controller, const RunResult& result) {
   const std::string csv = controller + ".csv";
-  write_file_atomic((std::filesystem::path(dir_) / csv).string(), to_csv(result.log));
+  // streamed: the CSV text (about 20 bytes a value) is never held in memory whole
+  write_file_atomic((std::filesystem::path(dir_) / csv).string(),
+                    [&result](std::ostream& out) { write_csv(out, result.log); });
   summary_["runs"].push_back(run_entry(controller, result, csv));
   return summary_["runs"].back();
 }

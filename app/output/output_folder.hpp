@@ -3,6 +3,8 @@
 /// Output files of `robosmc run` (the command-line contract): summary.json and one CSV per run,
 /// each written to a temporary file and renamed, so a reader never sees a half-written file.
 
+#include <functional>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,8 +15,11 @@ namespace robosmc::app {
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename.
 void write_file_atomic(const std::string& path, const std::string& content);
+/// The same with the content written by `write` into the temporary file's stream.
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-/// The log as CSV with a header row (full double precision).
+/// The log as CSV with a header row (full double precision), into `out` or as a string.
+void write_csv(std::ostream& out, const RunLog& log);
 std::string to_csv(const RunLog& log);
 
 /// The git commit the binary was built from ("…-dirty" with local changes; "unknown").

@@ -307,6 +307,45 @@ figcaption{font-size:90%;color:#555}
 section{border-top:2px solid #888;margin-top:2em}
 )";
 
+// one output folder's section of the page: its summary, manifest, scenario and figures
+void folder_section(const std::string& dir, const std::string& folder, std::ostream& os) {
+  const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
+  FigureOptions figure_options;
+  figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
+  const bool campaign = is_campaign_folder(folder);
+  const std::vector<Figure> figures =
+      campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
+  const std::string relative = fs::relative(folder, dir).string();
+  const std::string heading =
+      campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
+  os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
+     << escape(relative) << "</code></p>\n";
+  if (!s.value("description", std::string()).empty())
+    os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+  if (campaign) {
+    os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
+    campaign_tables(s, os);
+  } else {
+    os << "<h3>Summary</h3>\n";
+    summary_table(s, os);
+    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
+    os << "<h3>Scenario and software</h3>\n";
+    manifest_table(s, os);
+  }
+  const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
+  if (fs::exists(scenario_copy))
+    os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
+       << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
+  os << "<h3>Figures</h3>\n";
+  for (const auto& f : figures) {
+    os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
+       << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
+       << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
+       << "</code>)</figcaption></figure>\n";
+  }
+  os << "</section>\n";
+}
+
 }  // namespace
 
 std::string write_report(const std::string& dir) {
@@ -330,41 +369,11 @@ std::string write_report(const std::string& dir) {
   for (const auto& file : matrices)
     compare_matrix(read_compare_file(file), fs::relative(file.parent_path(), dir).string(), os);
   for (const auto& folder : folders) {
-    const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
-    FigureOptions figure_options;
-    figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
-    const bool campaign = is_campaign_folder(folder);
-    const std::vector<Figure> figures =
-        campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
-    const std::string relative = fs::relative(folder, dir).string();
-    const std::string heading =
-        campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
-    os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
-       << escape(relative) << "</code></p>\n";
-    if (!s.value("description", std::string()).empty())
-      os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
-    if (campaign) {
-      os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
-      campaign_tables(s, os);
-    } else {
-      os << "<h3>Summary</h3>\n";
-      summary_table(s, os);
-      if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
-      os << "<h3>Scenario and software</h3>\n";
-      manifest_table(s, os);
+    try {
+      folder_section(dir, folder, os);
+    } catch (const nlohmann::json::exception& e) {  // a field read_summary_file does not check
+      throw ScenarioError(folder + "/summary.json: not as robosmc writes it (" + e.what() + ")");
     }
-    const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
-    if (fs::exists(scenario_copy))
-      os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
-         << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
-    os << "<h3>Figures</h3>\n";
-    for (const auto& f : figures) {
-      os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
-         << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
-         << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
-         << "</code>)</figcaption></figure>\n";
-    }
-    os << "</section>\n";
   }
   os << "</body></html>\n";
   const std::string path = (fs::path(dir) / "report.html").string();

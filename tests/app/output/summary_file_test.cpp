@@ -27,7 +27,7 @@ class SummaryFile : public ::testing::Test {
   void SetUp() override {
     std::string s =
         test::read_file(ROBOSMC_SOURCE_DIR "/scenarios/basics/planar2_pd_vs_computed_torque.yaml");
-    s.replace(s.find("duration: 4.0 "), 14, "duration: 0.05 ");
+    s.replace(s.find("duration: 4.0 "), 14, "duration: 0.6 ");  // moving from t0 = 0.5 s
     std::ofstream(dir_ / "s.yaml") << s;
     RunOptions o;
     o.scenario = (dir_ / "s.yaml").string();
@@ -105,6 +105,17 @@ TEST_F(SummaryFile, ReportAndPlotExitTwoWithTheMessage) {
         << err.str();
     EXPECT_EQ(err.str().find("json.exception"), std::string::npos) << err.str();
   }
+}
+
+TEST_F(SummaryFile, AFieldTheCheckLeavesToTheReportStillExitsTwoNamingTheFile) {
+  nlohmann::json s = good_;
+  s["ensemble"] = {{"claims", "not a list"}};  // read by the report's ensemble section only
+  std::ofstream(folder_ / "summary.json", std::ios::trunc) << s.dump();
+  std::ostringstream out, err;
+  EXPECT_EQ(run_report(folder_.string(), out, err), kExitBadInput);
+  EXPECT_NE(err.str().find(folder_.string() + "/summary.json: not as robosmc writes it ("),
+            std::string::npos)
+      << err.str();
 }
 
 TEST_F(SummaryFile, ReportChecksACompareMatrixToo) {
