@@ -3,6 +3,8 @@
 /// Output files of `robosmc run` (the command-line contract): summary.json and one CSV per run,
 /// each written to a temporary file and renamed, so a reader never sees a half-written file.
 
+#include <functional>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,8 +15,11 @@ namespace robosmc::app {
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename.
 void write_file_atomic(const std::string& path, const std::string& content);
+/// The same with the content written by `write` into the temporary file's stream.
+void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-/// The log as CSV with a header row (full double precision).
+/// The log as CSV with a header row (full double precision), into `out` or as a string.
+void write_csv(std::ostream& out, const RunLog& log);
 std::string to_csv(const RunLog& log);
 
 /// The git commit the binary was built from ("…-dirty" with local changes; "unknown").
@@ -32,6 +37,13 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& result,
 
 /// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
 nlohmann::json metrics_json(const Metrics& metrics);
+
+/// An output folder's summary.json read back (by `robosmc report` and `plot`), checked like a
+/// scenario: at most kMaxInputBytes, valid JSON, and every key robosmc reads of the right type
+/// (runs a list of objects, each controller and timeseries a file name, samples a whole number,
+/// metrics numbers, lists of numbers or null, figures as written). Throws ScenarioError (bad
+/// input: exit 2) naming the file, the key and what was expected.
+nlohmann::json read_summary_file(const std::string& path);
 
 /// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
 /// `<controller>.csv` per run, `scenario.yaml` (a copy of the scenario file, headed by where it

@@ -16,6 +16,8 @@
 #include "app/report/figures.hpp"
 #include "robosmc/stats/ensemble.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/scenario/limits.hpp"
+#include "app/scenario/yaml_node.hpp"
 #include "robosmc/version.hpp"
 
 namespace robosmc::app {
@@ -147,6 +149,36 @@ void ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
   os << "</ul>\n";
 }
 
+// DIR/compare.json read back, checked like a scenario: the keys compare_matrix reads, of their
+// types (ScenarioError naming the file and the key)
+nlohmann::json read_compare_file(const fs::path& file) {
+  const std::string path = file.string();
+  nlohmann::json c;
+  try {
+    c = nlohmann::json::parse(read_input_file(path, "compare file"));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ScenarioError(path + ": not valid JSON at byte " + std::to_string(e.byte));
+  }
+  auto fail = [&path](const std::string& key, const std::string& what) {
+    throw ScenarioError(path + ": " + key + ": " + what);
+  };
+  if (!c.is_object()) fail("(top level)", "expected an object");
+  if (c.contains("what") && !c["what"].is_string()) fail("what", "expected a string");
+  if (c.contains("matrix") && !c["matrix"].is_array()) fail("matrix", "expected a list");
+  for (std::size_t i = 0; c.contains("matrix") && i < c["matrix"].size(); ++i) {
+    const nlohmann::json& r = c["matrix"][i];
+    const std::string at = "matrix[" + std::to_string(i) + "]";
+    if (!r.is_object()) fail(at, "expected an object");
+    for (const char* key : {"plant", "controller", "status"})
+      if (r.contains(key) && !r[key].is_string()) fail(at + "." + key, "expected a string");
+    for (const char* key :
+         {"rms_norm", "mae_max", "chattering_max", "max_abs_tau", "saturated_share"})
+      if (r.contains(key) && !r[key].is_number() && !r[key].is_null())
+        fail(at + "." + key, "expected a number or null");
+  }
+  return c;
+}
+
 // `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
 void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ostream& os) {
   os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape(folder)
@@ -275,6 +307,45 @@ figcaption{font-size:90%;color:#555}
 section{border-top:2px solid #888;margin-top:2em}
 )";
 
+// one output folder's section of the page: its summary, manifest, scenario and figures
+void folder_section(const std::string& dir, const std::string& folder, std::ostream& os) {
+  const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
+  FigureOptions figure_options;
+  figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
+  const bool campaign = is_campaign_folder(folder);
+  const std::vector<Figure> figures =
+      campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
+  const std::string relative = fs::relative(folder, dir).string();
+  const std::string heading =
+      campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
+  os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
+     << escape(relative) << "</code></p>\n";
+  if (!s.value("description", std::string()).empty())
+    os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+  if (campaign) {
+    os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
+    campaign_tables(s, os);
+  } else {
+    os << "<h3>Summary</h3>\n";
+    summary_table(s, os);
+    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
+    os << "<h3>Scenario and software</h3>\n";
+    manifest_table(s, os);
+  }
+  const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
+  if (fs::exists(scenario_copy))
+    os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
+       << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
+  os << "<h3>Figures</h3>\n";
+  for (const auto& f : figures) {
+    os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
+       << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
+       << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
+       << "</code>)</figcaption></figure>\n";
+  }
+  os << "</section>\n";
+}
+
 }  // namespace
 
 std::string write_report(const std::string& dir) {
@@ -295,56 +366,14 @@ std::string write_report(const std::string& dir) {
     if (entry.is_directory() && fs::exists(entry.path() / "compare.json"))
       matrices.push_back(entry.path() / "compare.json");
   std::sort(matrices.begin(), matrices.end());
-  for (const auto& file : matrices) {
-    nlohmann::json c;
-    try {
-      std::ifstream(file) >> c;
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot read " + file.string() + ": " + e.what());
-    }
-    compare_matrix(c, fs::relative(file.parent_path(), dir).string(), os);
-  }
+  for (const auto& file : matrices)
+    compare_matrix(read_compare_file(file), fs::relative(file.parent_path(), dir).string(), os);
   for (const auto& folder : folders) {
-    nlohmann::json s;
     try {
-      std::ifstream(fs::path(folder) / "summary.json") >> s;
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot read " + folder + "/summary.json: " + e.what());
+      folder_section(dir, folder, os);
+    } catch (const nlohmann::json::exception& e) {  // a field read_summary_file does not check
+      throw ScenarioError(folder + "/summary.json: not as robosmc writes it (" + e.what() + ")");
     }
-    FigureOptions figure_options;
-    figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
-    const bool campaign = is_campaign_folder(folder);
-    const std::vector<Figure> figures =
-        campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
-    const std::string relative = fs::relative(folder, dir).string();
-    const std::string heading =
-        campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
-    os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
-       << escape(relative) << "</code></p>\n";
-    if (!s.value("description", std::string()).empty())
-      os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
-    if (campaign) {
-      os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
-      campaign_tables(s, os);
-    } else {
-      os << "<h3>Summary</h3>\n";
-      summary_table(s, os);
-      if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
-      os << "<h3>Scenario and software</h3>\n";
-      manifest_table(s, os);
-    }
-    const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
-    if (fs::exists(scenario_copy))
-      os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
-         << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
-    os << "<h3>Figures</h3>\n";
-    for (const auto& f : figures) {
-      os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
-         << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
-         << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
-         << "</code>)</figcaption></figure>\n";
-    }
-    os << "</section>\n";
   }
   os << "</body></html>\n";
   const std::string path = (fs::path(dir) / "report.html").string();
