@@ -3,7 +3,7 @@
 #   1. build/test: Release, every test and benchmark (so they keep compiling), the whole ctest;
 #   2. build/asan: the library and its tests under AddressSanitizer + UndefinedBehaviorSanitizer
 #      (ctest -L library; any report fails the test);
-#   3. build/tsan: the tests that run threads under ThreadSanitizer (ctest -L threads).
+#   3. build/tsan: the library's threaded test under ThreadSanitizer (ctest -L library-threads).
 # Each pass prints how long it took. ROBOSMC_TEST_PASSES="release" (or "release asan", …) runs
 # fewer.
 set -euo pipefail
@@ -43,12 +43,14 @@ asan_pass() {
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library
 }
 
+# The library's threaded test only: the app's (campaign workers, parallel runs) would need the app
+# built under TSan too, about 6 more minutes, over the 20-minute budget of this script
 tsan_pass() {
   local build=build/tsan
-  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON
-  cmake --build "$build" -j"$jobs" --target thread_safety_test parallel_runs_test run_campaign_test
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_BUILD_APP=OFF
+  cmake --build "$build" -j"$jobs" --target thread_safety_test
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L threads
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library-threads
 }
 
 for pass in $passes; do

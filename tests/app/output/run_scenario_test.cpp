@@ -144,6 +144,14 @@ TEST_F(RunCommand, OverridesAndControllerSelection) {
   EXPECT_EQ(s["duration"], 0.3);
   EXPECT_EQ(s["manifest"]["seed"], 9);
   EXPECT_EQ(s["manifest"]["overrides"].size(), 3u);
+  // the gain override acted: PD at kp = (50, 25) tracks worse than at the file's (400, 200)
+  // (measured 0.117 vs 0.079 rad: the first 0.3 s are mostly the initial error's transient)
+  ASSERT_EQ(s["runs"][0]["controller"], "pd");
+  const double soft = s["runs"][0]["metrics"]["rms_norm"].get<double>();
+  ASSERT_EQ(run(kGood, {"duration=0.3", "seed=9"}), kExitOk) << err_;
+  std::ifstream again(dir_ / "out" / "summary.json");
+  const auto file_gains = nlohmann::json::parse(again);
+  EXPECT_GT(soft, 1.2 * file_gains["runs"][0]["metrics"]["rms_norm"].get<double>());
 
   RunOptions o;
   o.scenario = write(kGood);
