@@ -42,8 +42,8 @@ robosmc_app_room(campaign)
 target_link_libraries(robosmc_app_campaign PUBLIC robosmc_app_output PRIVATE SQLite::SQLite3
                       Threads::Threads)
 # ROBOSMC_MPI: `mpirun -np K robosmc campaign` spreads the runs over the ranks. Only
-# app/campaign/mpi_runner.cpp reads the definition (it has the MPI code and, without it, the stub
-# that says so); no header changes with it.
+# app/campaign/mpi_runner.cpp reads the definition (it has the MPI code and, without it, a deliberate
+# fallback that refuses an MPI launch with exit 2); no header changes with it.
 if(ROBOSMC_MPI)
   target_link_libraries(robosmc_app_campaign PRIVATE MPI::MPI_C)
   set_source_files_properties(campaign/mpi_runner.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -53,7 +53,7 @@ endforeach()
 
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
 # serial campaign (records digest and summary.json), --resume and bad input under mpiexec; without
-# it, the stub's message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
+# it, the fallback's exit-2 message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
 if(TARGET robosmc_cli)
   add_executable(mpi_runner_test app/campaign/mpi_runner_test.cpp)
   target_link_libraries(mpi_runner_test PRIVATE robosmc_app robosmc_test_support GTest::gtest_main

@@ -1,5 +1,5 @@
-// The MPI backend of `robosmc campaign` (compiled with ROBOSMC_WITH_MPI; the stub at the end
-// otherwise).
+// The MPI backend of `robosmc campaign` (compiled with ROBOSMC_WITH_MPI; a deliberate fallback at
+// the end otherwise, for builds without MPI: an mpirun launch exits 2 saying so).
 //
 // Design. Rank 0 is the only process that opens the database. Its main thread is the only
 // thread that calls MPI (MPI_THREAD_FUNNELED) and the only one that writes records; a second

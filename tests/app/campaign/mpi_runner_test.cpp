@@ -1,7 +1,7 @@
 // robosmc campaign under mpiexec (2 ranks) against the serial campaign in this process: the same
 // records (digest) and the same summary.json, bit for bit; --resume under mpiexec runs exactly
 // the missing runs; bad input exits 2 on every rank with one message. Built without ROBOSMC_MPI,
-// the stub: a launch by mpirun exits 2 with one message saying so.
+// its deliberate fallback: a launch by mpirun exits 2 with one message saying so.
 #include "app/campaign/mpi_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -180,7 +180,7 @@ TEST_F(MpiCampaign, BadInputExitsTwoOnEveryRankWithOneMessage) {
   EXPECT_EQ(digest("serial"), before);
 }
 
-#else  // built without MPI: the stub
+#else  // built without MPI: the deliberate fallback
 
 TEST_F(MpiCampaign, WithoutMpiALaunchByMpirunExitsTwoSayingSo) {
   ASSERT_FALSE(mpi_backend_built());
