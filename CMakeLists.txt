@@ -8,6 +8,7 @@ option(ROBOSMC_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSani
 option(ROBOSMC_TSAN "Build with ThreadSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
 option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
+option(ROBOSMC_FUZZ "Build the libFuzzer targets (fuzz/; Clang; implies ROBOSMC_SANITIZERS)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -46,6 +47,17 @@ target_compile_options(robosmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # Sanitizers: every report is an error that stops the test (-fno-sanitize-recover). GCC's
 # -Wmaybe-uninitialized is off there: the instrumentation makes it fire inside the standard
 # library (std::regex under -Werror), where the same code is clean in every other build.
+if(ROBOSMC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ROBOSMC_FUZZ needs Clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  if(NOT ROBOSMC_BUILD_APP)
+    message(FATAL_ERROR "ROBOSMC_FUZZ fuzzes the app's readers: ROBOSMC_BUILD_APP must be ON")
+  endif()
+  set(ROBOSMC_SANITIZERS ON)
+  # coverage feedback for libFuzzer in every object; only the fuzz targets link its main
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(ROBOSMC_SANITIZERS AND ROBOSMC_TSAN)
   message(FATAL_ERROR "ROBOSMC_SANITIZERS and ROBOSMC_TSAN: ThreadSanitizer does not combine with AddressSanitizer; build them in two folders")
 endif()
@@ -94,6 +106,9 @@ if(ROBOSMC_BUILD_TESTS)
 endif()
 if(ROBOSMC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ROBOSMC_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install and export robosmc::robosmc -------------------------------------------------------

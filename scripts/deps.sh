@@ -1,7 +1,7 @@
 # Sourced by run.sh and test.sh: installs the Debian packages robosmc needs when any is missing.
 # One line each on why is in the README's dependency list.
 ROBOSMC_PACKAGES=(
-  g++ cmake make pkgconf git
+  g++ cmake make ninja-build pkgconf git
   libeigen3-dev        # linear algebra
   libmujoco-dev        # MJCF/URDF models and physics
   libqhull-dev         # named by libmujoco-dev's CMake config (its headers must exist)
@@ -12,6 +12,7 @@ ROBOSMC_PACKAGES=(
   libsqlite3-dev       # campaign records (robosmc campaign)
   libopenmpi-dev openmpi-bin  # campaigns across machines: mpirun robosmc campaign (ROBOSMC_MPI)
   libgtest-dev         # tests
+  clang-14 libclang-rt-14-dev  # the sanitizer passes and the libFuzzer targets (scripts/test.sh, fuzz.sh)
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures (robosmc plot, robosmc report)
   chromium             # the report's browser test (headless)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Installs missing packages, then three passes, each in its own build folder:
-#   1. build/test: Release, every test and benchmark (so they keep compiling), the whole ctest;
-#   2. build/asan: the library and its tests under AddressSanitizer + UndefinedBehaviorSanitizer
-#      (ctest -L library; any report fails the test);
-#   3. build/tsan: the library's threaded test under ThreadSanitizer (ctest -L library-threads).
+# Installs missing packages, then three passes, each in its own build folder (Ninja):
+#   1. build/test: GCC Release, every test and benchmark (so they keep compiling), the whole ctest;
+#   2. build/asan: Clang, AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer's coverage
+#      (ROBOSMC_FUZZ): the library's tests (ctest -L library; any report fails the test), then
+#      each fuzz target of fuzz/ for 10^4 inputs (scripts/fuzz.sh; a crash fails the pass);
+#   3. build/tsan: Clang, the library's threaded test under ThreadSanitizer (ctest -L library-threads).
 # Each pass prints how long it took. ROBOSMC_TEST_PASSES="release" (or "release asan", …) runs
-# fewer.
+# fewer; ROBOSMC_FUZZ_EXECUTIONS sets the fuzz inputs per target (default 10000).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
@@ -24,27 +25,33 @@ timed() {  # timed NAME COMMAND...: runs, then records NAME's wall time
 
 release_pass() {
   local build=build/test
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
+  cmake -G Ninja -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
     -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON
   cmake --build "$build" -j"$jobs"
   ctest --test-dir "$build" --output-on-failure -j"$jobs"
 }
 
-# -O1 -g1: sanitizer reports with file and line at a fraction of a debug build's cost; asserts on
-# (no NDEBUG), Eigen's bounds checks included
-sanitizer_flags=(-DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1"
-                 -DROBOSMC_BUILD_TESTS=ON -DROBOSMC_BUILD_BENCHMARKS=OFF)
+# Clang for the sanitizer passes: it compiles an instrumented file in half GCC's time. -O1 -g1:
+# reports with file and line at a fraction of a debug build's cost; asserts on (no NDEBUG),
+# Eigen's bounds checks included
+sanitizer_flags=(-G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release
+                 "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" -DROBOSMC_BUILD_TESTS=ON
+                 -DROBOSMC_BUILD_BENCHMARKS=OFF)
 
+# The app is built (the fuzz targets read its inputs) but only the library's tests: the app's
+# under ASan would take about 5 more minutes, over the 20-minute budget of this script
 asan_pass() {
   local build=build/asan
-  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_SANITIZERS=ON -DROBOSMC_BUILD_APP=OFF
-  cmake --build "$build" -j"$jobs"
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_FUZZ=ON
+  cmake --build "$build" -j"$jobs" --target robosmc_library_tests robosmc_fuzz_targets robosmc_cli
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library
+  ROBOSMC_FUZZ_BUILD=$build ROBOSMC_FUZZ_NO_BUILD=1 \
+    scripts/fuzz.sh all "${ROBOSMC_FUZZ_EXECUTIONS:-10000}"
 }
 
 # The library's threaded test only: the app's (campaign workers, parallel runs) would need the app
-# built under TSan too, about 6 more minutes, over the 20-minute budget of this script
+# built under TSan too, about 5 more minutes, over the 20-minute budget of this script
 tsan_pass() {
   local build=build/tsan
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_BUILD_APP=OFF

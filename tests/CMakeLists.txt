@@ -31,6 +31,9 @@ list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered 
 # without it: the sanitizer passes of scripts/test.sh), with `-threads` for the tests that run
 # threads (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
 set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
+# the library's tests alone, for a build that has the app but tests only the library (the
+# sanitizer pass of scripts/test.sh builds them and the fuzz targets)
+add_custom_target(robosmc_library_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   file(STRINGS ${src} app_includes REGEX "^#include \"app/")
@@ -49,6 +52,9 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE robosmc::robosmc robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  if(label MATCHES "^library")
+    add_dependencies(robosmc_library_tests ${name})
+  endif()
 endforeach()
 
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the

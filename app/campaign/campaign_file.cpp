@@ -342,9 +342,15 @@ RunPlan RunPlanner::plan(std::uint64_t index) const {
 
 Campaign load_campaign(const std::string& path, const Registry& registry,
                        std::uint64_t draws_override) {
+  return load_campaign_text(read_input_file(path, "campaign file"), path, registry,
+                            draws_override);
+}
+
+Campaign load_campaign_text(const std::string& text, const std::string& path,
+                            const Registry& registry, std::uint64_t draws_override) {
   Campaign c;
   c.file = path;
-  c.text = read_input_file(path, "campaign file");
+  c.text = text;
   c.sha256 = sha256_hex(c.text);
   YAML::Node tree;
   try {

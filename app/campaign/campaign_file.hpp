@@ -82,6 +82,10 @@ struct Campaign {
 Campaign load_campaign(const std::string& path, const Registry& registry,
                        std::uint64_t draws_override = 0);
 
+/// The same from the file's bytes: `path` names it in messages and anchors the scenario's path.
+Campaign load_campaign_text(const std::string& text, const std::string& path,
+                            const Registry& registry, std::uint64_t draws_override = 0);
+
 /// What run i is.
 struct RunPlan {
   std::uint64_t index = 0, grid_point = 0, draw = 0;

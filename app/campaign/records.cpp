@@ -471,8 +471,8 @@ std::string CampaignRecords::digest() const {
       "SELECT run, grid_point, draw, seed, status, message, parameters FROM runs ORDER BY run",
       "SELECT run, dimension, key, label, value FROM dimensions ORDER BY run, dimension",
       "SELECT run, position, controller, status, message FROM results ORDER BY run, controller",
-      "SELECT run, controller, metric, joint, value FROM metrics "
-      "ORDER BY controller, metric, joint, run"};
+      ("SELECT run, controller, metric, joint, value FROM metrics "
+       "ORDER BY controller, metric, joint, run")};
   for (const char* q : queries) {
     Statement s(db_, q, path_);
     while (s.step()) {

@@ -115,6 +115,9 @@ MaybeError FfotsmcSpoParams::validate(Eigen::Index n) const {
     return Error{"window_terms = " + std::to_string(window_terms) + " must be in [1, 100000]"};
   if (memory != FractionalMemory::window)
     if (auto err = require_positive("memory_duration", memory_duration)) return err;
+  // checked here under its own name (the observer's message says "substeps")
+  if (spo_substeps < 1 || spo_substeps > 1000)
+    return Error{"spo_substeps = " + std::to_string(spo_substeps) + " must be in [1, 1000]"};
   for (Eigen::Index j = 0; j < n; ++j)
     if (auto err = observer(j).validate())
       return Error{"observer of joint " + std::to_string(j) + ": " + err->message};

@@ -52,7 +52,8 @@ Eigen::Matrix3d rotation(const mjtNum* quat) {
 
 // the compiler's test for a frame equal to its body's (user_model.cc, IsNullPose)
 bool null_pose(const mjtNum* pos, const mjtNum* quat) {
-  return !(pos[0] || pos[1] || pos[2]) && quat[0] == 1 && !(quat[1] || quat[2] || quat[3]);
+  return pos[0] == 0 && pos[1] == 0 && pos[2] == 0 && quat[0] == 1 && quat[1] == 0 &&
+         quat[2] == 0 && quat[3] == 0;
 }
 
 }  // namespace

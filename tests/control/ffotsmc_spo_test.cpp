@@ -14,6 +14,7 @@
 #include "robosmc/sim/simulator.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/sim_fixtures.hpp"
 
 namespace robosmc {
 namespace {
@@ -324,7 +325,7 @@ TEST(FfotsmcSpo, TruthSignalIsThePerturbationTheObserverEstimates) {
                            std::make_unique<ConstantTrajectory>(hold), JointState(1)));
   const RunResult r = s.run(c);
   ASSERT_TRUE(r.log.column("psi_1") && r.log.column("psi_hat_1"));
-  const Eigen::Index psi = *r.log.column("psi_1"), psi_hat = *r.log.column("psi_hat_1");
+  const Eigen::Index psi = test::log_column(r.log, "psi_1"), psi_hat = test::log_column(r.log, "psi_hat_1");
   double sum2 = 0.0;
   Eigen::Index count = 0;
   for (Eigen::Index k = 0; k < r.log.data.rows(); ++k) {

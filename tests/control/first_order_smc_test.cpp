@@ -7,6 +7,7 @@
 #include "app/scenario/scenario.hpp"
 #include "robosmc/model/edda.hpp"
 #include "support/tolerance.hpp"
+#include "support/sim_fixtures.hpp"
 
 namespace robosmc {
 namespace {
@@ -62,7 +63,7 @@ TEST(FirstOrderSmc, ReachesTheSurfaceAndChatters) {
   const RunResult res = sc.simulator.run(*sc.controllers[0].controller);
   ASSERT_EQ(res.status, RunStatus::ok);
   ASSERT_TRUE(res.log.column("s_1") && res.log.column("tau_1"));
-  const Eigen::Index s1 = *res.log.column("s_1"), tau1 = *res.log.column("tau_1");
+  const Eigen::Index s1 = test::log_column(res.log, "s_1"), tau1 = test::log_column(res.log, "tau_1");
   const Matrix& d = res.log.data;
   double late_s = 0.0, late_jump = 0.0;
   for (Eigen::Index k = d.rows() / 2; k < d.rows(); ++k) {

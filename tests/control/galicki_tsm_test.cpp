@@ -10,6 +10,7 @@
 #include "app/scenario/scenario.hpp"
 #include "robosmc/model/edda.hpp"
 #include "support/tolerance.hpp"
+#include "support/sim_fixtures.hpp"
 
 namespace robosmc {
 namespace {
@@ -155,7 +156,7 @@ TEST(GalickiTsm, ExperimentOneClosedLoop) {
   ASSERT_EQ(implicit.status, RunStatus::ok);
   EXPECT_LT(implicit.metrics.final_abs.maxCoeff(), 1e-5);
   ASSERT_TRUE(implicit.log.column("tau_1"));
-  const Eigen::Index tau1 = *implicit.log.column("tau_1");
+  const Eigen::Index tau1 = test::log_column(implicit.log, "tau_1");
   const Matrix& d = implicit.log.data;
   double max_jump = 0.0;
   for (Eigen::Index k = d.rows() / 2; k < d.rows(); ++k)

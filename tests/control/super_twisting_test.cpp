@@ -217,8 +217,8 @@ ArmRun arm_run(const std::string& controller, double h) {
   const Matrix& d = res.log.data;
   ArmRun out;
   for (const char* joint : {"1", "2"}) {
-    const Eigen::Index s = *res.log.column(std::string("s_") + joint);
-    const Eigen::Index tau = *res.log.column(std::string("tau_") + joint);
+    const Eigen::Index s = test::log_column(res.log, std::string("s_") + joint);
+    const Eigen::Index tau = test::log_column(res.log, std::string("tau_") + joint);
     for (Eigen::Index k = 1; k < d.rows(); ++k) {
       if (d(k, 0) >= 1.0) out.sup_s = std::max(out.sup_s, std::abs(d(k, s)));
       out.tv += std::abs(d(k, tau) - d(k - 1, tau));

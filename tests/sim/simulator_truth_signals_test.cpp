@@ -21,13 +21,6 @@ using test::make;
 using test::near;
 using test::rod;
 
-/// The index of a named column of a run's log, which must have it.
-Eigen::Index column(const RunLog& log, const std::string& name) {
-  const std::optional<Eigen::Index> j = log.column(name);
-  EXPECT_TRUE(j.has_value()) << name;
-  return j.value_or(0);
-}
-
 /// Logs the true acceleration as its truth signal.
 class AccelerationProbe final : public Controller, public TruthSignalSource {
  public:
@@ -64,7 +57,7 @@ TEST(Simulator, TruthSignalsSeeTheTrueAccelerationOfTheSample) {
   AccelerationProbe c;
   c.configure(1);
   const RunResult r = sim.run(c);
-  const Eigen::Index qdd_1 = column(r.log, "qdd_1");
+  const Eigen::Index qdd_1 = test::log_column(r.log, "qdd_1");
   // the held noise is recovered from the motion: q_{k+1} − q_k − v_k h = ½ q̈_k h²
   for (Eigen::Index k = 1; k + 1 < r.log.data.rows(); ++k) {
     const double h = p.sample_time;
@@ -93,7 +86,7 @@ TEST(Simulator, TruthSignalsSeeTheTrueAccelerationOfTheSample) {
   const RunResult ra = analytic.run(c2), rm = mujoco.run(c2);
   for (Eigen::Index k = 0; k < ra.log.data.rows(); ++k)
     for (const char* name : {"qdd_1", "qdd_2"}) {
-      const Eigen::Index j = column(ra.log, name);
+      const Eigen::Index j = test::log_column(ra.log, name);
       EXPECT_TRUE(near(rm.log.data(k, j), ra.log.data(k, j), {1e-6, 1e-6})) << name << " k = " << k;
     }
 }

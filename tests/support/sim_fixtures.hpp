@@ -6,11 +6,21 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "robosmc/model/planar_arm.hpp"
 #include "robosmc/sim/simulator.hpp"
 
 namespace robosmc::test {
+
+/// The index of a named column of a run's log; a missing one throws (the test fails naming it)
+/// instead of indexing with an empty optional.
+inline Eigen::Index log_column(const RunLog& log, const std::string& name) {
+  const std::optional<Eigen::Index> j = log.column(name);
+  if (!j) throw std::out_of_range("the run's log has no column '" + name + "'");
+  return *j;
+}
 
 /// One horizontal rod (no gravity): q̈ = τ / J with J = m l²/3 = 1 kg·m².
 inline std::unique_ptr<RobotModel> rod(double torque_limit = INFINITY) {

@@ -56,7 +56,7 @@ Row evaluate(const std::string& name, const RunResult& res) {
   }
   const double t_end = d(d.rows() - 1, t);
   row.convergence_time = d(0, t);
-  double steady = 0.0, tmax = 0.0, tv = 0.0, tv_steady = 0.0, jump = 0.0;
+  double steady = 0.0, tmax = 0.0, tv_steady = 0.0, jump = 0.0;
   for (Eigen::Index k = 0; k < d.rows(); ++k) {
     const double e = std::hypot(d(k, e1), d(k, e2));
     if (e >= kConvergenceBound) row.convergence_time = k + 1 < d.rows() ? d(k + 1, t) : NAN;
@@ -65,7 +65,6 @@ Row evaluate(const std::string& name, const RunResult& res) {
     if (in_steady) steady = std::max(steady, e);
     if (k > 0) {
       const double j = std::max(std::abs(d(k, u1) - d(k - 1, u1)), std::abs(d(k, u2) - d(k - 1, u2)));
-      tv += j;
       if (in_steady) {
         tv_steady += j;
         jump = std::max(jump, j);

@@ -63,7 +63,7 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
           "spo_feed", &P::spo_feed,
           {{"hold", SpoFeed::hold}, {"linear", SpoFeed::linear}, {"quadratic", SpoFeed::quadratic}},
           "the SPO's input between samples"),
-      integer_key("spo_substeps", &P::spo_substeps, "", ">= 1, SPO steps per sample"),
+      integer_key("spo_substeps", &P::spo_substeps, "", "in [1, 1000], SPO steps per sample"),
       enum_key("memory", &P::memory,
                {{"window", FractionalMemory::window},
                 {"full", FractionalMemory::full},

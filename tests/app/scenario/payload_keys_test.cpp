@@ -18,6 +18,7 @@
 #include "robosmc/model/planar_arm.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/tolerance.hpp"
+#include "support/sim_fixtures.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -110,8 +111,8 @@ TEST_F(PayloadKeys, ThePlantsPayloadIsNotTheControllersUnlessItsModelSaysSo) {
   auto tau0 = [&](std::size_t c) {
     const RunResult r = sc.simulator.run(*sc.controllers[c].controller);
     EXPECT_EQ(r.status, RunStatus::ok);
-    return Eigen::Vector2d(r.log.data(0, *r.log.column("tau_1")),
-                           r.log.data(0, *r.log.column("tau_2")));
+    return Eigen::Vector2d(r.log.data(0, test::log_column(r.log, "tau_1")),
+                           r.log.data(0, test::log_column(r.log, "tau_2")));
   };
   const double g = 9.81;
   auto gravity = [g](double m, double x) {
