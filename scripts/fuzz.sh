@@ -8,13 +8,14 @@
 # ASan and coverage. New inputs collect in build/fuzz/corpus/TARGET; a crash, a
 # hang or a sanitizer report stops the run, is saved as build/fuzz/crashes/TARGET-*, and the
 # script exits 1 (turn it into a regression test: tests/app/scenario/fuzz_regression_test.cpp).
-# Prints "fuzz TARGET: N executions, 0 crashes" for each target.
+# Prints "fuzz TARGET: N executions (R/s), 0 crashes, 0 hangs" for each target; runs two targets
+# at a time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
 robosmc_install_packages
 
-all_targets=(scenario set_override csv campaign)
+all_targets=(campaign scenario set_override csv)  # the slowest first: they run two at a time
 target=${1:?usage: scripts/fuzz.sh TARGET|all [EXECUTIONS]}
 executions=${2:-1000000}
 if [ "$target" = all ]; then targets=("${all_targets[@]}"); else targets=("$target"); fi
@@ -22,12 +23,14 @@ for t in "${targets[@]}"; do
   [[ " ${all_targets[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$t' (one of ${all_targets[*]}, all)" >&2; exit 2; }
 done
 build=${ROBOSMC_FUZZ_BUILD:-build/fuzz}
+# the robosmc whose `list` makes the dictionary (any build of the same sources)
+robosmc=${ROBOSMC_FUZZ_ROBOSMC:-$build/app/robosmc}
 
 if [ -z "${ROBOSMC_FUZZ_NO_BUILD:-}" ]; then
   cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DROBOSMC_FUZZ=ON \
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" -DROBOSMC_BUILD_TESTS=OFF \
     -DROBOSMC_BUILD_BENCHMARKS=OFF > "$build.configure.log"
-  cmake --build "$build" -j"$(nproc)" --target robosmc_cli "${all_targets[@]/%/_fuzz}"
+  cmake --build "$build" -j"$(nproc)" --target robosmc_cli robosmc_fuzz_targets
 fi
 
 # the dictionary: every key of the bundled files, every type, every key of each type and the
@@ -35,34 +38,67 @@ fi
 dictionary=$build/scenario.dict
 {
   grep -rhoE '^[[:space:]-]*[a-z_][a-z0-9_]*:' scenarios | tr -d ' :-'
-  "$build/app/robosmc" list | awk '/^  [a-z_0-9]+ /{print $1}'
-  for type in $("$build/app/robosmc" list | awk '/^(controllers|plants):$/{on=1; next} /^[a-z]/{on=0} on && /^  [a-z_0-9]+ /{print $1}'); do
-    "$build/app/robosmc" list "$type" | awk '/^  [a-z_0-9]+ /{print $1}'
-    "$build/app/robosmc" list "$type" | { grep -oE 'one of [a-zA-Z_0-9, ]+' || true; } |
+  "$robosmc" list | awk '/^  [a-z_0-9]+ /{print $1}'
+  for type in $("$robosmc" list | awk '/^(controllers|plants):$/{on=1; next} /^[a-z]/{on=0} on && /^  [a-z_0-9]+ /{print $1}'); do
+    "$robosmc" list "$type" | awk '/^  [a-z_0-9]+ /{print $1}'
+    "$robosmc" list "$type" | { grep -oE 'one of [a-zA-Z_0-9, ]+' || true; } |
       sed 's/one of //' | tr ', ' '\n\n'
   done
 } | grep -E '^[A-Za-z_][A-Za-z0-9_]*$' | sort -u | sed 's/.*/"&"/' > "$dictionary"
 
-status=0
-for t in "${targets[@]}"; do
+# The seeds: the bundled files, but not the three MuJoCo scenarios that take 0.6 to 1.9 s each to
+# load instrumented (wang2020/panda_7dof, panda_identification, compare/panda: 7 to 16 controllers,
+# each parsing the Panda model) nor the campaigns on them; basics/panda_computed_torque_via_points
+# keeps the MuJoCo plant in and the other compare scenarios every controller type.
+seeds_of() {
+  local t=$1 dir=$build/seeds/$1
+  rm -rf "$dir"
+  mkdir -p "$dir"
   case $t in
-    scenario) seeds=(scenarios/basics scenarios/compare scenarios/wang2020 scenarios/galicki2015 scenarios/ferrara2015) ;;
-    campaign) seeds=(scenarios/campaigns) ;;
-    *) seeds=("fuzz/seeds/$t") ;;
+    scenario)
+      find scenarios -name '*.yaml' -not -path 'scenarios/campaigns/*' \
+        -not -path scenarios/wang2020/panda_7dof.yaml -not -path scenarios/wang2020/panda_identification.yaml \
+        -not -path scenarios/compare/panda.yaml | while read -r f; do cp "$f" "$dir/$(echo "$f" | tr / _)"; done ;;
+    campaign)
+      grep -L -E '^scenario: .*(panda_7dof|compare/panda)\.yaml' scenarios/campaigns/*.yaml |
+        while read -r f; do cp "$f" "$dir"; done ;;
+    *) cp fuzz/seeds/"$t"/* "$dir" ;;
   esac
-  corpus=$build/corpus/$t
+  echo "$dir"
+}
+
+fuzz_one() {  # fuzz_one TARGET: runs it, prints one line, returns 1 on a finding
+  local t=$1 corpus=$build/corpus/$1 log=$build/fuzz-$1.log seeds
+  seeds=$(seeds_of "$t")
   mkdir -p "$corpus" "$build/crashes"
-  log=$build/fuzz-$t.log
   if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      "$build/fuzz/${t}_fuzz" -runs="$executions" -timeout=5 -rss_limit_mb=2048 \
        -dict="$dictionary" -artifact_prefix="$build/crashes/$t-" -print_final_stats=1 \
-       "$corpus" "${seeds[@]}" > "$log" 2>&1; then
+       "$corpus" "$seeds" > "$log" 2>&1; then
+    local runs rate
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-    echo "fuzz $t: ${runs:-?} executions, 0 crashes (log: $log)"
+    rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
+    echo "fuzz $t: ${runs:-?} executions (${rate:-?}/s), 0 crashes, 0 hangs (log: $log)"
   else
-    status=1
     echo "fuzz $t: FAILED, see $log and $build/crashes/$t-*" >&2
-    grep -E "ERROR|SUMMARY|==[0-9]+==|Test unit written" "$log" | head -20 >&2 || true
+    grep -E "ERROR|SUMMARY|what\(\)|Test unit written" "$log" | head -20 >&2 || true
+    return 1
   fi
+}
+
+# two targets at a time (one per core on the 2-core machine; ROBOSMC_FUZZ_JOBS to change)
+status=0
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "${ROBOSMC_FUZZ_JOBS:-2}" ]; then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+while [ "$running" -gt 0 ]; do
+  wait -n || status=1
+  running=$((running - 1))
 done
 exit $status

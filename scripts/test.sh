@@ -43,10 +43,13 @@ sanitizer_flags=(-G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Rel
 asan_pass() {
   local build=build/asan
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_FUZZ=ON
-  cmake --build "$build" -j"$jobs" --target robosmc_library_tests robosmc_fuzz_targets robosmc_cli
+  # the dictionary's `robosmc list` from the release pass's robosmc when there is one
+  local robosmc=build/test/app/robosmc targets=(robosmc_library_tests robosmc_fuzz_targets)
+  [ -x "$robosmc" ] || { robosmc=$build/app/robosmc; targets+=(robosmc_cli); }
+  cmake --build "$build" -j"$jobs" --target "${targets[@]}"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library
-  ROBOSMC_FUZZ_BUILD=$build ROBOSMC_FUZZ_NO_BUILD=1 \
+  ROBOSMC_FUZZ_BUILD=$build ROBOSMC_FUZZ_NO_BUILD=1 ROBOSMC_FUZZ_ROBOSMC=$robosmc \
     scripts/fuzz.sh all "${ROBOSMC_FUZZ_EXECUTIONS:-10000}"
 }
 

@@ -128,6 +128,13 @@ if(TARGET robosmc_cli)
                              ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap
                              run ${planar2} --set substeps=4294967297
                              --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wrap)
+  # a folder name over the file system's 255 bytes: a message, not a std::filesystem exception
+  string(REPEAT a 300 long_name)
+  robosmc_cli_bad_input_test(campaign_out_name_too_long_exits_2
+                             "robosmc: .*/${long_name}/campaign.sqlite: File name too long"
+                             ${CMAKE_CURRENT_BINARY_DIR}/${long_name}
+                             campaign ${PROJECT_SOURCE_DIR}/scenarios/campaigns/edda_faults.yaml
+                             --draws 1 --out ${CMAKE_CURRENT_BINARY_DIR}/${long_name})
   # tests/data is someone's folder: reproduce refuses it before running anything
   robosmc_cli_bad_input_test(reproduce_into_a_foreign_folder_exits_2
                              "output folder .*tests/data: is not empty and was not written by robosmc"

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -342,8 +343,7 @@ RunPlan RunPlanner::plan(std::uint64_t index) const {
 
 Campaign load_campaign(const std::string& path, const Registry& registry,
                        std::uint64_t draws_override) {
-  return load_campaign_text(read_input_file(path, "campaign file"), path, registry,
-                            draws_override);
+  return load_campaign_text(read_input_file(path, "campaign file"), path, registry, draws_override);
 }
 
 Campaign load_campaign_text(const std::string& text, const std::string& path,
@@ -351,6 +351,8 @@ Campaign load_campaign_text(const std::string& text, const std::string& path,
   Campaign c;
   c.file = path;
   c.text = text;
+  // the grid's labels and values go into the records' JSON: UTF-8 only
+  if (auto err = check_utf8(text)) throw ScenarioError(path + ": " + err->message);
   c.sha256 = sha256_hex(c.text);
   YAML::Node tree;
   try {
@@ -367,7 +369,8 @@ Campaign load_campaign_text(const std::string& text, const std::string& path,
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   c.scenario_file =
       std::filesystem::path(scenario).is_absolute() ? scenario : (base / scenario).string();
-  if (!std::filesystem::is_regular_file(c.scenario_file))
+  std::error_code ec;  // a name the file system refuses (too long, say) is no file either
+  if (!std::filesystem::is_regular_file(c.scenario_file, ec))
     root.fail("scenario", "no scenario file at " + c.scenario_file);
   c.scenario_text = read_input_file(c.scenario_file, "scenario file");
   for (const YamlNode& name : root.sequence("controllers", false)) {

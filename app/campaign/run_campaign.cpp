@@ -14,6 +14,7 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,15 @@
 
 namespace robosmc::app {
 namespace {
+
+// whether `path` exists; one the file system refuses (a name too long, say) is bad input, not an
+// exception of the standard library
+bool path_exists(const std::string& path) {
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (ec) throw ScenarioError(path + ": " + ec.message());
+  return exists;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -176,7 +186,7 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
   const std::string db = o.out_dir + "/campaign.sqlite";
   std::optional<StagedFolder> staged;
   try {
-    if (!std::filesystem::exists(db)) check_output_target(o.out_dir);
+    if (!path_exists(db)) check_output_target(o.out_dir);
     staged.emplace(dir);
   } catch (const ScenarioError& e) {
     err << "robosmc: " << e.what() << '\n';
@@ -195,7 +205,7 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
     print_summary_table(runs, out);
     out << "run " << i << " (seed " << plan.seed << ") in " << dir << "/\n";
   }
-  if (!std::filesystem::exists(db)) return kExitOk;
+  if (!path_exists(db)) return kExitOk;
   const CampaignRecords records(db, CampaignRecords::Mode::read);
   if (records.meta("sha256") != c.sha256) return kExitOk;
   const std::optional<RunRecord> recorded = records.record(i);
@@ -303,16 +313,16 @@ bool empty_but_the_marker(const std::string& dir) {
 
 CampaignRecords open_campaign_records(const CampaignOptions& o, const Campaign& c) {
   const std::string db = o.out_dir + "/campaign.sqlite";
-  if (!o.resume && std::filesystem::exists(db))
+  if (!o.resume && path_exists(db))
     throw RecordsError(db + ": exists already (resume it with --resume, or choose another --out)");
-  if (o.resume && !std::filesystem::exists(db))
+  if (o.resume && !path_exists(db))
     throw RecordsError(db + ": nothing to resume (no campaign database here)");
   if (!o.resume && !empty_but_the_marker(o.out_dir))
     throw ScenarioError("output folder " + o.out_dir +
                         ": is not empty; a campaign starts in a new or an empty folder "
                         "(--resume continues one)");
   std::filesystem::create_directories(o.out_dir);
-  if (!std::filesystem::exists(o.out_dir + "/" + kOutputMarker))  // robosmc wrote it
+  if (!path_exists(o.out_dir + "/" + kOutputMarker))  // robosmc wrote it
     std::ofstream(o.out_dir + "/" + kOutputMarker) << "robosmc campaign folder\n";
   const auto mode = o.resume ? CampaignRecords::Mode::resume : CampaignRecords::Mode::create;
   return CampaignRecords(db, mode, &c);
@@ -327,9 +337,10 @@ std::vector<std::uint64_t> runs_to_do(const Campaign& c, const std::vector<bool>
 }
 
 Progress campaign_progress(std::uint64_t runs, bool quiet, std::ostream& err) {
-  return Progress(runs, quiet ? Progress::Style::none
-                        : isatty(fileno(stderr)) ? Progress::Style::bar
-                                                 : Progress::Style::lines,
+  return Progress(runs,
+                  quiet                    ? Progress::Style::none
+                  : isatty(fileno(stderr)) ? Progress::Style::bar
+                                           : Progress::Style::lines,
                   err);
 }
 
@@ -382,8 +393,7 @@ int merge_campaign(const std::string& out_dir, const std::vector<std::string>& s
   try {
     if (shards.empty()) throw RecordsError("campaign merge: expected shard folders to merge");
     const std::string db = out_dir + "/campaign.sqlite";
-    if (std::filesystem::exists(db))
-      throw RecordsError(db + ": exists already (merge into a new folder)");
+    if (path_exists(db)) throw RecordsError(db + ": exists already (merge into a new folder)");
     std::vector<CampaignRecords> inputs;
     for (const std::string& s : shards)
       inputs.emplace_back(s + "/campaign.sqlite", CampaignRecords::Mode::read);

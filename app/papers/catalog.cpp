@@ -6,17 +6,6 @@
 
 namespace robosmc::app {
 
-const Registry& registry() {
-  static const Registry all = [] {
-    Registry r = Registry::builtin();
-    register_wang2020(r);
-    register_galicki2015(r);
-    register_ferrara2015(r);
-    return r;
-  }();
-  return all;
-}
-
 const std::vector<Reproduction>& reproductions() {
   static const std::vector<Reproduction> papers = {
       {"wang2020",

@@ -1,5 +1,6 @@
 #include "app/scenario/limits.hpp"
 
+#include <cstdio>
 #include <fstream>
 
 #include "app/scenario/yaml_node.hpp"  // ScenarioError
@@ -19,6 +20,49 @@ std::string read_input_file(const std::string& path, std::string_view what) {
                         std::to_string(kMaxInputBytes >> 20) +
                         " MiB on files robosmc reads (kMaxInputBytes, app/scenario/limits.hpp)");
   return bytes;
+}
+
+MaybeError check_utf8(std::string_view text) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size(); ++column) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned lead = byte(i);
+    // the sequence's length and the range of its second byte (Unicode 15, table 3-7)
+    std::size_t length = 1;
+    unsigned low = 0x80, high = 0xBF;
+    if (lead < 0x80)
+      length = 1;
+    else if (lead >= 0xC2 && lead <= 0xDF)
+      length = 2;
+    else if (lead == 0xE0)
+      length = 3, low = 0xA0;
+    else if (lead == 0xED)
+      length = 3, high = 0x9F;
+    else if (lead >= 0xE1 && lead <= 0xEF)
+      length = 3;
+    else if (lead == 0xF0)
+      length = 4, low = 0x90;
+    else if (lead == 0xF4)
+      length = 4, high = 0x8F;
+    else if (lead >= 0xF1 && lead <= 0xF3)
+      length = 4;
+    else
+      length = 0;
+    bool ok = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; ok && k < length; ++k) {
+      const unsigned b = byte(i + k);
+      ok = k == 1 ? (b >= low && b <= high) : (b >= 0x80 && b <= 0xBF);
+    }
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", lead);
+      return Error{"line " + std::to_string(line) + ", column " + std::to_string(column) +
+                   ": byte " + hex + " is not UTF-8 (robosmc reads UTF-8 text)"};
+    }
+    if (lead == '\n') ++line, column = 0;
+    i += length;
+  }
+  return std::nullopt;
 }
 
 MaybeError check_file_name(const std::string& name, std::string_view names) {

@@ -35,6 +35,11 @@ inline constexpr std::size_t kMaxNameLength = 100;
 /// or "PATH: the WHAT is larger than the limit of 4 MiB ...".
 std::string read_input_file(const std::string& path, std::string_view what);
 
+/// Whether `text` is UTF-8 (YAML's encoding, and the only one summary.json can carry): strict,
+/// as JSON writers check it (no overlong form, no surrogate, nothing above U+10FFFF). The error
+/// names the line and column of the first bad byte: "line 3, column 9: byte 0xFF is not UTF-8".
+MaybeError check_utf8(std::string_view text);
+
 /// Whether `name` may name a file or folder: not empty, at most kMaxNameLength bytes, no '/',
 /// '\\' or control character, not "." or "..". The error says the rule, e.g. "'a/b' must not
 /// contain '/' (it names a folder)"; `names` is what it names ("a file", "a folder").

@@ -205,7 +205,9 @@ Sha256::Sha256() : context_(EVP_MD_CTX_new()) {
   EVP_DigestInit_ex(static_cast<EVP_MD_CTX*>(context_), EVP_sha256(), nullptr);
 }
 
-Sha256::~Sha256() { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(context_)); }
+Sha256::~Sha256() {
+  EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(context_));
+}
 
 void Sha256::add(std::string_view bytes) {
   EVP_DigestUpdate(static_cast<EVP_MD_CTX*>(context_), bytes.data(), bytes.size());
@@ -236,6 +238,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   sc.sha256 = sha256_hex(text);
   sc.text = text;
   sc.overrides = options.overrides;
+  // text that goes into summary.json must be UTF-8: refused now, not after the runs
+  if (auto err = check_utf8(text)) throw ScenarioError(path + ": " + err->message);
+  for (std::size_t k = 0; k < options.overrides.size(); ++k)
+    if (auto err = check_utf8(options.overrides[k]))
+      throw ScenarioError(path + ": --set argument " + std::to_string(k + 1) + ": " + err->message);
 
   YAML::Node tree;
   try {

@@ -213,12 +213,29 @@ TEST_F(CampaignFile, BadInputNamesTheFileTheKeyAndTheRule) {
           .find("the limit is 10000000"),
       std::string::npos);
   EXPECT_NE(error_of("unknown_key: 1\n").find("unknown key 'unknown_key'"), std::string::npos);
+  // found by fuzz/campaign_fuzz: a scenario path the file system refuses (a name over 255
+  // bytes) threw std::filesystem::filesystem_error
+  std::string long_name = "name: c\nscenario: " + std::string(300, 'x') + ".yaml\n";
+  try {
+    load_campaign_text(long_name, (dir / "c.yaml").string(), registry());
+    ADD_FAILURE() << "a campaign naming no scenario file loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario: no scenario file at"), std::string::npos)
+        << e.what();
+  }
+  // found by fuzz/campaign_fuzz: a grid value that is not UTF-8 reached the records' JSON writer
+  // (an uncaught nlohmann::json::type_error)
+  EXPECT_NE(error_of("vary:\n  - key: seed\n    set: [1]\n    labels: [\"a\xFF\"]\n")
+                .find("c.yaml: line 6, column 16: byte 0xFF is not UTF-8"),
+            std::string::npos)
+      << error_of("vary:\n  - key: seed\n    set: [1]\n    labels: [\"a\xFF\"]\n");
 }
 
 TEST(BundledCampaigns, AllLoad) {
   // every campaign shipped with robosmc parses, and every grid value's scenario builds
   int count = 0;
-  for (const auto& e : std::filesystem::directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios/campaigns")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios/campaigns")) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
     Campaign c;

@@ -90,16 +90,17 @@ TEST_F(BadInput, SamplesOverTheLimit) {
              {"s.yaml: line 19: duration: duration 0.2 s / sample_time 1e-09 s = 200000000 "
               "samples per run, over the limit of 10000000 (limits.max_samples; raise it with the "
               "scenario key limits: {max_samples: N} or --set limits.max_samples=N)"});
-  expect_bad(base_, {"duration=1e9"}, {"--set duration=1e9", "= 1e+12 samples per run",
-                                       "limits.max_samples"});
+  expect_bad(base_, {"duration=1e9"},
+             {"--set duration=1e9", "= 1e+12 samples per run", "limits.max_samples"});
   // beyond what a run can count: the same limit, not an overflow into 0 samples
   expect_bad(base_, {"duration=1e16"}, {"1e+19 samples per run", "limits.max_samples"});
 }
 
 TEST_F(BadInput, IntegratorStepsOverTheLimit) {
-  expect_bad(base_, {"substeps=1000000000"},
-             {"--set substeps=1000000000: substeps: 200 samples × 1000000000 substeps = 200000000000 "
-              "integrator steps per run, over the limit of 100000000 (limits.max_steps"});
+  expect_bad(
+      base_, {"substeps=1000000000"},
+      {"--set substeps=1000000000: substeps: 200 samples × 1000000000 substeps = 200000000000 "
+       "integrator steps per run, over the limit of 100000000 (limits.max_steps"});
 }
 
 TEST_F(BadInput, LoggedValuesOverTheLimit) {
@@ -252,13 +253,22 @@ TEST_F(BadInput, AControllerNameTooLongForAFileFailsAtLoad) {
               "than the limit of 100 (it names a file)"});
 }
 
+// Found by fuzz/campaign_fuzz: text that is not UTF-8 ran, then summary.json's writer threw (exit
+// 1, a raw JSON library message, after simulating)
+TEST_F(BadInput, TextThatIsNotUtf8FailsAtLoad) {
+  expect_bad(edit(base_, "  - name: pd\n", "  - name: pd\xFF\n"), {},
+             {"s.yaml: line 25, column 13: byte 0xFF is not UTF-8"});
+  expect_bad(base_, {"description=caf\xE9"},
+             {"s.yaml: --set argument 1: line 1, column 16: byte 0xE9 is not UTF-8"});
+}
+
 // ---- messages that point at the right place --------------------------------------------------
 
 TEST_F(BadInput, MessagesNameTheKeyTheUserWrote) {
   expect_bad(edit(base_, "q: [-1.5707963267948966, 0.0]", "q: [nan, 0]"), {},
              {"s.yaml: line 12: initial_state: q[0] = nan must be finite"}, {"trajectory"});
-  expect_bad(base_ + "divergence:\n  position: 0\n", {},
-             {"divergence: position = 0 must be > 0"}, {"runaway"});
+  expect_bad(base_ + "divergence:\n  position: 0\n", {}, {"divergence: position = 0 must be > 0"},
+             {"runaway"});
   expect_bad(base_, {"controllers.pd.kd=fast"},
              {"s.yaml: --set controllers.pd.kd=fast: controllers[0].kd: expected a number"},
              {"line 1"});

@@ -61,5 +61,30 @@ TEST(CheckFileName, RefusesWhatIsNotOneFileName) {
             "folder)");
 }
 
+// Found by fuzz/campaign_fuzz: a byte that is not UTF-8 reached summary.json's or a record's
+// JSON writer, which threw its own exception (exit 1 after the runs, a raw library message).
+TEST(CheckUtf8, AcceptsUtf8AndNamesTheFirstBadByte) {
+  EXPECT_FALSE(check_utf8(""));
+  EXPECT_FALSE(check_utf8("name: pd\n"));
+  EXPECT_FALSE(
+      check_utf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xF4\x8F\xBF\xBF"));  // é € 😀 U+10FFFF
+  auto message = [](const std::string& text) {
+    const MaybeError err = check_utf8(text);
+    return err ? err->message : std::string();
+  };
+  EXPECT_EQ(message("a: 1\nname: pd\xFF\n"),
+            "line 2, column 9: byte 0xFF is not UTF-8 (robosmc reads UTF-8 text)");
+  EXPECT_EQ(message("\xC0\x80").substr(0, 33),
+            "line 1, column 1: byte 0xC0 is no");  // overlong NUL
+  EXPECT_NE(message("\xE0\x80\xAF"), "");          // overlong '/'
+  EXPECT_NE(message("\xED\xA0\x80"), "");          // a surrogate, U+D800
+  EXPECT_NE(message("\xF4\x90\x80\x80"), "");      // above U+10FFFF
+  EXPECT_NE(message("\xF5\x80\x80\x80"), "");      // no such lead byte
+  EXPECT_NE(message("ok \xE2\x82"), "");           // cut short at the end
+  EXPECT_NE(message("\xE2\x28\xA1"), "");          // a bad continuation byte
+  EXPECT_EQ(message("\xC3\xA9\xFF").substr(0, 17),
+            "line 1, column 2:");  // columns count characters
+}
+
 }  // namespace
 }  // namespace robosmc::app
