@@ -30,18 +30,20 @@ gcovr -r . --object-directory "$build" --filter 'src/' --filter 'include/' --fil
   --exclude-throw-branches --exclude-unreachable-branches -j"$jobs" --json "$json" \
   --html-details "$build/coverage.html"
 
+summary_py='
+import json, sys
+s = json.load(sys.stdin)
+def pct(k): return s[k] if s[k] is not None else 0.0
+print("%-24s %6d/%-6d %5.1f %%   %6d/%-6d %5.1f %%" % (sys.argv[1], s["line_covered"],
+      s["line_total"], pct("line_percent"), s["branch_covered"], s["branch_total"],
+      pct("branch_percent")))
+'
 summary() {  # summary LABEL FILTER... : one table row
   local label=$1
   shift
   local filters=()
   for f in "$@"; do filters+=(--filter "$f"); done
-  gcovr -r . --add-tracefile "$json" "${filters[@]}" --json-summary - 2>/dev/null |
-    /usr/bin/python3 -c '
-import json, sys
-s = json.load(sys.stdin)
-label = sys.argv[1]
-print(f"{label:24} {s[\"line_covered\"]:6}/{s[\"line_total\"]:<6} {s[\"line_percent\"]:5.1f} %   "
-      f"{s[\"branch_covered\"]:6}/{s[\"branch_total\"]:<6} {s[\"branch_percent\"]:5.1f} %")' "$label"
+  gcovr -r . --add-tracefile "$json" "${filters[@]}" --json-summary - | /usr/bin/python3 -c "$summary_py" "$label"
 }
 
 echo
@@ -58,5 +60,5 @@ echo
 echo "Lines no test reaches in the controllers and estimators:"
 gcovr -r . --add-tracefile "$json" --filter 'src/control/' --filter 'include/robosmc/control/' \
   --filter 'src/estimation/' --filter 'include/robosmc/estimation/' --txt - |
-  awk 'NR > 5 && $NF != "" && $0 !~ /^-+$/ && $0 !~ /^TOTAL/ {print}'
+  awk 'NR > 5 && $NF !~ /%$/ && $0 !~ /^-+$/ && $0 !~ /^TOTAL/ && NF > 1 {print}'
 echo "coverage.sh: details in $build/coverage.html"

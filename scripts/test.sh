@@ -23,8 +23,21 @@ timed() {  # timed NAME COMMAND...: runs, then records NAME's wall time
   timings+=("$name $((SECONDS - start)) s")
 }
 
+# A folder an earlier version of this script configured with another generator or compiler
+# (make, GCC for the sanitizer passes) is started afresh: CMake refuses to switch in place.
+fresh_unless() {  # fresh_unless DIR COMPILER_PATH_REGEX
+  local cache=$1/CMakeCache.txt
+  [ -f "$cache" ] || return 0
+  if ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja$' "$cache" ||
+     ! grep -qE "^CMAKE_CXX_COMPILER:[A-Z]+=$2\$" "$cache"; then
+    echo "robosmc: $1 was configured differently; building it afresh"
+    rm -rf "$1"
+  fi
+}
+
 release_pass() {
   local build=build/test
+  fresh_unless "$build" '(/usr/bin/)?(c\+\+|g\+\+)'
   cmake -G Ninja -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
     -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON
   cmake --build "$build" -j"$jobs"
@@ -42,6 +55,7 @@ sanitizer_flags=(-G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Rel
 # under ASan would take about 5 more minutes, over the 20-minute budget of this script
 asan_pass() {
   local build=build/asan
+  fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_FUZZ=ON
   # the dictionary's `robosmc list` from the release pass's robosmc when there is one
   local robosmc=build/test/app/robosmc targets=(robosmc_library_tests robosmc_fuzz_targets)
@@ -57,6 +71,7 @@ asan_pass() {
 # built under TSan too, about 5 more minutes, over the 20-minute budget of this script
 tsan_pass() {
   local build=build/tsan
+  fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_BUILD_APP=OFF
   cmake --build "$build" -j"$jobs" --target thread_safety_test
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
