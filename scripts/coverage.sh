@@ -14,10 +14,11 @@ robosmc_install_packages
 
 build=${ROBOSMC_COVERAGE_BUILD:-build/coverage}
 jobs=$(nproc)
+mkdir -p "$build"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
   "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g --coverage -fprofile-update=atomic" \
   -DCMAKE_EXE_LINKER_FLAGS=--coverage -DROBOSMC_BUILD_TESTS=ON -DROBOSMC_BUILD_BENCHMARKS=OFF \
-  > "$build.configure.log"
+  > "$build/configure.log"
 cmake --build "$build" -j"$jobs"
 find "$build" -name '*.gcda' -delete
 # the packaging tests build outside projects (their objects are not ours)

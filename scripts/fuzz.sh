@@ -27,9 +27,10 @@ build=${ROBOSMC_FUZZ_BUILD:-build/fuzz}
 robosmc=${ROBOSMC_FUZZ_ROBOSMC:-$build/app/robosmc}
 
 if [ -z "${ROBOSMC_FUZZ_NO_BUILD:-}" ]; then
+  mkdir -p "$build"
   cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DROBOSMC_FUZZ=ON \
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" -DROBOSMC_BUILD_TESTS=OFF \
-    -DROBOSMC_BUILD_BENCHMARKS=OFF > "$build.configure.log"
+    -DROBOSMC_BUILD_BENCHMARKS=OFF > "$build/configure.log"
   cmake --build "$build" -j"$(nproc)" --target robosmc_cli robosmc_fuzz_targets
 fi
 
