@@ -61,5 +61,8 @@ echo
 echo "Lines no test reaches in the controllers and estimators:"
 gcovr -r . --add-tracefile "$json" --filter 'src/control/' --filter 'include/robosmc/control/' \
   --filter 'src/estimation/' --filter 'include/robosmc/estimation/' --txt - |
-  awk 'NR > 5 && $NF !~ /%$/ && $0 !~ /^-+$/ && $0 !~ /^TOTAL/ && NF > 1 {print}'
+  awk 'NR > 5 && !/^-+$/ && !/^TOTAL/ {
+         if (NF == 1) { name = $1; next }  # a long file name has its numbers on the next line
+         if (name != "") { $0 = name " " $0; name = "" }
+         if ($NF !~ /%$/) print }'
 echo "coverage.sh: details in $build/coverage.html"

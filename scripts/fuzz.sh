@@ -9,7 +9,7 @@
 # hang or a sanitizer report stops the run, is saved as build/fuzz/crashes/TARGET-*, and the
 # script exits 1 (turn it into a regression test: tests/app/scenario/fuzz_regression_test.cpp).
 # Prints "fuzz TARGET: N executions (R/s), 0 crashes, 0 hangs" for each target; runs two targets
-# at a time.
+# at a time. ROBOSMC_FUZZ_SECONDS=S also stops each target after S seconds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
@@ -73,7 +73,8 @@ fuzz_one() {  # fuzz_one TARGET: runs it, prints one line, returns 1 on a findin
   seeds=$(seeds_of "$t")
   mkdir -p "$corpus" "$build/crashes"
   if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     "$build/fuzz/${t}_fuzz" -runs="$executions" -timeout=5 -rss_limit_mb=2048 \
+     "$build/fuzz/${t}_fuzz" -runs="$executions" -max_total_time="${ROBOSMC_FUZZ_SECONDS:-0}" \
+       -timeout=5 -rss_limit_mb=2048 \
        -dict="$dictionary" -artifact_prefix="$build/crashes/$t-" -print_final_stats=1 \
        "$corpus" "$seeds" > "$log" 2>&1; then
     local runs rate

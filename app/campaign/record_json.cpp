@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/scenario/limits.hpp"  // check_utf8
+
 namespace robosmc::app {
 namespace {
 
@@ -18,41 +20,8 @@ json number(double v) {
   return v;
 }
 
-bool valid_utf8(const std::string& s) {
-  // the rule of RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  const auto* end = p + s.size();
-  while (p < end) {
-    const unsigned c = *p++;
-    int more = 0;
-    unsigned low = 0x80, high = 0xBF;  // the range of the first continuation byte
-    if (c < 0x80) continue;
-    if (c >= 0xC2 && c <= 0xDF)
-      more = 1;
-    else if (c == 0xE0)
-      more = 2, low = 0xA0;
-    else if (c == 0xED)
-      more = 2, high = 0x9F;
-    else if (c >= 0xE1 && c <= 0xEF)
-      more = 2;
-    else if (c == 0xF0)
-      more = 3, low = 0x90;
-    else if (c == 0xF4)
-      more = 3, high = 0x8F;
-    else if (c >= 0xF1 && c <= 0xF3)
-      more = 3;
-    else
-      return false;
-    for (int k = 0; k < more; ++k, low = 0x80, high = 0xBF) {
-      if (p == end || *p < low || *p > high) return false;
-      ++p;
-    }
-  }
-  return true;
-}
-
 json text(const std::string& s) {
-  if (valid_utf8(s)) return s;
+  if (!check_utf8(s)) return s;  // UTF-8 (RFC 3629): as it is
   static const char* digits = "0123456789abcdef";
   std::string hex;
   for (unsigned char c : s) {

@@ -489,6 +489,38 @@ TEST(Spo, NonFiniteInputHoldsTheEstimate) {
   EXPECT_EQ(unconfigured.psi_hat(), 0.0);
 }
 
+// A finite input so large that the integration overflows (no test reached this path before
+// scripts/coverage.sh listed it): output_not_finite, the last finite state held exactly, counted;
+// within two ordinary samples (a feed between samples that starts from the huge one may overflow
+// once more, and is held likewise) it advances again, finite.
+TEST(Spo, AnOverflowingStepHoldsTheLastFiniteState) {
+  for (SpoMethod method : {SpoMethod::exact, SpoMethod::explicit_euler}) {
+    SCOPED_TRACE(std::string(to_string(method)));
+    SpoParams p;
+    p.method = method;
+    SlidingPerturbationObserver spo;
+    ASSERT_FALSE(spo.configure(p));
+    spo.reset(0.0, 0.0, 0.25);
+    ASSERT_EQ(spo.update(1e-4, 0.0), Status::ok);
+    const double x1 = spo.x1_hat(), x2 = spo.x2_hat(), psi = spo.psi_hat();
+    EXPECT_EQ(spo.update(1e308, 1e308), Status::output_not_finite);
+    EXPECT_EQ(spo.x1_hat(), x1);
+    EXPECT_EQ(spo.x2_hat(), x2);
+    EXPECT_EQ(spo.psi_hat(), psi);
+    EXPECT_EQ(spo.non_finite_events(), 1u);
+    Status next = Status::output_not_finite;
+    for (int k = 2; k <= 3 && next == Status::output_not_finite; ++k) {
+      next = spo.update(1e-4 * k, 0.0);
+      if (next == Status::output_not_finite) {
+        EXPECT_EQ(spo.psi_hat(), psi) << "held";
+      }
+    }
+    EXPECT_TRUE(next == Status::ok || next == Status::outside_layer) << static_cast<int>(next);
+    EXPECT_NE(spo.x1_hat(), x1);  // advanced
+    EXPECT_TRUE(std::isfinite(spo.psi_hat()) && std::isfinite(spo.x1_hat()));
+  }
+}
+
 TEST(Spo, UpdateDoesNotAllocate) {
   for (SpoMethod m : {SpoMethod::explicit_euler, SpoMethod::exact}) {
     SlidingPerturbationObserver spo;
