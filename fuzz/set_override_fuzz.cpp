@@ -1,6 +1,6 @@
 // `--set key=value` on a bundled scenario: each line of the input is one override (at most 8),
-// applied to scenarios/basics/planar2_pd_vs_computed_torque.yaml. A Scenario or one
-// ScenarioError, never another exception, a crash, a sanitizer report or a hang.
+// applied to scenarios/basics/planar2_pd_vs_computed_torque.yaml, then limits.max_samples=20000.
+// A Scenario or one ScenarioError, never another exception, a crash, a sanitizer report or a hang.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -19,6 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream lines(std::string(reinterpret_cast<const char*>(data), size));
   for (std::string line; std::getline(lines, line) && options.overrides.size() < 8;)
     options.overrides.push_back(line);
+  // the samples capped as in scenario_fuzz.cpp (last, so no line can raise it): the load-time
+  // reference check walks every sample, ~85 ns each uninstrumented but ~4 us here, and
+  // `sample_time=2e-6` alone took 9 s
+  options.overrides.push_back("limits.max_samples=20000");
   try {
     app::load_scenario_text(base, path, fuzz::registry(), options);
   } catch (const app::ScenarioError&) {

@@ -352,7 +352,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path,
   c.file = path;
   c.text = text;
   // the grid's labels and values go into the records' JSON: UTF-8 only
-  if (auto err = check_utf8(text)) throw ScenarioError(path + ": " + err->message);
+  if (auto err = check_utf8(text, true)) throw ScenarioError(path + ": " + err->message);
   c.sha256 = sha256_hex(c.text);
   YAML::Node tree;
   try {

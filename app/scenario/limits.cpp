@@ -22,7 +22,7 @@ std::string read_input_file(const std::string& path, std::string_view what) {
   return bytes;
 }
 
-MaybeError check_utf8(std::string_view text) {
+MaybeError check_utf8(std::string_view text, bool yaml) {
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < text.size(); ++column) {
     const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
@@ -58,6 +58,21 @@ MaybeError check_utf8(std::string_view text) {
       std::snprintf(hex, sizeof hex, "0x%02X", lead);
       return Error{"line " + std::to_string(line) + ", column " + std::to_string(column) +
                    ": byte " + hex + " is not UTF-8 (robosmc reads UTF-8 text)"};
+    }
+    // YAML 1.2 (5.1): no control character in a stream but tab, line feed, carriage return and
+    // NEL; no U+FFFE, U+FFFF (yaml-cpp misreads some: a NUL byte swallows the next character)
+    if (yaml) {
+      unsigned cp = length == 1 ? lead : lead & (0x7Fu >> length);
+      for (std::size_t k = 1; k < length; ++k) cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+      const bool control = (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r') || cp == 0x7F ||
+                           (cp >= 0x80 && cp <= 0x9F && cp != 0x85) || cp == 0xFFFE ||
+                           cp == 0xFFFF;
+      if (control) {
+        char hex[12];
+        std::snprintf(hex, sizeof hex, "U+%04X", cp);
+        return Error{"line " + std::to_string(line) + ", column " + std::to_string(column) +
+                     ": control character " + hex + " is not allowed in YAML text"};
+      }
     }
     if (lead == '\n') ++line, column = 0;
     i += length;

@@ -38,7 +38,9 @@ std::string read_input_file(const std::string& path, std::string_view what);
 /// Whether `text` is UTF-8 (YAML's encoding, and the only one summary.json can carry): strict,
 /// as JSON writers check it (no overlong form, no surrogate, nothing above U+10FFFF). The error
 /// names the line and column of the first bad byte: "line 3, column 9: byte 0xFF is not UTF-8".
-MaybeError check_utf8(std::string_view text);
+/// `yaml`: also none of the control characters YAML 1.2 refuses in a stream ("control character
+/// U+001C is not allowed in YAML text").
+MaybeError check_utf8(std::string_view text, bool yaml = false);
 
 /// Whether `name` may name a file or folder: not empty, at most kMaxNameLength bytes, no '/',
 /// '\\' or control character, not "." or "..". The error says the rule, e.g. "'a/b' must not

@@ -239,9 +239,9 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   sc.text = text;
   sc.overrides = options.overrides;
   // text that goes into summary.json must be UTF-8: refused now, not after the runs
-  if (auto err = check_utf8(text)) throw ScenarioError(path + ": " + err->message);
+  if (auto err = check_utf8(text, true)) throw ScenarioError(path + ": " + err->message);
   for (std::size_t k = 0; k < options.overrides.size(); ++k)
-    if (auto err = check_utf8(options.overrides[k]))
+    if (auto err = check_utf8(options.overrides[k], true))
       throw ScenarioError(path + ": --set argument " + std::to_string(k + 1) + ": " + err->message);
 
   YAML::Node tree;

@@ -256,6 +256,8 @@ std::vector<Vector> YamlNode::rows(const std::string& key, Eigen::Index n) const
 void YamlNode::reject_unknown_keys() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
+    // a list or a map as a key (YAML allows it: `? [a, b] : 1`) names nothing here
+    if (!kv.first.IsScalar()) throw ScenarioError(where(kv.first, "") + "a key must be a word, not a list or a map");
     const std::string key = kv.first.as<std::string>();
     if (used_->count(key)) continue;
     std::string known;

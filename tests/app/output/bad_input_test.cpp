@@ -260,6 +260,14 @@ TEST_F(BadInput, TextThatIsNotUtf8FailsAtLoad) {
              {"s.yaml: line 25, column 13: byte 0xFF is not UTF-8"});
   expect_bad(base_, {"description=caf\xE9"},
              {"s.yaml: --set argument 1: line 1, column 16: byte 0xE9 is not UTF-8"});
+  expect_bad(base_ + "trajectory_note: \"a\x1B[31m\"\n", {},
+             {"control character U+001B is not allowed in YAML text"});
+}
+
+// Found by fuzz/scenario_fuzz: a list as a map's key (`? [a, b] : 1`) threw yaml-cpp's
+// BadConversion past the loader
+TEST_F(BadInput, AKeyThatIsNotAWord) {
+  expect_bad(base_ + "? [a, b]\n: 1\n", {}, {"a key must be a word, not a list or a map"});
 }
 
 // ---- messages that point at the right place --------------------------------------------------

@@ -84,6 +84,16 @@ TEST(CheckUtf8, AcceptsUtf8AndNamesTheFirstBadByte) {
   EXPECT_NE(message("\xE2\x28\xA1"), "");          // a bad continuation byte
   EXPECT_EQ(message("\xC3\xA9\xFF").substr(0, 17),
             "line 1, column 2:");  // columns count characters
+  // YAML text (found by fuzz/campaign_fuzz: yaml-cpp read "\x1C\x00_" as "\x1C\xA0", not UTF-8)
+  EXPECT_FALSE(check_utf8(std::string("a\x1C\0b", 4)));  // UTF-8, though not YAML
+  EXPECT_FALSE(check_utf8("tab\tcr\r\nnel \xC2\x85 nbsp \xC2\xA0", true));
+  const MaybeError control = check_utf8(std::string("k: a\n  b\x1C\0", 9), true);
+  ASSERT_TRUE(control);
+  EXPECT_EQ(control->message, "line 2, column 4: control character U+001C is not allowed in YAML text");
+  EXPECT_TRUE(check_utf8(std::string("a\0", 2), true));
+  EXPECT_TRUE(check_utf8("a\x7F", true));
+  EXPECT_TRUE(check_utf8("a\xC2\x80", true));      // a C1 control
+  EXPECT_TRUE(check_utf8("a\xEF\xBF\xBF", true));  // U+FFFF
 }
 
 }  // namespace
