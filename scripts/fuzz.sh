@@ -7,7 +7,7 @@
 # scenario (scenarios/compare/panda.yaml: 32 MuJoCo parses) takes 1.9 s, about 0.3 s without
 # ASan and coverage. New inputs collect in build/fuzz/corpus/TARGET; a crash, a
 # hang or a sanitizer report stops the run, is saved as build/fuzz/crashes/TARGET-*, and the
-# script exits 1 (turn it into a regression test: tests/app/scenario/fuzz_regression_test.cpp).
+# script exits 1 (make it a regression test beside the code it broke: docs/testing.md).
 # Prints "fuzz TARGET: N executions (R/s), 0 crashes, 0 hangs" for each target; runs two targets
 # at a time. ROBOSMC_FUZZ_SECONDS=S also stops each target after S seconds.
 set -euo pipefail
