@@ -17,6 +17,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -99,6 +100,18 @@ double random_value(std::mt19937_64& rng, double smooth, bool wild) {
   return smooth + 0.01 * (u(rng) - 0.5);
 }
 
+/// Whether `message` names `key` as a word: not inside another name (ssosm's key `m` is in
+/// almost every message as a letter, so a plain substring search could not fail).
+bool names_key(const std::string& message, const std::string& key) {
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (auto at = message.find(key); at != std::string::npos; at = message.find(key, at + 1)) {
+    const auto end = at + key.size();
+    if ((at == 0 || !word(message[at - 1])) && (end == message.size() || !word(message[end])))
+      return true;
+  }
+  return false;
+}
+
 struct Tally {
   unsigned long accepted = 0, rejected = 0, samples = 0;
   std::map<std::string, unsigned long> ran_with;  ///< "key=word" -> accepted cases
@@ -176,8 +189,7 @@ TEST(ControllerProperty, EveryTypeAndOptionKeepsTheRealTimeContract) {
         ++tally.rejected;
         const std::string message = e.what();
         bool named = false;
-        for (const std::string& key : set_keys)
-          named = named || message.find(key) != std::string::npos;
+        for (const std::string& key : set_keys) named = named || names_key(message, key);
         EXPECT_TRUE(named) << "rejected without naming a key the case set: " << message;
         continue;
       }
