@@ -8,9 +8,16 @@ find_package(Threads REQUIRED)
 # (app/README.md): cli -> {papers, bench} -> {report -> campaign -> output -> scenario} -> the
 # library.
 # cmake/check_layers.cmake enforces the same direction on every #include.
+# Each paper's registration.cpp and papers/registry.cpp form a library of their own,
+# robosmc_app_registry (every type robosmc knows, using the scenario room only), which the papers
+# room links: the fuzz targets and the sanitizer passes' tests use it without the reproductions.
+file(GLOB registry_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/papers/registry.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/papers/*/registration.cpp)
+
 function(robosmc_app_room name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "/cli/main\\.cpp$")
+  list(REMOVE_ITEM sources ${registry_sources})
   add_library(robosmc_app_${name} STATIC ${sources})
   target_link_libraries(robosmc_app_${name} PRIVATE robosmc_warnings)
 endfunction()
@@ -53,9 +60,13 @@ endif()
 robosmc_app_room(report)
 target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)
 
+add_library(robosmc_app_registry STATIC ${registry_sources})
+target_link_libraries(robosmc_app_registry PUBLIC robosmc_app_scenario nlohmann_json::nlohmann_json
+                      PRIVATE robosmc_warnings)
+
 robosmc_app_room(papers)
-target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_report robosmc_app_campaign
-                      robosmc_app_output robosmc_app_scenario)
+target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_registry robosmc_app_report
+                      robosmc_app_campaign robosmc_app_output robosmc_app_scenario)
 
 robosmc_app_room(bench)
 target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco SQLite::SQLite3)

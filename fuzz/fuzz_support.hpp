@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 
 namespace robosmc::fuzz {
 

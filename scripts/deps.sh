@@ -13,6 +13,7 @@ ROBOSMC_PACKAGES=(
   libopenmpi-dev openmpi-bin  # campaigns across machines: mpirun robosmc campaign (ROBOSMC_MPI)
   libgtest-dev         # tests
   clang-14 libclang-rt-14-dev  # the sanitizer passes and the libFuzzer targets (scripts/test.sh, fuzz.sh)
+  lld-14               # their linker: an instrumented test links in 0.7 s, not 2.3 s
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures (robosmc plot, robosmc report)
   chromium             # the report's browser test (headless)

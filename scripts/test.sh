@@ -2,9 +2,11 @@
 # Installs missing packages, then three passes, each in its own build folder (Ninja):
 #   1. build/test: GCC Release, every test and benchmark (so they keep compiling), the whole ctest;
 #   2. build/asan: Clang, AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer's coverage
-#      (ROBOSMC_FUZZ): the library's tests (ctest -L library; any report fails the test), then
-#      each fuzz target of fuzz/ for 10^4 inputs (scripts/fuzz.sh; a crash fails the pass);
-#   3. build/tsan: Clang, the library's threaded test under ThreadSanitizer (ctest -L library-threads).
+#      (ROBOSMC_FUZZ): the core tests (the library's and the app's on the scenario, registry,
+#      output and campaign rooms; any report fails the test), then each fuzz target of fuzz/ for
+#      10^4 inputs (scripts/fuzz.sh; a crash fails the pass);
+#   3. build/tsan: Clang, the threaded tests (the library's, parallel runs, campaigns) under
+#      ThreadSanitizer (ctest -L threads).
 # Each pass prints how long it took. ROBOSMC_TEST_PASSES="release" (or "release asan", …) runs
 # fewer; ROBOSMC_FUZZ_EXECUTIONS sets the fuzz inputs per target (default 10000).
 set -euo pipefail
@@ -44,38 +46,45 @@ release_pass() {
   ctest --test-dir "$build" --output-on-failure -j"$jobs"
 }
 
-# Clang for the sanitizer passes: it compiles an instrumented file in half GCC's time. -O1 -g1:
-# reports with file and line at a fraction of a debug build's cost; asserts on (no NDEBUG),
-# Eigen's bounds checks included
+# Clang for the sanitizer passes: it compiles an instrumented file in half GCC's time, and lld
+# links it in a third of ld's. -O1 -g1: reports with file and line at a fraction of a debug
+# build's cost; asserts on (no NDEBUG), Eigen's bounds checks included
 sanitizer_flags=(-G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release
-                 "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" -DROBOSMC_BUILD_TESTS=ON
-                 -DROBOSMC_BUILD_BENCHMARKS=OFF)
+                 "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1"
+                 -DCMAKE_EXE_LINKER_FLAGS=--ld-path=/usr/bin/ld.lld-14
+                 -DROBOSMC_BUILD_TESTS=ON -DROBOSMC_BUILD_BENCHMARKS=OFF)
 
-# The app is built (the fuzz targets read its inputs) but only the library's tests: the app's
-# under ASan would take about 5 more minutes, over the 20-minute budget of this script
+# The sanitizer passes build the core tests only (tests/CMakeLists.txt: robosmc_core_tests): the
+# rest of the app (reports, reproductions, the command line) under a sanitizer would take about 5
+# more minutes, over the 20-minute budget of this script. Campaigns.KilledTwice… is left out there:
+# it runs the robosmc executable, which they do not build (the release pass runs it).
+not_built_here='^Campaigns\.KilledTwiceAndResumedEqualsUninterrupted$'
+# and the four longest numerical tests (a million steps, full-memory sums: 60 s under ASan),
+# whose code the shorter tests of the same suites run under ASan too
+long_numerics='^(SoeOperator\.(WithinItsToleranceOfFullMemoryGlOverAMillionSteps|CostPerUpdateIsIndependentOfHistory)|GrunwaldLetnikov\.PaperWindowVersusFullMemoryOnPowerLaws|SoeReference\.RecursionsEqualFullMemoryGl)$'
+
 asan_pass() {
   local build=build/asan
   fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_FUZZ=ON
   # the dictionary's `robosmc list` from the release pass's robosmc when there is one
-  local robosmc=build/test/app/robosmc targets=(robosmc_library_tests robosmc_fuzz_targets)
+  local robosmc=build/test/app/robosmc targets=(robosmc_core_tests robosmc_fuzz_targets)
   [ -x "$robosmc" ] || { robosmc=$build/app/robosmc; targets+=(robosmc_cli); }
   cmake --build "$build" -j"$jobs" --target "${targets[@]}"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L 'library|app' \
+    -E "$not_built_here|$long_numerics"
   ROBOSMC_FUZZ_BUILD=$build ROBOSMC_FUZZ_NO_BUILD=1 ROBOSMC_FUZZ_ROBOSMC=$robosmc \
     scripts/fuzz.sh all "${ROBOSMC_FUZZ_EXECUTIONS:-10000}"
 }
 
-# The library's threaded test only: the app's (campaign workers, parallel runs) would need the app
-# built under TSan too, about 5 more minutes, over the 20-minute budget of this script
 tsan_pass() {
   local build=build/tsan
   fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
-  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_BUILD_APP=OFF
-  cmake --build "$build" -j"$jobs" --target thread_safety_test
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON
+  cmake --build "$build" -j"$jobs" --target thread_safety_test parallel_runs_test run_campaign_test
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L library-threads
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L threads -E "$not_built_here"
 }
 
 for pass in $passes; do

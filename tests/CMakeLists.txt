@@ -27,24 +27,36 @@ file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
 list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
 # One label per test (ctest -L takes a regular expression): `library` for a test of the library
-# alone, `app` for one that includes app/ headers (it links the app, and is left out of a build
-# without it: the sanitizer passes of scripts/test.sh), with `-threads` for the tests that run
-# threads (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
+# alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
+# (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
 set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
-# the library's tests alone, for a build that has the app but tests only the library (the
-# sanitizer pass of scripts/test.sh builds them and the fuzz targets)
-add_custom_target(robosmc_library_tests)
+# An app test links the rooms its #include lines name (app/<room>/…; app/papers/registry.hpp is
+# robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
+# nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
+# without the reports, reproductions and command line.
+set(core_rooms scenario registry output campaign)
+add_custom_target(robosmc_core_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
   file(STRINGS ${src} app_includes REGEX "^#include \"app/")
   if(app_includes AND NOT TARGET robosmc_app)
     continue()
   endif()
+  set(rooms)
+  foreach(line ${app_includes})
+    if(line MATCHES "^#include \"app/papers/registry\\.hpp\"")
+      list(APPEND rooms registry)
+    elseif(line MATCHES "^#include \"app/([a-z]+)/")
+      list(APPEND rooms ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES rooms)
   add_executable(${name} ${src})
   set(label library)
-  if(app_includes)
-    target_link_libraries(${name} PRIVATE robosmc_app)
+  if(rooms)
     set(label app)
+    list(TRANSFORM rooms PREPEND robosmc_app_ OUTPUT_VARIABLE room_targets)
+    target_link_libraries(${name} PRIVATE ${room_targets})
   endif()
   if(name IN_LIST threaded_tests)
     string(APPEND label -threads)
@@ -52,8 +64,9 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE robosmc::robosmc robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
-  if(label MATCHES "^library")
-    add_dependencies(robosmc_library_tests ${name})
+  list(REMOVE_ITEM rooms ${core_rooms})
+  if(NOT rooms)
+    add_dependencies(robosmc_core_tests ${name})
   endif()
 endforeach()
 
@@ -62,7 +75,8 @@ endforeach()
 # it, the fallback's exit-2 message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
 if(TARGET robosmc_cli)
   add_executable(mpi_runner_test app/campaign/mpi_runner_test.cpp)
-  target_link_libraries(mpi_runner_test PRIVATE robosmc_app robosmc_test_support GTest::gtest_main
+  target_link_libraries(mpi_runner_test PRIVATE robosmc_app_campaign robosmc_app_registry
+                        robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
   add_dependencies(mpi_runner_test robosmc_cli)
   if(ROBOSMC_MPI)

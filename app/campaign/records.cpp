@@ -152,8 +152,12 @@ std::string hostname() {
 
 }  // namespace
 
+// Delegates to the default constructor, so the object is whole before the body runs: a throw
+// below (a refused --resume, a database of another format) runs the destructor, which closes the
+// connection (LeakSanitizer found it left open, on Campaigns.BadInputExitsTwoAndWritesNothing).
 CampaignRecords::CampaignRecords(const std::string& path, Mode mode, const Campaign* campaign)
-    : path_(path) {
+    : CampaignRecords() {
+  path_ = path;
   const bool exists = std::filesystem::exists(path);
   if (mode == Mode::create && exists)
     throw RecordsError(path +

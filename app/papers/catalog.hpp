@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// Everything robosmc knows: the builtin plant and controller types with each paper's, and the
-/// papers' reproductions. Adding a paper = a folder app/papers/<paper>/ (its registration and
-/// reproduction, declared in <paper>.hpp) and one line each in catalog.cpp.
+/// Everything robosmc knows: the builtin plant and controller types with each paper's
+/// (app/papers/registry.hpp), and the papers' reproductions. Adding a paper = a folder
+/// app/papers/<paper>/ (its registration and reproduction, declared in <paper>.hpp) and one line
+/// in registry.cpp and one in catalog.cpp.
 
 #include <functional>
 #include <iosfwd>
@@ -10,13 +11,9 @@
 #include <vector>
 
 #include "app/papers/ensemble.hpp"
-#include "app/scenario/registry.hpp"
+#include "app/papers/registry.hpp"
 
 namespace robosmc::app {
-
-/// Registry::builtin() and every paper's plants and controllers, in a fixed order (builtin,
-/// wang2020, galicki2015, ferrara2015). Built once.
-const Registry& registry();
 
 /// `robosmc reproduce PAPER`: runs the paper's bundled scenarios, prints its table with our numbers
 /// beside the published ones and a verdict per claim, first for one run and then over the paper's

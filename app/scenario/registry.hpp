@@ -66,7 +66,7 @@ struct ControllerType {
 /// The plant and controller types a scenario file may name. `builtin()` holds the types every
 /// robosmc has (planar_arm, mujoco; zero_torque, pd, computed_torque and the sliding-mode
 /// baselines of smc_baselines.hpp); each paper adds its own
-/// (app/papers/catalog.hpp holds the full set), so the loader never names a paper.
+/// (app/papers/registry.hpp holds the full set), so the loader never names a paper.
 class Registry {
  public:
   static Registry builtin();

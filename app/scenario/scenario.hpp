@@ -53,7 +53,7 @@ struct LoadOptions {
 };
 
 /// Reads, validates and builds a scenario whose plants and controllers are types of `registry`
-/// (app/papers/catalog.hpp's registry() has every type robosmc knows). Throws ScenarioError (one
+/// (app/papers/registry.hpp's registry() has every type robosmc knows). Throws ScenarioError (one
 /// message naming the file, the key, the line where known, and what was expected). The scenario
 /// does not refer to `registry` once built. Several threads may load and run scenarios at once,
 /// each its own Scenario, with the same bits as one at a time

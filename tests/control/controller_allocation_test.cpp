@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
@@ -80,7 +80,13 @@ std::vector<PlantCase> plants() {
 TEST(ControllerAllocation, DetectorCatchesAnAllocatingUpdate) {
   AllocatingController c;
   c.configure(3);
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+  // a sanitizer build, where Eigen's allocation while counting fails Eigen's assertion
+  // (support/alloc_counter.hpp)
+  EXPECT_DEATH(allocations_in_loop(c, 3, 10), "heap allocation is forbidden");
+#else
   EXPECT_GT(allocations_in_loop(c, 3, 10), 0u);
+#endif
 }
 
 // The type's defaults, and each word of each of its enumeration keys ("one of a, b" in the key

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
 

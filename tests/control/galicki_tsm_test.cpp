@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "robosmc/model/edda.hpp"
-#include "support/tolerance.hpp"
 #include "support/sim_fixtures.hpp"
+#include "support/tolerance.hpp"
 
 namespace robosmc {
 namespace {

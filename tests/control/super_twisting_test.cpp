@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/sim_fixtures.hpp"
 #include "support/sliding_loop.hpp"

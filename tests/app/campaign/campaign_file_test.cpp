@@ -8,7 +8,7 @@
 #include <fstream>
 #include <set>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {

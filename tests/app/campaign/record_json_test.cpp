@@ -16,7 +16,7 @@
 #include <set>
 
 #include "app/campaign/run_campaign.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {

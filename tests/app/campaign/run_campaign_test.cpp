@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
 #include "tiny_campaign.hpp"

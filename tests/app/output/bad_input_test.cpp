@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/scenario.hpp"
 

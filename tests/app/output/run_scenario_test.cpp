@@ -9,7 +9,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
 

@@ -13,7 +13,7 @@
 #include "app/cli/report_command.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
 

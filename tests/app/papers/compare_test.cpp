@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/papers/catalog.hpp"
 #include "app/papers/compare.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
 

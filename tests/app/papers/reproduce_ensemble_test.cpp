@@ -13,9 +13,9 @@
 #include <sstream>
 
 #include "app/campaign/records.hpp"
-#include "app/papers/catalog.hpp"
 #include "app/papers/ferrara2015/ferrara2015.hpp"
 #include "app/papers/galicki2015/galicki2015.hpp"
+#include "app/papers/registry.hpp"
 #include "app/papers/wang2020/wang2020.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "robosmc/stats/ensemble.hpp"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/campaign/run_campaign.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
 #include "app/scenario/exit_status.hpp"

@@ -4,16 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
 
-#include "app/report/figures.hpp"
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
+#include "app/report/figures.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
 

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "app/output/run_scenario.hpp"
-#include "app/papers/catalog.hpp"
 #include "app/papers/ensemble.hpp"
+#include "app/papers/registry.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
 #include "support/scratch_dir.hpp"

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/keys.hpp"
 #include "robosmc/model/planar_arm.hpp"
 

@@ -10,15 +10,15 @@
 #include <tuple>
 #include <vector>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "robosmc/model/comau_smart3.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/scratch_dir.hpp"
-#include "support/tolerance.hpp"
 #include "support/sim_fixtures.hpp"
+#include "support/tolerance.hpp"
 
 namespace robosmc::app {
 namespace {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "app/papers/catalog.hpp"
+#include "app/papers/registry.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/scenario.hpp"
 
