@@ -9,6 +9,11 @@ option(ROBOSMC_TSAN "Build with ThreadSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
 option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
 option(ROBOSMC_FUZZ "Build the libFuzzer targets (fuzz/; Clang; implies ROBOSMC_SANITIZERS)" OFF)
+# Unity build: the library's and the app's files compiled 8 to a batch (CMake's UNITY_BUILD), each
+# header parsed once per batch: a build from scratch takes half the time. A file's helpers live in
+# its anonymous namespace, so two files of one batch must not define the same name (the build
+# says so); OFF for quick rebuilds of one file.
+option(ROBOSMC_UNITY_BUILD "Compile the library and app files in batches (faster from scratch)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -89,6 +94,7 @@ target_include_directories(robosmc_lib PUBLIC
 target_link_libraries(robosmc_lib PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco
                       $<BUILD_INTERFACE:robosmc_warnings>)
 target_compile_features(robosmc_lib PUBLIC cxx_std_20)
+set_target_properties(robosmc_lib PROPERTIES UNITY_BUILD ${ROBOSMC_UNITY_BUILD})
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/robosmc/version.hpp @ONLY)
 foreach(layer core stats fractional model estimation control sim)
   add_subdirectory(src/${layer})

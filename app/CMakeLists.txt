@@ -20,6 +20,7 @@ function(robosmc_app_room name)
   list(REMOVE_ITEM sources ${registry_sources})
   add_library(robosmc_app_${name} STATIC ${sources})
   target_link_libraries(robosmc_app_${name} PRIVATE robosmc_warnings)
+  set_target_properties(robosmc_app_${name} PROPERTIES UNITY_BUILD ${ROBOSMC_UNITY_BUILD})
 endfunction()
 
 robosmc_app_room(scenario)
@@ -46,6 +47,8 @@ add_dependencies(robosmc_app_output robosmc_git_info)
 
 find_package(SQLite3 REQUIRED)
 robosmc_app_room(campaign)
+# its `json` (nlohmann::json) and number() (inf as "inf") differ from campaign_summary.cpp's
+set_source_files_properties(campaign/record_json.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(robosmc_app_campaign PUBLIC robosmc_app_output PRIVATE SQLite::SQLite3
                       Threads::Threads)
 # ROBOSMC_MPI: `mpirun -np K robosmc campaign` spreads the runs over the ranks. Only
@@ -61,6 +64,7 @@ robosmc_app_room(report)
 target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)
 
 add_library(robosmc_app_registry STATIC ${registry_sources})
+set_target_properties(robosmc_app_registry PROPERTIES UNITY_BUILD ${ROBOSMC_UNITY_BUILD})
 target_link_libraries(robosmc_app_registry PUBLIC robosmc_app_scenario nlohmann_json::nlohmann_json
                       PRIVATE robosmc_warnings)
 

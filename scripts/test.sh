@@ -78,10 +78,12 @@ asan_pass() {
     scripts/fuzz.sh all "${ROBOSMC_FUZZ_EXECUTIONS:-10000}"
 }
 
+# Without the unity build: the one build that checks each file of the library and of the rooms it
+# builds includes what it uses (in a batch, a header an earlier file included is seen by the rest)
 tsan_pass() {
   local build=build/tsan
   fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
-  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON
+  cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_UNITY_BUILD=OFF
   cmake --build "$build" -j"$jobs" --target thread_safety_test parallel_runs_test run_campaign_test
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -L threads -E "$not_built_here"

@@ -17,6 +17,7 @@
 
 #include "app/bench/sim_loops.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -49,12 +50,6 @@ double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
-}
-
-std::string fixed(double value, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, value);
-  return buf;
 }
 
 std::string verdict(bool met) {
@@ -311,8 +306,8 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
     std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s  %s\n",
                   u["controller"].get<std::string>().c_str(),
                   u["variant"].get<std::string>().c_str(), u["plant"].get<std::string>().c_str(),
-                  fixed(u["median_us"].get<double>(), 3).c_str(),
-                  fixed(u["max_us"].get<double>(), 1).c_str(), target.c_str());
+                  format_fixed(u["median_us"].get<double>(), 3).c_str(),
+                  format_fixed(u["max_us"].get<double>(), 1).c_str(), target.c_str());
     out << line;
   }
   out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
@@ -327,14 +322,14 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   for (const auto& o : j["simulation_overhead"]) {
     std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
                   o["controller"].get<std::string>().c_str(),
-                  fixed(o["simulated_s"].get<double>(), 1).c_str(),
-                  fixed(o["bare_mujoco_s"].get<double>(), 4).c_str(),
-                  fixed(o["robosmc_s"].get<double>(), 4).c_str(),
-                  fixed(o["ratio"].get<double>(), 3).c_str(),
-                  fixed(o["cpu_ratio"].get<double>(), 3).c_str(),
+                  format_fixed(o["simulated_s"].get<double>(), 1).c_str(),
+                  format_fixed(o["bare_mujoco_s"].get<double>(), 4).c_str(),
+                  format_fixed(o["robosmc_s"].get<double>(), 4).c_str(),
+                  format_fixed(o["ratio"].get<double>(), 3).c_str(),
+                  format_fixed(o["cpu_ratio"].get<double>(), 3).c_str(),
                   verdict(o["target_met"].get<bool>()).c_str(),
-                  fixed(o["replay_s"].get<double>(), 4).c_str(),
-                  fixed(o["replay_ratio"].get<double>(), 3).c_str(),
+                  format_fixed(o["replay_s"].get<double>(), 4).c_str(),
+                  format_fixed(o["replay_ratio"].get<double>(), 3).c_str(),
                   verdict(o["replay_target_met"].get<bool>()).c_str());
     out << line;
   }
@@ -354,9 +349,9 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
       std::snprintf(line, sizeof(line), "  %-14s %4d %8d %13s %13s %11s %12.1e  %s\n",
                     main ? r["plant"].get<std::string>().c_str() : "",
                     r["dof"].get<int>(), v["substeps"].get<int>(),
-                    fixed(v["real_time_factor"].get<double>(), 0).c_str(),
-                    fixed(v["plant_alone_real_time_factor"].get<double>(), 0).c_str(),
-                    fixed(v["ns_per_derivative_plant_alone"].get<double>(), 1).c_str(),
+                    format_fixed(v["real_time_factor"].get<double>(), 0).c_str(),
+                    format_fixed(v["plant_alone_real_time_factor"].get<double>(), 0).c_str(),
+                    format_fixed(v["ns_per_derivative_plant_alone"].get<double>(), 1).c_str(),
                     v["max_q_error_vs_100_substeps_rad"].get<double>(),
                     main ? verdict(r["target_met"].get<bool>()).c_str() : "-");
       out << line;

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +12,7 @@
 #include <thread>
 
 #include "app/campaign/run_campaign.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -75,12 +75,6 @@ double campaign_seconds(const std::string& file, const std::string& out_dir, int
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 }  // namespace
 
 int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohmann::json& result) {
@@ -128,16 +122,16 @@ int run_campaign_bench(bool quick, std::ostream& out, std::ostream& err, nlohman
               {"cores", std::thread::hardware_concurrency()}};
     out << "campaign (" << runs
         << " runs of planar2_noise_delay_disturbance, 2 controllers, 4 s):\n"
-        << "  --jobs 1 " << fixed(serial_s, 2) << " s, --jobs 2 " << fixed(parallel_s, 2)
-        << " s: speed-up " << fixed(speedup, 2) << " (target >= " << kSpeedupTarget << ": "
+        << "  --jobs 1 " << format_fixed(serial_s, 2) << " s, --jobs 2 " << format_fixed(parallel_s, 2)
+        << " s: speed-up " << format_fixed(speedup, 2) << " (target >= " << kSpeedupTarget << ": "
         << (speedup >= kSpeedupTarget ? "met" : "NOT met") << ")\n"
-        << "  the runs' own time " << fixed(runs_s, 2) << " s of the --jobs 1 campaign's "
-        << fixed(serial_s, 2) << " s: its own cost "
-        << fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget
+        << "  the runs' own time " << format_fixed(runs_s, 2) << " s of the --jobs 1 campaign's "
+        << format_fixed(serial_s, 2) << " s: its own cost "
+        << format_fixed(100.0 * own, 1) << " % (target <= " << 100.0 * kOwnCostTarget
         << " %: " << (own <= kOwnCostTarget ? "met" : "NOT met") << ")\n"
-        << "  peak RSS: 10 runs " << fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, "
-        << many << " runs " << fixed(static_cast<double>(large_kb) / 1024.0, 1)
-        << " MB: " << fixed(100.0 * growth, 1) << " % more (target <= " << 100.0 * kMemoryTarget
+        << "  peak RSS: 10 runs " << format_fixed(static_cast<double>(small_kb) / 1024.0, 1) << " MB, "
+        << many << " runs " << format_fixed(static_cast<double>(large_kb) / 1024.0, 1)
+        << " MB: " << format_fixed(100.0 * growth, 1) << " % more (target <= " << 100.0 * kMemoryTarget
         << " %: " << (growth <= kMemoryTarget ? "met" : "NOT met") << ")\n";
   } catch (const std::exception& e) {
     fs::remove_all(dir);

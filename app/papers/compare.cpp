@@ -80,7 +80,7 @@ void print_matrix(const std::vector<CompareEntry>& entries, std::ostream& out) {
   }
 }
 
-std::string to_csv(const std::vector<CompareEntry>& entries) {
+std::string matrix_csv(const std::vector<CompareEntry>& entries) {
   std::ostringstream s;
   s.precision(10);
   s << "scenario,plant,controller,status,rms_norm,mae_max,chattering_max,max_abs_tau,"
@@ -203,7 +203,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
   print_matrix(entries, out);
   try {
     write_file_atomic((dir / "compare.json").string(), to_json(entries, scenarios).dump(1) + "\n");
-    write_file_atomic((dir / "compare.csv").string(), to_csv(entries));
+    write_file_atomic((dir / "compare.csv").string(), matrix_csv(entries));
   } catch (const std::exception& e) {
     err << "robosmc compare: " << e.what() << "\n";
     return 2;

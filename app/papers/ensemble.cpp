@@ -123,13 +123,17 @@ std::string holds_in(const stats::Proportion& share) {
          " draws (" + std::to_string(share.successes) + "/" + std::to_string(share.trials) + ")";
 }
 
+nlohmann::json interval_json(const stats::Interval& interval) {
+  return nlohmann::json::array({finite_or_null(interval.low), finite_or_null(interval.high)});
+}
+
 nlohmann::json claim_json(const std::string& claim, const stats::Proportion& share) {
   return {
       {"claim", claim},
       {"holds_in", share.successes},
       {"draws", share.trials},
       {"share", finite_or_null(share.share)},
-      {"ci", nlohmann::json::array({finite_or_null(share.ci.low), finite_or_null(share.ci.high)})},
+      {"ci", interval_json(share.ci)},
       {"text", holds_in(share)}};
 }
 

@@ -64,6 +64,9 @@ std::string holds_in(const stats::Proportion& share);
 /// {claim, holds_in: successes, draws: trials, share, ci: [low, high], text: holds_in(share)}.
 nlohmann::json claim_json(const std::string& claim, const stats::Proportion& share);
 
+/// [low, high] of a confidence interval, a bound that is not finite as null.
+nlohmann::json interval_json(const stats::Interval& interval);
+
 // ---- running an ensemble ---------------------------------------------------------------------
 
 struct EnsembleOptions {

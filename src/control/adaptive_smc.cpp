@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sign.hpp"
+
 namespace robosmc {
 namespace {
 
-double sgn(double x) noexcept {
-  return (x > 0.0) - (x < 0.0);
-}
+using control_detail::sgn;
 
 }  // namespace
 

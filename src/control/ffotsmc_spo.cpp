@@ -6,16 +6,18 @@
 #include <utility>
 
 #include "robosmc/fractional/composite.hpp"
+#include "sign.hpp"
 
 namespace robosmc {
 namespace {
+
+using control_detail::sgn;
 
 // sig(x)^r = sign(x)|x|^r, real branch (Wang 2020, after eq. (18))
 inline double sig(double x, double r) noexcept {
   if (x == 0.0) return 0.0;
   return std::copysign(std::pow(std::abs(x), r), x);
 }
-inline double sgn(double x) noexcept { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 struct Preset {
   std::string_view name;

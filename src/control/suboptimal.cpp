@@ -7,10 +7,12 @@
 #include <sstream>
 #include <string>
 
+#include "sign.hpp"
+
 namespace robosmc {
 namespace {
 
-double sgn(double v) noexcept { return (v > 0.0) - (v < 0.0); }
+using control_detail::sgn;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "sign.hpp"
+
 namespace robosmc {
 namespace {
 
-double sgn(double x) noexcept {
-  return (x > 0.0) - (x < 0.0);
-}
+using control_detail::sgn;
 
 std::string at(std::string_view name, Eigen::Index i) {
   return std::string(name) + "[" + std::to_string(i) + "]";

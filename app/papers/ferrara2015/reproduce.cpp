@@ -187,11 +187,6 @@ void print_table(const std::string& title, const std::map<std::string, Stats>& s
   out << "\n";
 }
 
-nlohmann::json interval_json(const stats::Interval& i) {
-  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return nlohmann::json::array({n(i.low), n(i.high)});
-}
-
 }  // namespace
 
 int ensemble_ferrara2015(const EnsembleOptions& options, std::ostream& out, std::ostream& err,

@@ -141,11 +141,6 @@ std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
          (n < int(v.size()) ? " (" + std::to_string(int(v.size()) - n) + " never)" : "");
 }
 
-nlohmann::json interval_json(const stats::Interval& i) {
-  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return nlohmann::json::array({n(i.low), n(i.high)});
-}
-
 }  // namespace
 
 int ensemble_galicki2015(const EnsembleOptions& options, std::ostream& out, std::ostream& err,

@@ -336,11 +336,6 @@ std::vector<std::vector<double>> row_values(const Ensemble& e, int row) {
   return v;
 }
 
-nlohmann::json interval_json(const stats::Interval& i) {
-  auto n = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return nlohmann::json::array({n(i.low), n(i.high)});
-}
-
 }  // namespace
 
 int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
