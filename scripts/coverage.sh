@@ -15,7 +15,8 @@ robosmc_install_packages
 build=${ROBOSMC_COVERAGE_BUILD:-build/coverage}
 jobs=$(nproc)
 mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release \
+# one object per source file (no unity build): gcov's data then sits beside each file's object
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_UNITY_BUILD=OFF \
   "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g --coverage -fprofile-update=atomic" \
   -DCMAKE_EXE_LINKER_FLAGS=--coverage -DROBOSMC_BUILD_TESTS=ON -DROBOSMC_BUILD_BENCHMARKS=OFF \
   > "$build/configure.log"
