@@ -9,10 +9,10 @@ option(ROBOSMC_TSAN "Build with ThreadSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
 option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
 option(ROBOSMC_FUZZ "Build the libFuzzer targets (fuzz/; Clang; implies ROBOSMC_SANITIZERS)" OFF)
-# Unity build: the library's and the app's files compiled 8 to a batch (CMake's UNITY_BUILD), each
-# header parsed once per batch: a build from scratch takes half the time. A file's helpers live in
-# its anonymous namespace, so two files of one batch must not define the same name (the build
-# says so); OFF for quick rebuilds of one file.
+# Unity build: the library's and the app's files compiled 8 to a batch (CMake's UNITY_BUILD),
+# each header parsed once per batch: a build from scratch takes 70 % of the time. A file's helpers
+# live in its anonymous namespace, so two files of one batch must not define the same name (the
+# build says so); OFF for quick rebuilds of one file.
 option(ROBOSMC_UNITY_BUILD "Compile the library and app files in batches (faster from scratch)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
