@@ -11,8 +11,9 @@
 # Prints "fuzz TARGET: N executions (R/s), 0 crashes, 0 hangs" for each target; runs two targets
 # at a time. ROBOSMC_FUZZ_SECONDS=S also stops each target after S seconds.
 # ROBOSMC_FUZZ_TIMEOUT=S (default 5) sets the hang limit: it is wall time, so a run that shares
-# the machine with a build needs more; each input slower than 1 s that is the slowest yet is
-# saved as build/fuzz/crashes/TARGET-slow-unit-* to be timed again on an idle machine.
+# the machine with a build needs more; each input of 1 s or more that is the slowest yet is saved
+# as build/fuzz/crashes/TARGET-slow-unit-* to be timed again on an idle machine (libFuzzer counts
+# whole seconds: -report_slow_units=0 saves those over 0, i.e. of 1 s or more).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
@@ -77,14 +78,14 @@ fuzz_one() {  # fuzz_one TARGET: runs it, prints one line, returns 1 on a findin
   mkdir -p "$corpus" "$build/crashes"
   if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      "$build/fuzz/${t}_fuzz" -runs="$executions" -max_total_time="${ROBOSMC_FUZZ_SECONDS:-0}" \
-       -timeout="${ROBOSMC_FUZZ_TIMEOUT:-5}" -report_slow_units=1 -rss_limit_mb=2048 \
+       -timeout="${ROBOSMC_FUZZ_TIMEOUT:-5}" -report_slow_units=0 -rss_limit_mb=2048 \
        -dict="$dictionary" -artifact_prefix="$build/crashes/$t-" -print_final_stats=1 \
        "$corpus" "$seeds" > "$log" 2>&1; then
     local runs rate slowest
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
     rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
     slowest=$(sed -n 's/^stat::slowest_unit_time_sec: *//p' "$log")
-    echo "fuzz $t: ${runs:-?} executions (${rate:-?}/s), 0 crashes, 0 hangs, slowest input ${slowest:-?} s (log: $log)"
+    echo "fuzz $t: ${runs:-?} executions (${rate:-?}/s), 0 crashes, 0 hangs, slowest input ${slowest:-?} s in whole seconds (log: $log)"
   else
     echo "fuzz $t: FAILED, see $log and $build/crashes/$t-*" >&2
     grep -E "ERROR|SUMMARY|what\(\)|Test unit written" "$log" | head -20 >&2 || true
