@@ -32,9 +32,10 @@ file(RELATIVE_PATH bin_to_data ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL
 target_compile_definitions(robosmc_app_scenario PRIVATE ROBOSMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ROBOSMC_BIN_TO_DATA_DIR="${bin_to_data}")
 
+find_package(zstd REQUIRED)  # the time series as .csv.zst (app/output/timeseries.hpp)
 robosmc_app_room(output)
 target_link_libraries(robosmc_app_output PUBLIC robosmc_app_scenario nlohmann_json::nlohmann_json
-                      PRIVATE mujoco::mujoco)
+                      PRIVATE mujoco::mujoco zstd::libzstd_shared)
 target_sources(robosmc_app_output PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/git_info.cpp)
 target_compile_definitions(robosmc_app_output PRIVATE ROBOSMC_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 # the commit in every run's manifest, refreshed at each build

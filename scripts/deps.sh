@@ -10,6 +10,7 @@ ROBOSMC_PACKAGES=(
   nlohmann-json3-dev   # summary.json
   libssl-dev           # SHA-256 of scenario files in the manifest
   libsqlite3-dev       # campaign records (robosmc campaign)
+  libzstd-dev          # the time series, written as .csv.zst
   libopenmpi-dev openmpi-bin  # campaigns across machines: mpirun robosmc campaign (ROBOSMC_MPI)
   libgtest-dev         # tests
   clang-14 libclang-rt-14-dev  # the sanitizer passes and the libFuzzer targets (scripts/test.sh, fuzz.sh)

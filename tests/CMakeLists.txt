@@ -157,6 +157,8 @@ if(TARGET robosmc_cli)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)
+  robosmc_cli_test(log_unknown_mode_exits_2 2 "--log: .*every" run ${planar2} --log every
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_log_mode)
   robosmc_cli_test(list 0 "computed_torque.*basics/planar2" list)
   robosmc_cli_test(list_type 0 "kp +100 +N m/rad +> 0.*gravity_compensation +false" list pd)
   robosmc_cli_test(list_mujoco_payload 0

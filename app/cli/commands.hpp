@@ -5,6 +5,8 @@
 /// outcome into an exit status (app/scenario/exit_status.hpp).
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 #include "app/scenario/exit_status.hpp"
 
@@ -20,5 +22,10 @@ void add_report_command(CLI::App& cli, int& exit_code);
 void add_compare_command(CLI::App& cli, int& exit_code);
 void add_bench_command(CLI::App& cli, int& exit_code);
 void add_campaign_command(CLI::App& cli, int& exit_code);
+
+/// `--log full` (every sample) and `--log csv` (uncompressed), repeatable, on a command that writes
+/// output folders: each appends its scenario override (log_rate=full, log_format=csv) to
+/// `overrides`, which must outlive the command line's parsing.
+void add_log_option(CLI::App& command, std::vector<std::string>& overrides);
 
 }  // namespace robosmc::app

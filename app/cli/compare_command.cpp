@@ -21,6 +21,7 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
   cmd->add_flag(
       "--no-report", [options](std::int64_t) { options->report = false; },
       "skip the figures and report.html");
+  add_log_option(*cmd, options->overrides);
   cmd->callback([options, &exit_code] { exit_code = run_compare(*options, std::cout, std::cerr); });
 }
 

@@ -76,6 +76,7 @@ void add_reproduce_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("--jobs", options->jobs, "Ensemble runs in parallel (threads)")->default_val(1);
   cmd->add_option("--draws", options->draws,
                   "Draws of each ensemble (default: the campaign file's; fewer = a quick look)");
+  add_log_option(*cmd, options->overrides);
   cmd->callback([paper, options, &exit_code] {
     exit_code = reproduce(*paper, *options, std::cout, std::cerr);
   });

@@ -1,4 +1,4 @@
-// `robosmc run SCENARIO.yaml [--out DIR] [--controller NAME]... [--set key=value]...`
+// `robosmc run SCENARIO.yaml [--out DIR] [--controller NAME]... [--set key=value]... [--log full|csv]...`
 #include <iostream>
 #include <memory>
 
@@ -17,8 +17,22 @@ void add_run_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("--set", opts->overrides,
                   "Override a scenario value: key.path=value (repeatable), e.g. "
                   "controllers.pd.kp=[50,50]");
+  add_log_option(*cmd, opts->overrides);
   cmd->callback(
       [opts, &exit_code] { exit_code = run_scenario(registry(), *opts, std::cout, std::cerr); });
+}
+
+void add_log_option(CLI::App& command, std::vector<std::string>& overrides) {
+  command
+      .add_option_function<std::vector<std::string>>(
+          "--log",
+          [&overrides](const std::vector<std::string>& modes) {
+            for (const auto& mode : modes)
+              overrides.push_back(mode == "full" ? "log_rate=full" : "log_format=csv");
+          },
+          "full: log every sample (default: at most the scenario's log_rate, 2 kHz unless it says); "
+          "csv: write <controller>.csv instead of .csv.zst (repeatable)")
+      ->check(CLI::IsMember({"full", "csv"}));
 }
 
 }  // namespace robosmc::app

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "app/output/timeseries.hpp"
 #include "app/scenario/limits.hpp"
 #include "robosmc/version.hpp"
 
@@ -53,23 +54,6 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
   }
 }
 
-void write_csv(std::ostream& os, const RunLog& log) {
-  const auto precision = os.precision(17);
-  for (std::size_t j = 0; j < log.columns.size(); ++j) os << (j ? "," : "") << log.columns[j];
-  os << '\n';
-  for (Eigen::Index i = 0; i < log.data.rows(); ++i) {
-    for (Eigen::Index j = 0; j < log.data.cols(); ++j) os << (j ? "," : "") << log.data(i, j);
-    os << '\n';
-  }
-  os.precision(precision);
-}
-
-std::string to_csv(const RunLog& log) {
-  std::ostringstream os;
-  write_csv(os, log);
-  return os.str();
-}
-
 nlohmann::json manifest(const Scenario& sc) {
   return {{"version", kVersion},
           {"commit", git_commit()},
@@ -93,6 +77,14 @@ nlohmann::json figures_json(const std::vector<FigureGroup>& groups) {
 }
 }  // namespace
 
+nlohmann::json log_json(const Scenario& sc) {
+  const double h = sc.simulator.params().sample_time;
+  const long stride = log_stride(h, sc.log.rate);
+  return {{"rate", 1.0 / (h * static_cast<double>(stride))},
+          {"stride", stride},
+          {"format", sc.log.format == LogFormat::csv_zst ? "csv.zst" : "csv"}};
+}
+
 nlohmann::json summary_document(const Scenario& sc) {
   const SimulationParams& p = sc.simulator.params();
   return {{"scenario", sc.name},
@@ -103,6 +95,7 @@ nlohmann::json summary_document(const Scenario& sc) {
           {"duration", p.duration},
           {"substeps", sc.simulator.substeps()},
           {"integrator", sc.simulator.plant().integrator()},
+          {"log", log_json(sc)},
           {"manifest", manifest(sc)},
           {"figures", figures_json(sc.figures)},
           {"runs", nlohmann::json::array()}};
@@ -181,7 +174,7 @@ void check_summary(const nlohmann::json& s, const SummaryCheck& c) {
     c.member(s, "", key, T::string, "a string");
   for (const char* key : {"dof", "sample_time", "duration", "substeps"})
     c.member(s, "", key, T::number_float, "a number");
-  for (const char* key : {"manifest", "campaign", "ensemble", "statistics", "controllers"})
+  for (const char* key : {"manifest", "log", "campaign", "ensemble", "statistics", "controllers"})
     c.member(s, "", key, T::object, "an object");
   c.member(s, "", "runs", T::array, "a list");
   c.member(s, "", "figures", T::array, "a list");
@@ -244,7 +237,10 @@ nlohmann::json read_summary_file(const std::string& path) {
 namespace robosmc::app {
 
 OutputFolder::OutputFolder(std::string dir, const Scenario& sc)
-    : dir_(std::move(dir)), summary_(summary_document(sc)) {
+    : dir_(std::move(dir)),
+      summary_(summary_document(sc)),
+      log_(sc.log),
+      stride_(log_stride(sc.simulator.params().sample_time, sc.log.rate)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("cannot create the output folder " + dir_ + ": " + ec.message());
@@ -258,11 +254,11 @@ OutputFolder::OutputFolder(std::string dir, const Scenario& sc)
 }
 
 nlohmann::json& OutputFolder::add(const std::string& controller, const RunResult& result) {
-  const std::string csv = controller + ".csv";
-  // streamed: the CSV text (about 20 bytes a value) is never held in memory whole
-  write_file_atomic((std::filesystem::path(dir_) / csv).string(),
-                    [&result](std::ostream& out) { write_csv(out, result.log); });
-  summary_["runs"].push_back(run_entry(controller, result, csv));
+  const std::string file = timeseries_file_name(controller, log_.format);
+  // streamed: the CSV text is never held in memory whole
+  write_timeseries_file((std::filesystem::path(dir_) / file).string(), result.log, stride_,
+                        log_.format);
+  summary_["runs"].push_back(run_entry(controller, result, file));
   return summary_["runs"].back();
 }
 

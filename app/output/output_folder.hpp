@@ -18,17 +18,17 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// The same with the content written by `write` into the temporary file's stream.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-/// The log as CSV with a header row (full double precision), into `out` or as a string.
-void write_csv(std::ostream& out, const RunLog& log);
-std::string to_csv(const RunLog& log);
-
 /// The git commit the binary was built from ("…-dirty" with local changes; "unknown").
 const char* git_commit();
 
 /// The manifest: version, commit, scenario sha256, seed, compiler, build type, MuJoCo version.
 nlohmann::json manifest(const Scenario& scenario);
 
-/// summary.json without its runs: scenario, plant, dof, timing, integrator and the manifest.
+/// summary.json's "log": the rate the time series were logged at [Hz], the stride [samples]
+/// and the format.
+nlohmann::json log_json(const Scenario& scenario);
+
+/// summary.json without its runs: scenario, plant, dof, timing, integrator, log and manifest.
 nlohmann::json summary_document(const Scenario& scenario);
 
 /// One run's entry of summary.json.
@@ -46,7 +46,7 @@ nlohmann::json metrics_json(const Metrics& metrics);
 nlohmann::json read_summary_file(const std::string& path);
 
 /// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
-/// `<controller>.csv` per run, `scenario.yaml` (a copy of the scenario file, headed by where it
+/// `<controller>.csv.zst` (or `.csv`: the scenario's log_format) per run, `scenario.yaml` (a copy of the scenario file, headed by where it
 /// came from and the --set overrides) and `summary.json`, written last, so a folder with a
 /// summary.json is complete. Every file goes through write_file_atomic.
 class OutputFolder {
@@ -54,7 +54,7 @@ class OutputFolder {
   /// Creates `dir` (throws std::runtime_error when it cannot).
   OutputFolder(std::string dir, const Scenario& scenario);
 
-  /// Writes the run's CSV and adds its entry to the summary; returns that entry, so a caller
+  /// Writes the run's time series (every stride-th sample) and adds its entry to the summary; returns that entry, so a caller
   /// may add to it (e.g. statistics over seeds) before finish().
   nlohmann::json& add(const std::string& controller, const RunResult& result);
 
@@ -68,6 +68,8 @@ class OutputFolder {
   std::string dir_;
   std::string scenario_copy_;
   nlohmann::json summary_;
+  LogSettings log_;
+  long stride_ = 1;  // samples per logged row
 };
 
 }  // namespace robosmc::app

@@ -163,6 +163,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
     run.scenario = file;
     run.out_dir = (dir / stem).string();
     run.quiet = true;
+    run.overrides = options.overrides;
     ScenarioRuns runs;
     run.keep_logs = true;  // max |tau| is read from each run's log
     if (const int rc = run_scenario(registry(), run, out, err, &runs); rc != 0) return rc;

@@ -26,6 +26,7 @@ struct CompareOptions {
   std::string scenario_dir;          ///< empty = the bundled scenarios/compare
   std::vector<std::string> plants;   ///< scenario names to run (empty = all)
   bool report = true;                ///< write report.html (needs gnuplot)
+  std::vector<std::string> overrides;  ///< applied to every scenario (--log's)
 };
 
 /// One cell row of the matrix.

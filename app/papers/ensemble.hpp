@@ -33,6 +33,9 @@ struct ReproduceOptions {
   std::string out_dir;      ///< the paper's folder, e.g. out/reproduce/wang2020
   int jobs = 1;             ///< threads of the ensemble campaign
   std::uint64_t draws = 0;  ///< > 0: replaces the bundled campaign file's draws
+  /// --log's scenario overrides (log_rate=full, log_format=csv): applied to every scenario whose
+  /// runs go to an output folder
+  std::vector<std::string> overrides;
 };
 
 // ---- verdicts: pure functions of per-draw values ---------------------------------------------

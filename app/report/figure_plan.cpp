@@ -1,6 +1,7 @@
 #include "app/report/figure_plan.hpp"
 
 #include "app/output/output_folder.hpp"
+#include "app/output/timeseries.hpp"
 
 #include <unistd.h>
 
@@ -51,34 +52,61 @@ nlohmann::json read_summary(const fs::path& dir) {
   return read_summary_file(summary.string());
 }
 
+const std::vector<std::vector<double>>& Tables::of(const Run& r) {
+  auto it = cache_.find(r.csv.string());
+  if (it != cache_.end()) return it->second;
+  Timeseries ts;
+  try {
+    ts = read_timeseries(r.csv.string());
+  } catch (const std::runtime_error& e) {
+    throw FigureError(e.what());
+  }
+  std::vector<std::vector<double>> columns;  // 1-based
+  columns.reserve(ts.values.size() + 1);
+  columns.emplace_back();
+  for (auto& c : ts.values) columns.push_back(std::move(c));
+  return cache_.emplace(r.csv.string(), std::move(columns)).first->second;
+}
+
+bool is_timeseries_file(const fs::path& p) {
+  const std::string name = p.filename().string();
+  for (const std::string_view end : {".csv", ".csv.zst"})
+    if (name.size() > end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0)
+      return true;
+  return false;
+}
+
+namespace {
+std::string controller_of(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return name.substr(0, name.find(".csv"));
+}
+}  // namespace
+
 std::vector<Run> read_runs(const fs::path& dir, const nlohmann::json& summary) {
   std::vector<Run> runs;
   if (summary.contains("runs")) {
     for (const auto& r : summary["runs"]) {
       const std::string name = r.value("controller", "");
       runs.push_back({name, dir / r.value("timeseries", name + ".csv"), {},
-                      r.value("samples", 0L), r.value("status", "ok") == "ok", r});
+                      r.value("status", "ok") == "ok", r});
     }
   } else {
     for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().extension() == ".csv")
-        runs.push_back({entry.path().stem().string(), entry.path(), {}, 0, true, nullptr});
+      if (entry.is_regular_file() && is_timeseries_file(entry.path()) && entry.path().filename().string()[0] != '.')
+        runs.push_back({controller_of(entry.path()), entry.path(), {}, true, nullptr});
     std::sort(runs.begin(), runs.end(),
               [](const Run& a, const Run& b) { return a.controller < b.controller; });
   }
   for (Run& run : runs) {
-    std::ifstream in(run.csv);
-    std::string header;
-    if (!in || !std::getline(in, header))
-      throw FigureError("cannot read the header of " + run.csv.string());
-    std::stringstream cols(header);
-    std::string c;
-    for (int k = 1; std::getline(cols, c, ','); ++k) run.column[c] = k;
-    if (!run.column.count("t")) throw FigureError(run.csv.string() + " has no t column");
-    if (run.rows <= 0) {
-      std::string line;
-      while (std::getline(in, line)) ++run.rows;
+    std::vector<std::string> header;
+    try {
+      header = read_timeseries_columns(run.csv.string());
+    } catch (const std::runtime_error& e) {
+      throw FigureError(std::string("cannot read the header of ") + e.what());
     }
+    for (std::size_t k = 0; k < header.size(); ++k) run.column[header[k]] = static_cast<int>(k + 1);
+    if (!run.column.count("t")) throw FigureError(run.csv.string() + " has no t column");
   }
   return runs;
 }
@@ -109,6 +137,21 @@ std::vector<Group> read_groups(const nlohmann::json& summary, const std::vector<
 }
 
 bool logs(const Run& r, const std::string& column) { return r.column.count(column) > 0; }
+
+std::vector<double> series_values(const Series& s, Tables& tables) {
+  const auto& table = tables.of(*s.run);
+  const auto column = [&](const std::string& name) -> const std::vector<double>& {
+    return table[static_cast<std::size_t>(s.run->column.at(name))];
+  };
+  if (!s.norm) return column(s.columns.at(0));
+  std::vector<double> v(column("t").size(), 0.0);
+  for (const auto& c : s.columns) {
+    const auto& x = column(c);
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] += x[k] * x[k];
+  }
+  for (double& x : v) x = std::sqrt(x);
+  return v;
+}
 
 std::string colour(std::size_t k) {
   static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
@@ -146,16 +189,11 @@ Range data_range(const Panel& panel, Tables& tables, bool finite_runs_only) {
   std::vector<double> positive;
   for (const Series& s : panel.series) {
     if (finite_runs_only && !s.run->ok) continue;
-    const auto& table = tables.of(*s.run);
-    const auto& t = table[static_cast<std::size_t>(s.run->column.at("t"))];
+    const auto& t = tables.of(*s.run)[static_cast<std::size_t>(s.run->column.at("t"))];
+    const std::vector<double> values = series_values(s, tables);
     for (std::size_t k = 0; k < t.size(); ++k) {
       if (panel.x_end > panel.x_begin && (t[k] < panel.x_begin || t[k] > panel.x_end)) continue;
-      double v = 0.0;
-      for (const auto& c : s.columns) {
-        const double x = table[static_cast<std::size_t>(s.run->column.at(c))][k];
-        v += s.columns.size() == 1 ? x : x * x;
-      }
-      v = s.columns.size() == 1 ? v : std::sqrt(v);
+      const double v = values[k];
       if (!panel.log_y) range.add(v);
       else if (v > 0.0 && std::isfinite(v)) positive.push_back(v);
     }
@@ -274,8 +312,7 @@ std::vector<Plan> group_plans(const Group& g, Tables* tables) {
       for (int i = 1; i <= n; ++i)
         if (logs(*g.runs[k], "e_" + std::to_string(i))) cols.push_back("e_" + std::to_string(i));
       if (cols.empty()) continue;
-      if (cols.size() == 1) cols.push_back(cols[0]);  // sqrt(2 e²) would be wrong: use |e|
-      panel.series.push_back({g.runs[k], cols, legend_title(*g.runs[k]), k});
+      panel.series.push_back({g.runs[k], cols, legend_title(*g.runs[k]), k, true});
     }
     p.panels.push_back(std::move(panel));
     p.panel_height = 360;

@@ -23,9 +23,8 @@ namespace fs = std::filesystem;
 
 struct Run {
   std::string controller;
-  fs::path csv;
-  std::map<std::string, int> column;  // name -> 1-based gnuplot column
-  long rows = 0;
+  fs::path csv;                       // its time series (.csv.zst or .csv)
+  std::map<std::string, int> column;  // name -> 1-based column
   bool ok = true;        // status "ok": the run stayed finite and bounded
   nlohmann::json entry;  // its summary.json entry (metrics, over_seeds, paper), or null
 };
@@ -46,38 +45,26 @@ struct Range {
   }
 };
 
-// the numbers of a CSV, read only when a y range must be computed (cached per file)
+// the numbers of a run's time series, read once per file: columns 1-based, as Run::column
 class Tables {
  public:
-  const std::vector<std::vector<double>>& of(const Run& r) {
-    auto it = cache_.find(r.csv.string());
-    if (it != cache_.end()) return it->second;
-    std::vector<std::vector<double>> columns(r.column.size() + 1);  // 1-based
-    std::ifstream in(r.csv);
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      const char* p = line.c_str();
-      for (std::size_t k = 1; k < columns.size(); ++k) {
-        char* end = nullptr;
-        columns[k].push_back(std::strtod(p, &end));
-        p = *end == ',' ? end + 1 : end;
-      }
-    }
-    return cache_.emplace(r.csv.string(), std::move(columns)).first->second;
-  }
+  const std::vector<std::vector<double>>& of(const Run& r);
 
  private:
   std::map<std::string, std::vector<std::vector<double>>> cache_;
 };
 
-// one line of a panel: a column, or the norm of several columns
+// one line of a panel: a column, or the norm of columns
 struct Series {
   const Run* run;
-  std::vector<std::string> columns;  // one = that column; several = sqrt of their sum of squares
+  std::vector<std::string> columns;  // one = that column, unless norm
   std::string title;
   std::size_t style;
+  bool norm = false;  // sqrt of the columns' sum of squares (|x| of a single one)
 };
+
+/// The line's value at each row of its run's time series.
+std::vector<double> series_values(const Series& s, Tables& tables);
 
 // one panel of a multiplot
 struct Panel {
@@ -114,7 +101,10 @@ std::string colour(std::size_t k);
 
 /// The folder's summary.json (throws FigureError when missing or unreadable).
 nlohmann::json read_summary(const fs::path& dir);
-/// Its runs: one per summary entry, with the CSV's column numbers.
+/// Whether `file` is a time series by its name: <name>.csv or <name>.csv.zst.
+bool is_timeseries_file(const fs::path& file);
+/// Its runs: one per summary entry (or per time series file when there is no summary), with
+/// their columns' numbers.
 std::vector<Run> read_runs(const fs::path& dir, const nlohmann::json& summary);
 /// The groups summary.json names (default: one group of every run).
 std::vector<Group> read_groups(const nlohmann::json& summary, const std::vector<Run>& runs);

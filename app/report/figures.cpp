@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,9 @@
 #include <optional>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
+#include "app/report/decimate.hpp"
 #include "app/report/figure_plan.hpp"
 
 namespace robosmc::app {
@@ -29,27 +32,6 @@ std::string line_style(std::size_t k) {
   return "lc rgb '" + std::string(colours[k % 8]) + "' dt " + std::to_string(k / 8 % 4 + 1);
 }
 
-// `share`: the part of the run the panel shows (a zoom window draws its points at full density)
-std::string clause(const Series& s, long max_points, double share) {
-  const Run& r = *s.run;
-  const long shown = static_cast<long>(std::ceil(static_cast<double>(r.rows) * share));
-  const long every = std::max(1L, (shown + max_points - 1) / max_points);
-  std::ostringstream os;
-  os << gp_quote(r.csv.string()) << " skip 1 every " << every << " using " << r.column.at("t")
-     << ':';
-  if (s.columns.size() == 1) {
-    os << r.column.at(s.columns[0]);
-  } else {
-    os << "(sqrt(";
-    for (std::size_t k = 0; k < s.columns.size(); ++k)
-      os << (k ? "+" : "") << "column(" << r.column.at(s.columns[k]) << ")**2";
-    os << "))";
-  }
-  os << " with lines " << line_style(s.style) << " lw 1.5 title " << gp_quote(s.title)
-     << " noenhanced";
-  return os.str();
-}
-
 constexpr int kWidth = 1100;       // [px]
 constexpr int kTitleLine = 22;     // [px] per title line
 constexpr int kBottom = 60;        // [px] below the last panel: its tick labels and t [s]
@@ -61,13 +43,78 @@ int height_of(const Plan& p) {
          p.panel_height * static_cast<int>(p.panels.size());
 }
 
-std::string multiplot(const Plan& p, const std::string& scenario, double duration,
-                      long max_points) {
+// The lines' points go into datablocks ($line<N>, appended to `data`), each reduced to the
+// smallest and largest value per pixel column of its panel, then to what differs from a straight
+// line by half a pixel or more (decimate.hpp)
+class LineData {
+ public:
+  LineData(Tables& tables, long max_points) : tables_(tables), max_points_(max_points) {}
+
+  // the plot clauses of the panel's lines, drawn `columns` by `rows` pixels (at least)
+  std::string clauses(const Panel& panel, int columns, int rows) {
+    const auto [t_begin, t_end] = time_range(panel);
+    const int buckets = static_cast<int>(std::max(1L, std::min<long>(columns, max_points_ / 2)));
+    std::vector<std::vector<Point>> lines;
+    Range y = panel.y;
+    const bool fixed = !y.empty();
+    for (const Series& s : panel.series) {
+      const auto& t = tables_.of(*s.run)[static_cast<std::size_t>(s.run->column.at("t"))];
+      lines.push_back(min_max_decimate(t, series_values(s, tables_), t_begin, t_end, buckets));
+      if (panel.log_y)  // on a log axis only the positive values are drawn, as log10
+        std::erase_if(lines.back(), [](const Point& p) { return !(p.v > 0.0); });
+      for (Point& p : lines.back()) {
+        if (panel.log_y) p.v = std::log10(p.v);
+        if (!fixed) y.add(p.v);
+      }
+    }
+    if (fixed && panel.log_y) y = {std::log10(y.lo), std::log10(y.hi)};
+    const double t_scale = t_end > t_begin ? columns / (t_end - t_begin) : 0.0;
+    const double v_scale = y.hi > y.lo ? rows / (y.hi - y.lo) : 0.0;
+    std::string plot;
+    char buffer[64];
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const std::string name = "$line" + std::to_string(blocks_++);
+      data_ += name + " << EOD\n";
+      for (const Point& p : simplify(lines[k], t_scale, v_scale, t_scale > 0.0 && v_scale > 0.0 ? 0.5 : 0.0)) {
+        const double v = panel.log_y ? std::pow(10.0, p.v) : p.v;
+        const int n = std::snprintf(buffer, sizeof buffer, "%.9g,%.9g\n", p.t, v);
+        data_.append(buffer, static_cast<std::size_t>(n));
+      }
+      data_ += "EOD\n";
+      const Series& s = panel.series[k];
+      plot += (k ? ", \\\n     " : "") + name + " using 1:2 with lines " + line_style(s.style) +
+              " lw 1.5 title " + gp_quote(s.title) + " noenhanced";
+    }
+    return plot;
+  }
+  // the datablocks written so far, then empty
+  std::string take() { return std::exchange(data_, {}); }
+
+ private:
+  // the time range of a panel's lines (the zoom window when it has one)
+  std::pair<double, double> time_range(const Panel& panel) {
+    if (panel.x_end > panel.x_begin) return {panel.x_begin, panel.x_end};
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Series& s : panel.series) {
+      const auto& t = tables_.of(*s.run)[static_cast<std::size_t>(s.run->column.at("t"))];
+      if (!t.empty()) lo = std::min(lo, t.front()), hi = std::max(hi, t.back());
+    }
+    return {lo, hi};
+  }
+
+  Tables& tables_;
+  long max_points_;
+  long blocks_ = 0;
+  std::string data_;
+};
+
+std::string multiplot(const Plan& p, const std::string& scenario, LineData& lines) {
   const double height = height_of(p);
   std::size_t longest = 0;
   for (const auto& t : p.legend) longest = std::max(longest, t.size());
   // room on the right for the key: about 9 px per character, the sample line and the box
   const double right = 1.0 - (static_cast<double>(longest) * 9.5 + 125.0) / kWidth;
+  const int plot_columns = static_cast<int>(std::ceil((right - 0.1) * kWidth));
   const double top = 1.0 - (20.0 + kTitleLine * title_lines(p)) / height;
   std::string title = gp_dquote(scenario + " — " + p.heading);
   for (const std::string* line : {&p.subtitle, &p.note})
@@ -106,14 +153,7 @@ std::string multiplot(const Plan& p, const std::string& scenario, double duratio
          << "unset label 1\n";
       continue;
     }
-    os << "plot ";
-    for (std::size_t k = 0; k < panel.series.size(); ++k)
-      os << (k ? ", \\\n     " : "")
-         << clause(panel.series[k], max_points,
-                   panel.x_end > panel.x_begin && duration > 0.0
-                       ? std::min(1.0, (panel.x_end - panel.x_begin) / duration)
-                       : 1.0);
-    os << '\n';
+    os << "plot " << lines.clauses(panel, plot_columns, p.panel_height) << '\n';
   }
   os << "unset multiplot\n";
   return os.str();
@@ -166,10 +206,10 @@ Script build_script(const fs::path& dir, const FigureOptions& options, const std
   Script script;
   std::ostringstream os;
   os << "set encoding utf8\nset datafile separator comma\n";
+  LineData lines(tables, options.max_points);
   for (const auto& p : plans) {
-    const std::string body =
-        multiplot(p, scenario, summary.value("duration", 0.0), options.max_points);
-    os << p.datablocks;
+    const std::string body = multiplot(p, scenario, lines);
+    os << p.datablocks << lines.take();
     for (const auto& [file, terminal] :
          {std::pair{p.figure.png, "pngcairo enhanced font 'sans,11' size "},
           std::pair{p.figure.svg, "svg enhanced font 'sans,11' size "}}) {
@@ -197,7 +237,7 @@ namespace {
 bool figures_current(const fs::path& dir, const std::vector<Figure>& figures) {
   fs::file_time_type data = fs::last_write_time(dir / "summary.json");
   for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".csv") data = std::max(data, entry.last_write_time());
+    if (is_timeseries_file(entry.path())) data = std::max(data, entry.last_write_time());
   for (const auto& f : figures)
     for (const auto& file : {dir / f.png, dir / f.svg})
       if (!fs::exists(file) || fs::last_write_time(file) < data) return false;

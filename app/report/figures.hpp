@@ -15,8 +15,10 @@
 /// When some runs of a group diverged, every y axis is fitted to the runs that stayed finite and
 /// the figure says which are off scale. Once per controller that logs an estimate <x>_hat_i
 /// beside its truth <x>_i (x = psi, qdot, qddot, sdot): `fig_estimate_<controller>`.
-/// Each line plots every k-th sample, k chosen so a line has at most `max_points` points.
-/// gnuplot runs on a generated script file; no Python.
+/// Each line is drawn from its smallest and largest value per pixel column (decimate.hpp), so a
+/// chattering envelope and a single spike stay visible; the points are in the script (gnuplot
+/// datablocks), read from the `.csv.zst` or `.csv` time series by robosmc. gnuplot runs on the
+/// generated script file; no Python.
 
 #include <stdexcept>
 #include <string>
@@ -32,7 +34,7 @@ class FigureError : public std::runtime_error {
 
 struct FigureOptions {
   std::string gnuplot = "gnuplot";  ///< the program (looked up on PATH)
-  long max_points = 5000;           ///< points per line at most [-], >= 2
+  long max_points = 5000;           ///< points per line at most [-] (2 per column), >= 2
   bool keep_current = false;        ///< keep the figures when none is older than its data
 };
 

@@ -39,24 +39,22 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16 |
-                       static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    for (int k = 18; k >= 0; k -= 6) out += table[(v >> k) & 63];
-  }
-  if (i < bytes.size()) {
-    unsigned v = static_cast<unsigned>(static_cast<unsigned char>(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned>(static_cast<unsigned char>(bytes[i + 1])) << 8;
-    out += table[(v >> 18) & 63];
-    out += table[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
-    out += '=';
+// an SVG file as a data: URI in a double-quoted attribute: percent-encoded only where the URI,
+// the attribute or HTML's character references would read it otherwise (about 3 % longer,
+// where base64 is 33 %); the URL parser drops raw tabs and newlines, so those are encoded too
+std::string svg_data_uri(const std::string& svg) {
+  std::string out = "data:image/svg+xml;charset=utf-8,";
+  out.reserve(out.size() + svg.size() + svg.size() / 16);
+  static const char* hex = "0123456789ABCDEF";
+  for (const char c : svg) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '%' || c == '#' || c == '"' || c == '&' || c == '\n' || c == '\r' || c == '\t') {
+      out += '%';
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
   }
   return out;
 }
@@ -338,10 +336,14 @@ void folder_section(const std::string& dir, const std::string& folder, std::ostr
        << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
   os << "<h3>Figures</h3>\n";
   for (const auto& f : figures) {
-    os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
-       << base64(read_bytes(fs::path(folder) / f.png)) << "\"><figcaption>" << escape(f.title)
-       << " (<code>" << escape(f.png) << "</code>, <code>" << escape(f.svg)
-       << "</code>)</figcaption></figure>\n";
+    // the SVG in the page (its lines are decimated per pixel column: figures.hpp), the PNG and
+    // the SVG as files beside it
+    const std::string at = fs::relative(fs::path(folder), dir).string() + "/";
+    os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\""
+       << svg_data_uri(read_bytes(fs::path(folder) / f.svg)) << "\"><figcaption>" << escape(f.title)
+       << " (<a href=\"" << escape(at + f.png) << "\"><code>" << escape(f.png)
+       << "</code></a>, <a href=\"" << escape(at + f.svg) << "\"><code>" << escape(f.svg)
+       << "</code></a>)</figcaption></figure>\n";
   }
   os << "</section>\n";
 }

@@ -193,6 +193,25 @@ std::vector<FigureGroup> figure_groups(const YamlNode& root, const std::set<std:
   return groups;
 }
 
+LogSettings log_settings(const YamlNode& root) {
+  LogSettings log;
+  if (root.has("log_rate")) {
+    const YAML::Node& node = root.raw()["log_rate"];
+    if (node.IsScalar() && node.Scalar() == "full") {
+      log.rate = INFINITY;
+      root.accept("log_rate");
+    } else {
+      log.rate = root.number("log_rate");
+      if (!(log.rate > 0.0) || !std::isfinite(log.rate))
+        root.fail("log_rate", "expected a rate in Hz > 0, or full (every sample), got " +
+                                  format_number(log.rate));
+    }
+  }
+  log.format = root.enumeration("log_format", log.format,
+                                {{"csv.zst", LogFormat::csv_zst}, {"csv", LogFormat::csv}});
+  return log;
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -372,6 +391,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
       throw ScenarioError(path + ": --controller " + wanted + ": no controller of that name");
 
   sc.figures = figure_groups(root, names, sim.duration);
+  sc.log = log_settings(root);
   root.reject_unknown_keys();
   if (auto err = sc.simulator.configure(sim, std::move(plant), std::move(trajectory), x0))
     root.fail(*err);

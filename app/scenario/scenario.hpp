@@ -31,6 +31,18 @@ struct FigureGroup {
   double zoom_end = 0.0;    ///< [s] the end is cut to the duration, a window past it dropped
 };
 
+/// How an output folder stores a run's time series (app/output/timeseries.hpp).
+enum class LogFormat { csv_zst, csv };
+
+/// What a scenario logs to its output folder: keys `log_rate` (a number of Hz, or `full` for
+/// every sample) and `log_format` (`csv.zst` or `csv`). The metrics use every sample whatever
+/// is logged; so do the reproductions' own analyses.
+struct LogSettings {
+  static constexpr double kDefaultRate = 2000.0;  ///< [Hz]
+  double rate = kDefaultRate;  ///< rows per simulated second at most [Hz]; +inf = every sample
+  LogFormat format = LogFormat::csv_zst;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -45,6 +57,7 @@ struct Scenario {
   Simulator simulator;
   std::vector<NamedController> controllers;
   std::vector<FigureGroup> figures;  ///< empty = one figure set of every controller
+  LogSettings log;
 };
 
 struct LoadOptions {

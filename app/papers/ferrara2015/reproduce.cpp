@@ -112,11 +112,14 @@ const std::vector<std::pair<std::string, double>> kTable3 = {
 
 /// Runs every controller of `file` over `seeds` seeds with `overrides`; keyed by controller name.
 /// With `out_dir`, writes the first seed's runs there as an output folder (summary.json, CSVs,
-/// scenario.yaml), each run's entry carrying ‖e‖_RMS over all seeds and Table III's value.
+/// scenario.yaml, with `log_overrides`, --log's, applied), each run's entry carrying ‖e‖_RMS over
+/// all seeds and Table III's value.
 std::map<std::string, Stats> run_all(const std::string& file, int seeds,
                                      std::vector<std::string> overrides,
                                      const std::vector<std::string>& only = {},
-                                     const std::string& out_dir = "") {
+                                     const std::string& out_dir = "",
+                                     const std::vector<std::string>& log_overrides = {}) {
+  if (!out_dir.empty()) overrides.insert(overrides.end(), log_overrides.begin(), log_overrides.end());
   std::map<std::string, Stats> stats;
   std::optional<OutputFolder> folder;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -304,7 +307,7 @@ int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, st
       // comau_table1_held_noise.yaml -> <out_dir>/table1_held_noise/
       const std::string folder = out_dir + "/" + file.substr(6, file.size() - 6 - 5);
       const auto start = std::chrono::steady_clock::now();
-      const auto stats = run_all(file, kSeeds, {}, {}, folder);
+      const auto stats = run_all(file, kSeeds, {}, {}, folder, options.overrides);
       if (file == "comau_table2_held_noise.yaml")  // the ensemble's scenario: one draw's time
         seconds_per_draw =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /

@@ -80,12 +80,16 @@ Row evaluate(const std::string& name, const RunResult& res) {
 }
 
 /// Runs a scenario file; with `out_dir`, also writes its summary.json and CSVs there (as
-/// `robosmc run` does), so `robosmc report` can draw the experiment.
+/// `robosmc run` does), so `robosmc report` can draw the experiment, with `log_overrides` (--log's)
+/// applied too.
 std::vector<Row> run_file(const std::string& file, const std::vector<std::string>& overrides,
                           const std::vector<std::string>& controllers = {},
-                          const std::string& out_dir = "") {
+                          const std::string& out_dir = "",
+                          const std::vector<std::string>& log_overrides = {}) {
   LoadOptions options;
   options.overrides = overrides;
+  if (!out_dir.empty())
+    options.overrides.insert(options.overrides.end(), log_overrides.begin(), log_overrides.end());
   options.controllers = controllers;
   Scenario sc = load_scenario(file, registry(), options);
   std::optional<OutputFolder> folder;
@@ -257,7 +261,7 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     for (int i = 0; i < 2; ++i) {
       const std::string name = "experiment" + std::to_string(i + 1);
       exp[i] = run_file(dir + name + ".yaml", {}, {},
-                        (std::filesystem::path(out_dir) / name).string());
+                        (std::filesystem::path(out_dir) / name).string(), options.overrides);
       out << "## Experiment " << i + 1
           << (i == 0 ? ": D = −2(q − q(0)) − 2q̇\n\n" : ": experiment 1 + 5 sign(q̇)\n\n");
       print_rows(out, exp[i]);
@@ -270,7 +274,8 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     for (int s = 1; s <= seeds; ++s)  // the first seed's run is also written out
       noisy.push_back(run_file(dir + "experiment3.yaml", {"seed=" + std::to_string(s)}, {},
                                s == 1 ? (std::filesystem::path(out_dir) / "experiment3").string()
-                                      : std::string()));
+                                      : std::string(),
+                               options.overrides));
     seconds_per_draw =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / seeds;
     out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/output/output_folder.hpp"
+#include "app/output/timeseries.hpp"
 #include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/papers/wang2020/wang2020.hpp"
@@ -77,11 +78,11 @@ struct Identification {
   std::string status;
 };
 
-int identify(const std::string& scenario, const std::string& out_dir, std::ostream& err,
-             Identification& id) {
+int identify(const std::string& scenario, const std::string& out_dir,
+             const std::vector<std::string>& overrides, std::ostream& err, Identification& id) {
   Scenario sc;
   try {
-    sc = load_scenario(scenario, registry());
+    sc = load_scenario(scenario, registry(), {overrides, {}});
   } catch (const ScenarioError& e) {
     err << e.what() << '\n';
     return kExitBadInput;
@@ -95,7 +96,9 @@ int identify(const std::string& scenario, const std::string& out_dir, std::ostre
     return kExitFailure;
   }
   std::filesystem::create_directories(out_dir);
-  write_file_atomic(out_dir + "/excitation.csv", to_csv(r.log));
+  write_timeseries_file(
+      out_dir + "/" + timeseries_file_name("excitation", sc.log.format), r.log,
+      log_stride(sc.simulator.params().sample_time, sc.log.rate), sc.log.format);
   const Eigen::Index n = sc.dof;
   const double h = sc.simulator.params().sample_time;
   const auto k0 = static_cast<Eigen::Index>(std::lround(kSkip / h));
@@ -175,9 +178,10 @@ void identification_section(const Identification& id, std::ostream& out) {
 }  // namespace
 
 int reproduce_wang2020_identification(const std::string& scenario, const std::string& out_dir,
-                                      std::ostream& out, std::ostream& err) {
+                                      const std::vector<std::string>& overrides, std::ostream& out,
+                                      std::ostream& err) {
   Identification id;
-  if (int st = identify(scenario, out_dir, err, id)) return st;
+  if (int st = identify(scenario, out_dir, overrides, err, id)) return st;
   identification_section(id, out);
   return kExitOk;
 }

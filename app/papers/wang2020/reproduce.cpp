@@ -84,10 +84,12 @@ void annotate_table2(nlohmann::json& summary) {
   }
 }
 
-int run(const std::string& scenario, const std::string& out_dir, std::ostream& err,
-        ScenarioRuns& runs, std::function<void(nlohmann::json&)> annotate = {}) {
+int run(const std::string& scenario, const std::string& out_dir,
+        const std::vector<std::string>& overrides, std::ostream& err, ScenarioRuns& runs,
+        std::function<void(nlohmann::json&)> annotate = {}) {
   RunOptions o;
   o.scenario = scenario;
+  o.overrides = overrides;
   o.out_dir = out_dir;
   o.quiet = true;
   o.annotate = std::move(annotate);
@@ -464,14 +466,16 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
   const std::string dir = bundled_path("scenarios/wang2020");
   ScenarioRuns siso, arm;
   if (int st = reproduce_wang2020_identification(dir + "/panda_identification.yaml",
-                                                 out_dir + "/panda_identification", out, err))
+                                                 out_dir + "/panda_identification",
+                                                 options.overrides, out, err))
     return st;
   out << '\n';
-  if (int st = run(dir + "/siso_axis.yaml", out_dir + "/siso_axis", err, siso)) return st;
+  if (int st = run(dir + "/siso_axis.yaml", out_dir + "/siso_axis", options.overrides, err, siso)) return st;
   siso_section(siso, out);
   out << '\n';
   const auto start = std::chrono::steady_clock::now();
-  if (int st = run(dir + "/panda_7dof.yaml", out_dir + "/panda_7dof", err, arm, annotate_table2))
+  if (int st = run(dir + "/panda_7dof.yaml", out_dir + "/panda_7dof", options.overrides, err, arm,
+                   annotate_table2))
     return st;
   const double arm_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

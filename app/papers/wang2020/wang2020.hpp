@@ -28,8 +28,10 @@ int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::os
                       nlohmann::json* record = nullptr);
 
 /// Its section (0), the identified diagonal model (identification.cpp): runs `scenario`, writes
-/// the excitation log to `out_dir`, prints the section; returns an exit status.
+/// the excitation log to `out_dir` (with `overrides`, e.g. --log's), prints the section; returns an
+/// exit status.
 int reproduce_wang2020_identification(const std::string& scenario, const std::string& out_dir,
-                                      std::ostream& out, std::ostream& err);
+                                      const std::vector<std::string>& overrides, std::ostream& out,
+                                      std::ostream& err);
 
 }  // namespace robosmc::app

@@ -114,8 +114,8 @@ TEST_F(Campaigns, OnlyReRunsOneRunIntoAFullFolderAndMatchesItsRecord) {
             std::string::npos)
       << out_.str();
   const fs::path folder = dir / "out" / "runs" / "5";
-  EXPECT_TRUE(fs::exists(folder / "pd.csv"));
-  EXPECT_TRUE(fs::exists(folder / "ct.csv"));
+  EXPECT_TRUE(fs::exists(folder / "pd.csv.zst"));
+  EXPECT_TRUE(fs::exists(folder / "ct.csv.zst"));
   const auto s = nlohmann::json::parse(test::read_file(folder / "summary.json"));
   EXPECT_EQ(s["campaign"]["run"], 5);
   // the folder's scenario.yaml is the run's edited scenario: its seed is the run's

@@ -216,7 +216,7 @@ TEST_F(BadInput, AnOutFolderRobosmcMayNotReplace) {
 
 TEST_F(BadInput, AnEarlierOutputIsReplacedWhole) {
   ASSERT_EQ(run(base_), kExitOk) << err_;
-  EXPECT_TRUE(fs::exists(dir_ / "out" / "pd_gravity.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "pd_gravity.csv.zst"));
   RunOptions o;
   o.scenario = (dir_ / "s.yaml").string();
   o.out_dir = (dir_ / "out").string();
@@ -228,8 +228,8 @@ TEST_F(BadInput, AnEarlierOutputIsReplacedWhole) {
   for (const auto& e : fs::directory_iterator(dir_ / "out"))
     files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{".robosmc", "pd.csv", "scenario.yaml",
-                                             "summary.json"}));  // no stale pd_gravity.csv
+  EXPECT_EQ(files, (std::vector<std::string>{".robosmc", "pd.csv.zst", "scenario.yaml",
+                                             "summary.json"}));  // no stale pd_gravity.csv.zst
 }
 
 // ---- half-written output ---------------------------------------------------------------------

@@ -9,6 +9,7 @@
 
 #include "app/cli/commands.hpp"
 #include "app/output/run_scenario.hpp"
+#include "app/output/timeseries.hpp"
 #include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
@@ -109,13 +110,13 @@ TEST_F(RunCommand, WritesTheSummaryAndOneCsvPerRun) {
     EXPECT_TRUE(mt["rms_norm"].is_number());
     EXPECT_TRUE(mt["control_energy"].is_number());
     EXPECT_EQ(mt["mae_task"].size(), 3u);
-    std::ifstream csv(dir_ / "out" / r["timeseries"].get<std::string>());
-    std::string header;
-    std::getline(csv, header);
-    EXPECT_EQ(header.rfind("t,q_1,qd_1,e_1,tau_1,q_2,qd_2,e_2,tau_2", 0), 0u) << header;
-    long rows = 0;
-    for (std::string line; std::getline(csv, line);) ++rows;
-    EXPECT_EQ(rows, 1200);
+    EXPECT_EQ(r["timeseries"], r["controller"].get<std::string>() + ".csv.zst");
+    const Timeseries ts =
+        read_timeseries((dir_ / "out" / r["timeseries"].get<std::string>()).string());
+    const std::vector<std::string> first(ts.columns.begin(), ts.columns.begin() + 9);
+    EXPECT_EQ(first, (std::vector<std::string>{"t", "q_1", "qd_1", "e_1", "tau_1", "q_2", "qd_2",
+                                               "e_2", "tau_2"}));
+    EXPECT_EQ(ts.rows(), 1200u);  // 1 kHz: every sample is within the default 2 kHz
   }
   // computed torque on the exact model tracks far better than PD
   EXPECT_LT(s["runs"][1]["metrics"]["rms_norm"].get<double>(),
@@ -129,11 +130,10 @@ TEST_F(RunCommand, WritesTheSummaryAndOneCsvPerRun) {
 TEST_F(RunCommand, SameSeedSameRun) {
   const std::string noisy = edit("seed: 3", "seed: 3\nsensors:\n  position_noise_std: 0.001");
   ASSERT_EQ(run(noisy), kExitOk) << err_;
-  std::ifstream a(dir_ / "out" / "pd.csv");
-  const std::string first((std::istreambuf_iterator<char>(a)), {});
+  const std::string first = test::read_file(dir_ / "out" / "pd.csv.zst");
   ASSERT_EQ(run(noisy), kExitOk);
-  std::ifstream b(dir_ / "out" / "pd.csv");
-  const std::string second((std::istreambuf_iterator<char>(b)), {});
+  const std::string second = test::read_file(dir_ / "out" / "pd.csv.zst");
+  EXPECT_GT(first.size(), 1000u);  // a time series, not an empty or missing file
   EXPECT_EQ(first, second);
 }
 
@@ -164,6 +164,63 @@ TEST_F(RunCommand, OverridesAndControllerSelection) {
   o.controllers = {"nope"};
   EXPECT_EQ(run_scenario(registry(), o, out, err), kExitBadInput);
   EXPECT_NE(err.str().find("--controller nope"), std::string::npos);
+}
+
+// log_rate thins the time series only: the metrics are the full-rate run's, bit for bit
+TEST_F(RunCommand, TheLogRateThinsTheTimeSeriesNotTheMetrics) {
+  ASSERT_EQ(run(kGood, {"log_rate=full"}), kExitOk) << err_;
+  const auto full = nlohmann::json::parse(test::read_file(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(full["log"], nlohmann::json({{"rate", 1000.0}, {"stride", 1}, {"format", "csv.zst"}}));
+  const Timeseries every = read_timeseries((dir_ / "out" / "pd.csv.zst").string());
+  ASSERT_EQ(every.rows(), 1200u);
+
+  ASSERT_EQ(run(kGood, {"log_rate=300", "log_format=csv"}), kExitOk) << err_;
+  const auto thin = nlohmann::json::parse(test::read_file(dir_ / "out" / "summary.json"));
+  // 300 Hz of 1 kHz: every 4th sample (250 Hz), the highest rate not above 300 Hz
+  EXPECT_EQ(thin["log"], nlohmann::json({{"rate", 250.0}, {"stride", 4}, {"format", "csv"}}));
+  EXPECT_EQ(thin["runs"][0]["timeseries"], "pd.csv");
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "pd.csv.zst"));  // the folder is replaced whole
+  EXPECT_EQ(thin["runs"][0]["samples"], 1200);
+  for (std::size_t r = 0; r < 2; ++r)
+    EXPECT_EQ(thin["runs"][r]["metrics"], full["runs"][r]["metrics"]) << r;
+  const Timeseries rows = read_timeseries((dir_ / "out" / "pd.csv").string());
+  ASSERT_EQ(rows.rows(), 301u);  // samples 0, 4, …, 1196 and the last, 1199
+  for (std::size_t j = 0; j < rows.columns.size(); ++j) {
+    for (std::size_t k = 0; k < 300; ++k)
+      ASSERT_EQ(rows.values[j][k], every.values[j][4 * k]) << k << " " << rows.columns[j];
+    EXPECT_EQ(rows.values[j][300], every.values[j][1199]) << rows.columns[j];
+  }
+}
+
+// `robosmc run … --log full --log csv` wins over the scenario's own log_rate and log_format
+TEST_F(RunCommand, TheLogOptionOverridesTheScenario) {
+  const std::string file = write(edit("seed: 3", "seed: 3\nlog_rate: 10\nlog_format: csv.zst"));
+  CLI::App cli;
+  int exit_code = -1;
+  add_run_command(cli, exit_code);
+  const std::string out = (dir_ / "out").string();
+  const std::vector<std::string> args = {"robosmc", "run", file, "--log", "full",
+                                         "--log", "csv", "--out", out};
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  testing::internal::CaptureStdout();
+  cli.parse(static_cast<int>(argv.size()), argv.data());
+  testing::internal::GetCapturedStdout();
+  ASSERT_EQ(exit_code, kExitOk);
+  const auto s = nlohmann::json::parse(test::read_file(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(s["log"], nlohmann::json({{"rate", 1000.0}, {"stride", 1}, {"format", "csv"}}));
+  EXPECT_EQ(s["manifest"]["overrides"],
+            nlohmann::json({"log_rate=full", "log_format=csv"}));  // recorded as --set's are
+  EXPECT_EQ(read_timeseries((dir_ / "out" / "pd.csv").string()).rows(), 1200u);
+}
+
+TEST_F(RunCommand, BadLogRateOrFormat) {
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: 0"),
+             {"scenario.yaml", "log_rate", "expected a rate in Hz > 0, or full (every sample), got 0"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: -5"), {"log_rate", "got -5"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: .inf"), {"log_rate", "got inf"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: fast"), {"log_rate"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_format: parquet"), {"log_format", "parquet", "csv.zst", "csv"});
 }
 
 TEST_F(RunCommand, BadOverride) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/output/run_scenario.hpp"
+#include "app/output/timeseries.hpp"
 #include "app/papers/registry.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/scenario.hpp"
@@ -98,7 +99,8 @@ TEST_F(Figures, GroupsNameTheirFilesAndOnlyAZoomedGroupGetsTheMagnifiedView) {
   // the group's order is the drawing order; the zoom fixes the x range
   const std::string script = figure_script((dir_ / "run").string());
   EXPECT_NE(script.find("set xrange [0.8:1.2]"), std::string::npos);
-  EXPECT_LT(script.find("pd_soft.csv"), script.find("/pd.csv' skip", script.find("fig_both")));
+  const auto both = script.find("fig_both");
+  EXPECT_LT(script.find("title 'pd_soft'", both), script.find("title 'pd'", both));
 }
 
 TEST_F(Figures, AZoomWindowIsCutToTheRunsDuration) {
@@ -135,21 +137,13 @@ TEST_F(Figures, BadGroupsAreRejectedWithTheKeyAndTheReason) {
   }
 }
 
-// the CSV's columns by name, rows from t > t_from
-std::map<std::string, std::vector<double>> columns_after(const fs::path& csv, double t_from) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
+// a time series' columns by name, rows from t > t_from
+std::map<std::string, std::vector<double>> columns_after(const fs::path& file, double t_from) {
+  const Timeseries ts = read_timeseries(file.string());
   std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> v;
-    for (std::string c; std::getline(row, c, ',');) v.push_back(std::stod(c));
-    if (v[0] <= t_from) continue;
-    for (std::size_t k = 0; k < names.size(); ++k) out[names[k]].push_back(v[k]);
+  for (std::size_t k = 0; k < ts.rows(); ++k) {
+    if (ts.values[0][k] <= t_from) continue;
+    for (std::size_t j = 0; j < ts.columns.size(); ++j) out[ts.columns[j]].push_back(ts.values[j][k]);
   }
   return out;
 }
@@ -179,7 +173,7 @@ TEST_F(Figures, AxesAreFittedToTheRunsThatStayedFinite) {
   double pd_max = 0.0;
   for (const auto& v : summary["runs"][0]["metrics"]["max_abs"]) pd_max = std::max(pd_max, v.get<double>());
   // the falling arm's error per joint up to its divergence (its metrics are null)
-  const auto zero = columns_after(dir_ / "run" / "zero.csv", -1.0);
+  const auto zero = columns_after(dir_ / "run" / "zero.csv.zst", -1.0);
 
   const std::string script = figure_script((dir_ / "run").string());
   EXPECT_NE(script.find("off scale: zero"), std::string::npos);
@@ -232,7 +226,7 @@ TEST_F(Figures, AReportKeepsFiguresNewerThanTheirDataAndRedrawsStaleOnes) {
   // pretend the figure is an hour old but still newer than its data: kept
   const auto hour = std::chrono::hours(1);
   for (const auto& e : fs::directory_iterator(run_dir))
-    fs::last_write_time(e.path(), drawn - (e.path().extension() == ".csv" ||
+    fs::last_write_time(e.path(), drawn - (e.path().extension() == ".zst" ||
                                                    e.path().filename() == "summary.json"
                                                ? 2 * hour
                                                : hour));
@@ -240,7 +234,7 @@ TEST_F(Figures, AReportKeepsFiguresNewerThanTheirDataAndRedrawsStaleOnes) {
   EXPECT_EQ(write_figures(run_dir.string(), keep).size(), 5u);
   EXPECT_EQ(fs::last_write_time(run_dir / "fig_error.png"), kept);
   // one CSV newer than the figures: everything is drawn again
-  fs::last_write_time(run_dir / "pd.csv", drawn);
+  fs::last_write_time(run_dir / "pd.csv.zst", drawn);
   write_figures(run_dir.string(), keep);
   EXPECT_GT(fs::last_write_time(run_dir / "fig_error.png"), kept);
   // without keep_current (robosmc plot) a current figure is drawn again too
@@ -268,14 +262,14 @@ controllers:
   o.quiet = true;
   std::ostringstream out, err;
   ASSERT_EQ(run_scenario(registry(), o, out, err), 0) << err.str();
-  const auto ss = columns_after(dir_ / "est" / "ssosm.csv", 1.0);
+  const auto ss = columns_after(dir_ / "est" / "ssosm.csv.zst", 1.0);
   const auto zero = std::vector<double>(ss.at("sdot_1").size(), 0.0);
   // the truth is ṡ just after the sample's command; under SSOSM's switching ṡ jumps every sample
   // and the differentiator, which has seen s only up to this sample, is one sample behind it
   EXPECT_LT(rms(ss.at("sdot_hat_1"), ss.at("sdot_1"), 1), 0.05 * rms(ss.at("sdot_1"), zero));
   EXPECT_GT(rms(ss.at("sdot_hat_1"), ss.at("sdot_1"), 0), 0.5 * rms(ss.at("sdot_1"), zero));
   // Galicki's second-order differentiator: q̇ within 1e-3 of its size once converged
-  const auto g = columns_after(dir_ / "est" / "galicki_diff.csv", 1.0);
+  const auto g = columns_after(dir_ / "est" / "galicki_diff.csv.zst", 1.0);
   const auto g_zero = std::vector<double>(g.at("qdot_1").size(), 0.0);
   for (const char* j : {"1", "2"})
     EXPECT_LT(rms(g.at(std::string("qdot_hat_") + j), g.at(std::string("qdot_") + j)),

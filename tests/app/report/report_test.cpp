@@ -120,13 +120,28 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
     EXPECT_NE(read_file(run / f.svg).find("<svg"), std::string::npos) << f.svg;
   }
   const std::string html = read_file(page);
-  // self-contained: seven figures as data: URIs, no other src or href
-  const std::regex data_uri("src=\"data:image/png;base64,");
+  // self-contained: seven figures as SVG data: URIs, no other src; the links are to the PNG and
+  // SVG files beside the page
+  const std::regex data_uri("src=\"data:image/svg\\+xml;charset=utf-8,");
   EXPECT_EQ(std::distance(std::sregex_iterator(html.begin(), html.end(), data_uri),
                           std::sregex_iterator()),
             7);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
-  EXPECT_EQ(html.find("href="), std::string::npos);
+  const std::regex link("href=\"([^\"]*)\"");
+  long links = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator();
+       ++it, ++links)
+    EXPECT_TRUE(fs::exists(fs::path(page).parent_path() / (*it)[1].str())) << (*it)[1];
+  EXPECT_EQ(links, 14);
+  // the embedded SVG is the file's, decoded
+  const std::size_t at = html.find("charset=utf-8,") + 14;
+  std::string decoded;
+  for (std::size_t k = at; html[k] != '"'; ++k) {
+    if (html[k] != '%') { decoded += html[k]; continue; }
+    decoded += static_cast<char>(std::stoi(html.substr(k + 1, 2), nullptr, 16));
+    k += 2;
+  }
+  EXPECT_EQ(decoded, read_file(run / planned_figures(run.string()).front().svg));
   EXPECT_NE(html.find("scenario_sha256"), std::string::npos);
   EXPECT_NE(html.find("<td>ffotsmc</td>"), std::string::npos);
   EXPECT_NE(html.find("name: report_tiny"), std::string::npos);  // the scenario file itself
