@@ -18,6 +18,7 @@
 
 #include "app/report/decimate.hpp"
 #include "app/report/figure_plan.hpp"
+#include "app/report/svg_paths.hpp"
 
 namespace robosmc::app {
 
@@ -25,11 +26,9 @@ using namespace figure_plan;
 
 namespace {
 
+// eight colours, then the same colours dashed: up to 32 lines stay distinguishable
 std::string line_style(std::size_t k) {
-  // eight colours, then the same colours dashed: up to 32 lines stay distinguishable
-  static const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
-                                  "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-  return "lc rgb '" + std::string(colours[k % 8]) + "' dt " + std::to_string(k / 8 % 4 + 1);
+  return "lc rgb '" + colour(k) + "' dt " + std::to_string(k / 8 % 4 + 1);
 }
 
 constexpr int kWidth = 1100;       // [px]
@@ -271,7 +270,14 @@ std::vector<Figure> write_figures(const std::string& dir_name, const FigureOptio
     throw FigureError("gnuplot (" + options.gnuplot + ") failed on " + dir.string() + ": " +
                       (log.str().empty() ? "exit status " + std::to_string(status) : log.str()));
   }
-  for (const auto& [tmp, target] : script.renames) fs::rename(tmp, target);
+  for (const auto& [tmp, target] : script.renames) {
+    if (target.extension() == ".svg") {  // half the bytes, the same picture (svg_paths.hpp)
+      std::stringstream svg;
+      svg << std::ifstream(tmp, std::ios::binary).rdbuf();
+      std::ofstream(tmp, std::ios::binary | std::ios::trunc) << compact_svg_paths(svg.str());
+    }
+    fs::rename(tmp, target);
+  }
   return script.figures;
 }
 
