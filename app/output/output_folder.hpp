@@ -46,16 +46,17 @@ nlohmann::json metrics_json(const Metrics& metrics);
 nlohmann::json read_summary_file(const std::string& path);
 
 /// One output folder, as `robosmc run` writes it and `robosmc report` reads it:
-/// `<controller>.csv.zst` (or `.csv`: the scenario's log_format) per run, `scenario.yaml` (a copy of the scenario file, headed by where it
-/// came from and the --set overrides) and `summary.json`, written last, so a folder with a
-/// summary.json is complete. Every file goes through write_file_atomic.
+/// `<controller>.csv.zst` (or `.csv`: the scenario's log_format) per run, `scenario.yaml` (a copy
+/// of the scenario file, headed by where it came from and the --set overrides) and
+/// `summary.json`, written last, so a folder with a summary.json is complete. Every file goes
+/// through write_file_atomic.
 class OutputFolder {
  public:
   /// Creates `dir` (throws std::runtime_error when it cannot).
   OutputFolder(std::string dir, const Scenario& scenario);
 
-  /// Writes the run's time series (every stride-th sample) and adds its entry to the summary; returns that entry, so a caller
-  /// may add to it (e.g. statistics over seeds) before finish().
+  /// Writes the run's time series (every stride-th sample) and adds its entry to the summary;
+  /// returns that entry, so a caller may add to it (e.g. statistics over seeds) before finish().
   nlohmann::json& add(const std::string& controller, const RunResult& result);
 
   nlohmann::json& summary() noexcept { return summary_; }

@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <istream>
 #include <ostream>
 #include <stdexcept>
 #include <streambuf>
@@ -66,7 +65,8 @@ class ZstdWriter {
  public:
   explicit ZstdWriter(std::ostream& out) : out_(out), context_(ZSTD_createCCtx()) {
     if (!context_) throw std::runtime_error("zstd: cannot create a compression context");
-    // level 3 (zstd's default): ~5x on these CSVs at ~100 MB/s; the higher levels gain little
+    // level 3, zstd's default: the Panda runs' 17-digit CSVs shrink 2.1x, the bundled job's 3.3x
+    // with the 2 kHz thinning (803 MB of CSV -> 245 MB); the format gives no more than that
     ZSTD_CCtx_setParameter(context_, ZSTD_c_compressionLevel, 3);
     ZSTD_CCtx_setParameter(context_, ZSTD_c_checksumFlag, 1);  // a corrupt file is detected
     buffer_.resize(ZSTD_CStreamOutSize());
@@ -115,10 +115,13 @@ void write_timeseries_file(const std::string& path, const RunLog& log, long stri
 
 // ---- reading -----------------------------------------------------------------------------------
 
-// the file's bytes, decompressed when they begin with zstd's magic number
-class TimeseriesReader::Buffer : public std::streambuf {
+namespace {
+
+// the file's bytes, decompressed when they begin with zstd's magic number; a corrupt or cut-short
+// frame ends the stream early, and error() says why
+class DecompressingBuffer : public std::streambuf {
  public:
-  explicit Buffer(const std::string& path) : file_(path, std::ios::binary) {
+  explicit DecompressingBuffer(const std::string& path) : file_(path, std::ios::binary) {
     if (!file_) throw std::runtime_error(path + ": cannot open the time series");
     char magic[4] = {};
     file_.read(magic, 4);
@@ -133,7 +136,9 @@ class TimeseriesReader::Buffer : public std::streambuf {
     }
     input_.reserve(zstd_ ? ZSTD_DStreamInSize() : kPlainChunk);
   }
-  ~Buffer() override { ZSTD_freeDCtx(context_); }
+  ~DecompressingBuffer() override { ZSTD_freeDCtx(context_); }
+  DecompressingBuffer(const DecompressingBuffer&) = delete;
+  DecompressingBuffer& operator=(const DecompressingBuffer&) = delete;
 
   const std::string& error() const { return error_; }
 
@@ -195,24 +200,13 @@ class TimeseriesReader::Buffer : public std::streambuf {
   std::string error_;
 };
 
-TimeseriesReader::TimeseriesReader(const std::string& path)
-    : buffer_(std::make_unique<Buffer>(path)), stream_(std::make_unique<std::istream>(buffer_.get())) {}
-
-TimeseriesReader::~TimeseriesReader() = default;
-
-std::istream& TimeseriesReader::stream() { return *stream_; }
-
-std::string TimeseriesReader::error() const { return buffer_->error(); }
-
-namespace {
 
 // the longest line read: a row of 10^5 columns of 25 characters, far beyond any robosmc writes
 constexpr std::size_t kMaxLineBytes = std::size_t{1} << 24;
 
-// the next line of `in` into `line` (without '\n'); false at the end
-bool next_line(std::istream& in, std::string& line, const std::string& path, long line_no) {
+// the next line of `buf` into `line` (without '\n'); false at the end
+bool next_line(std::streambuf& buf, std::string& line, const std::string& path, long line_no) {
   line.clear();
-  std::streambuf& buf = *in.rdbuf();
   for (;;) {
     const auto c = buf.sbumpc();
     if (c == std::char_traits<char>::eof()) return !line.empty();
@@ -235,27 +229,27 @@ std::vector<std::string> split(std::string_view line) {
   }
 }
 
-void check_stream(const TimeseriesReader& reader, const std::string& path) {
+void check_stream(const DecompressingBuffer& reader, const std::string& path) {
   if (!reader.error().empty()) throw std::runtime_error(path + ": " + reader.error());
 }
 
 }  // namespace
 
 std::vector<std::string> read_timeseries_columns(const std::string& path) {
-  TimeseriesReader reader(path);
+  DecompressingBuffer reader(path);
   std::string line;
-  const bool got = next_line(reader.stream(), line, path, 1);
+  const bool got = next_line(reader, line, path, 1);
   check_stream(reader, path);
   if (!got || line.empty()) throw std::runtime_error(path + ": no header row");
   return split(line);
 }
 
 Timeseries read_timeseries(const std::string& path, std::size_t max_values) {
-  TimeseriesReader reader(path);
+  DecompressingBuffer reader(path);
   Timeseries ts;
   std::string line;
   long line_no = 1;
-  if (!next_line(reader.stream(), line, path, line_no) || line.empty()) {
+  if (!next_line(reader, line, path, line_no) || line.empty()) {
     check_stream(reader, path);
     throw std::runtime_error(path + ": no header row");
   }
@@ -263,7 +257,7 @@ Timeseries read_timeseries(const std::string& path, std::size_t max_values) {
   ts.values.resize(ts.columns.size());
   const std::size_t n = ts.columns.size();
   std::size_t values = 0;
-  while (next_line(reader.stream(), line, path, ++line_no)) {
+  while (next_line(reader, line, path, ++line_no)) {
     std::string_view rest = line;
     if (!rest.empty() && rest.back() == '\r') rest.remove_suffix(1);
     if (rest.empty()) continue;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A run's time series on disk (the command-line contract, docs/scenarios.md "Outputs"): a CSV
+/// A run's time series on disk (the command-line contract, docs/scenarios.md "Time series"): a CSV
 /// with a header row (t, q_1, qd_1, e_1, tau_1, …, the controller's signals) and one row per
 /// logged sample, each number in the shortest form that reads back as the same double. Written
 /// zstd-compressed as `<controller>.csv.zst` (the default; `zstd -dc` gives the CSV) or plain as
@@ -9,7 +9,6 @@
 
 #include <cstddef>
 #include <iosfwd>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,24 +57,5 @@ Timeseries read_timeseries(const std::string& path,
 
 /// Only the header row's column names (decompresses only as far as the first line).
 std::vector<std::string> read_timeseries_columns(const std::string& path);
-
-/// A stream over the file's CSV text (decompressing a `.zst` file as it is read); a read that
-/// meets a corrupt or truncated frame sets badbit, and the stream's error() names why.
-class TimeseriesReader {
- public:
-  explicit TimeseriesReader(const std::string& path);  ///< throws std::runtime_error
-  ~TimeseriesReader();
-  TimeseriesReader(const TimeseriesReader&) = delete;
-  TimeseriesReader& operator=(const TimeseriesReader&) = delete;
-
-  std::istream& stream();
-  /// Why the stream failed ("" when it did not): e.g. "truncated zstd frame".
-  std::string error() const;
-
- private:
-  class Buffer;
-  std::unique_ptr<Buffer> buffer_;
-  std::unique_ptr<std::istream> stream_;
-};
 
 }  // namespace robosmc::app

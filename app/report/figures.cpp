@@ -274,7 +274,12 @@ std::vector<Figure> write_figures(const std::string& dir_name, const FigureOptio
     if (target.extension() == ".svg") {  // half the bytes, the same picture (svg_paths.hpp)
       std::stringstream svg;
       svg << std::ifstream(tmp, std::ios::binary).rdbuf();
-      std::ofstream(tmp, std::ios::binary | std::ios::trunc) << compact_svg_paths(svg.str());
+      std::ofstream compact(tmp, std::ios::binary | std::ios::trunc);
+      compact << compact_svg_paths(svg.str());
+      if (!compact.flush()) {  // a figure appears whole or not at all
+        for (const auto& r : script.renames) fs::remove(r.first);
+        throw FigureError("cannot write " + tmp.string());
+      }
     }
     fs::rename(tmp, target);
   }

@@ -201,10 +201,15 @@ LogSettings log_settings(const YamlNode& root) {
       log.rate = INFINITY;
       root.accept("log_rate");
     } else {
-      log.rate = root.number("log_rate");
+      const char* rule = "expected a rate in Hz > 0, or full (every sample), got ";
+      if (!node.IsScalar()) root.fail("log_rate", std::string(rule) + "a list or a map");
+      try {
+        log.rate = root.number("log_rate");
+      } catch (const ScenarioError&) {
+        root.fail("log_rate", rule + ("'" + node.Scalar() + "'"));
+      }
       if (!(log.rate > 0.0) || !std::isfinite(log.rate))
-        root.fail("log_rate", "expected a rate in Hz > 0, or full (every sample), got " +
-                                  format_number(log.rate));
+        root.fail("log_rate", rule + format_number(log.rate));
     }
   }
   log.format = root.enumeration("log_format", log.format,

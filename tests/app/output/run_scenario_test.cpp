@@ -219,7 +219,9 @@ TEST_F(RunCommand, BadLogRateOrFormat) {
              {"scenario.yaml", "log_rate", "expected a rate in Hz > 0, or full (every sample), got 0"});
   expect_bad(edit("seed: 3", "seed: 3\nlog_rate: -5"), {"log_rate", "got -5"});
   expect_bad(edit("seed: 3", "seed: 3\nlog_rate: .inf"), {"log_rate", "got inf"});
-  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: fast"), {"log_rate"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: fast"),
+             {"log_rate", "expected a rate in Hz > 0, or full (every sample), got 'fast'"});
+  expect_bad(edit("seed: 3", "seed: 3\nlog_rate: [1, 2]"), {"log_rate", "got a list or a map"});
   expect_bad(edit("seed: 3", "seed: 3\nlog_format: parquet"), {"log_format", "parquet", "csv.zst", "csv"});
 }
 
