@@ -1,4 +1,5 @@
-// `robosmc report DIR`: figures and DIR/report.html (app/report/report.hpp).
+// `robosmc report DIR`: figures, a page per output folder and DIR/report.html
+// (app/report/report.hpp).
 #include "app/cli/report_command.hpp"
 
 #include <iostream>
@@ -33,7 +34,9 @@ int run_report(const std::string& dir, std::ostream& out, std::ostream& err) {
 
 void add_report_command(CLI::App& cli, int& exit_code) {
   auto dir = std::make_shared<std::string>();
-  auto* cmd = cli.add_subcommand("report", "Write DIR/report.html: summary, figures, manifest");
+  auto* cmd = cli.add_subcommand("report",
+                                 "HTML pages: per output folder its summary, figures and manifest; "
+                                 "DIR/report.html (an index when DIR holds several)");
   cmd->add_option("dir", *dir, "Output folder of run or reproduce")->required();
   cmd->callback([dir, &exit_code] { exit_code = run_report(*dir, std::cout, std::cerr); });
 }

@@ -77,7 +77,7 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
   // box plots of rms and max |e| per controller
   {
     Drawing d{{"distribution over the runs per controller", "fig_campaign_boxes.png",
-               "fig_campaign_boxes.svg"},
+               "fig_campaign_boxes.svg", ""},
               "",
               560};
     std::ostringstream body;
@@ -150,7 +150,7 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
       body << "\nunset yrange\nset style data lines\nset autoscale\n";
       drawings.push_back(
           {{"failed runs per value of " + keys[j], "fig_campaign_failures_" + tag + ".png",
-            "fig_campaign_failures_" + tag + ".svg"},
+            "fig_campaign_failures_" + tag + ".svg", ""},
            body.str(),
            520});
     } else if (!labelled && numbers) {
@@ -181,7 +181,7 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
       if (!any) body << "NaN notitle";
       body << "\nunset logscale y\nunset xlabel\n";
       drawings.push_back({{"‖e‖_RMS against " + keys[j], "fig_campaign_vs_" + tag + ".png",
-                           "fig_campaign_vs_" + tag + ".svg"},
+                           "fig_campaign_vs_" + tag + ".svg", ""},
                           body.str(),
                           520});
     }

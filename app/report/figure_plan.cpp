@@ -174,6 +174,11 @@ Panel make_panel(std::string ylabel) {
   return panel;
 }
 
+// summary.json's name of the group ("" for the default group)
+std::string group_name(const Group& g) {
+  return g.stem == "fig" ? std::string() : g.stem.substr(4);
+}
+
 Plan make_plan(Figure figure, std::vector<std::string> legend) {
   Plan plan;
   plan.figure = std::move(figure);
@@ -270,8 +275,9 @@ std::vector<Plan> group_plans(const Group& g, Tables* tables) {
   const std::string suffix = g.title.empty() ? "" : " — " + g.title;
   auto new_plan = [&](const std::string& what, const std::string& name,
                       std::vector<std::string> legend) {
-    Plan p = make_plan({what + suffix, g.stem + "_" + name + ".png", g.stem + "_" + name + ".svg"},
-                       std::move(legend));
+    Plan p = make_plan(
+        {what + suffix, g.stem + "_" + name + ".png", g.stem + "_" + name + ".svg", group_name(g)},
+        std::move(legend));
     p.heading = what;
     p.subtitle = g.title;
     return p;
@@ -411,8 +417,9 @@ Panel cluster_panel(const Group& g, const std::string& key,
 std::optional<Plan> metric_plan(const Group& g, int index) {
   if (g.runs.empty() || !g.runs.front()->entry.is_object()) return std::nullopt;
   const std::string suffix = g.title.empty() ? "" : " — " + g.title;
-  Plan p = make_plan({"error metrics" + suffix, g.stem + "_metrics.png", g.stem + "_metrics.svg"},
-                     {});
+  Plan p = make_plan(
+      {"error metrics" + suffix, g.stem + "_metrics.png", g.stem + "_metrics.svg", group_name(g)},
+      {});
   p.heading = "error metrics";
   p.subtitle = g.title;
   const std::string rms_block = "$rms" + std::to_string(index);
@@ -518,11 +525,16 @@ std::vector<Plan> plan(const std::vector<Run>& runs, const std::vector<Group>& g
       }
     }
     if (panels.empty()) continue;
-    Plan p = make_plan({"estimates against the truth: " + r.controller + " (" + what + ")",
-                        "fig_estimate_" + r.controller + ".png",
-                        "fig_estimate_" + r.controller + ".svg"},
-                       {"estimate"});
+    Plan p = make_plan(
+        {"estimates against the truth: " + r.controller + " (" + what + ")",
+         "fig_estimate_" + r.controller + ".png", "fig_estimate_" + r.controller + ".svg", ""},
+        {"estimate"});
     p.heading = "estimates against the truth: " + r.controller;
+    // the first group that draws the controller (else the first group) holds its estimate
+    const auto home = std::find_if(groups.begin(), groups.end(), [&r](const Group& g) {
+      return std::find(g.runs.begin(), g.runs.end(), &r) != g.runs.end();
+    });
+    if (!groups.empty()) p.figure.group = group_name(home == groups.end() ? groups.front() : *home);
     p.subtitle = what;
     p.panels = std::move(panels);
     plans.push_back(std::move(p));

@@ -43,11 +43,14 @@ struct Figure {
   std::string title;  ///< e.g. "tracking error per joint"
   std::string png;    ///< e.g. "fig_error.png"
   std::string svg;    ///< e.g. "fig_error.svg"
+  /// The figure group it belongs to (summary.json "figures" name; "" for the default group); a
+  /// controller's estimate figure belongs to the first group that draws the controller.
+  std::string group;
 };
 
 /// The output folders at or under `root` (a folder with a summary.json), sorted by path;
 /// `root` itself first when it is one. A campaign's folder (its summary.json is the campaign's
-/// statistics, beside campaign.sqlite) is not an output folder and is left out.
+/// statistics, beside campaign.sqlite) is one too; its figures are campaign_report.hpp's.
 std::vector<std::string> output_folders(const std::string& root);
 
 /// The figures one output folder would get, without drawing them (reads only CSV headers).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -292,7 +293,8 @@ void campaign_tables(const nlohmann::json& s, std::ostream& os) {
   }
 }
 
-const char* kStyle = R"(body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}
+const char* kStyle =
+    R"(body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1em}
 th,td{border:1px solid #ccc;padding:0.2em 0.6em;text-align:right}
 th{background:#f2f2f2}
@@ -303,84 +305,205 @@ figure{margin:1em 0}
 figure img{max-width:100%;height:auto;border:1px solid #eee}
 figcaption{font-size:90%;color:#555}
 section{border-top:2px solid #888;margin-top:2em}
+.footer{font-size:85%;color:#777}
 )";
 
-// one output folder's section of the page: its summary, manifest, scenario and figures
-void folder_section(const std::string& dir, const std::string& folder, std::ostream& os) {
-  const nlohmann::json s = read_summary_file((fs::path(folder) / "summary.json").string());
+std::string page(const std::string& title, const std::string& body) {
+  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
+         escape(title) + "</title>\n<style>" + kStyle + "</style></head><body>\n" + body +
+         "<p class=\"footer\">Written by robosmc " + escape(kVersion) + ".</p>\n</body></html>\n";
+}
+
+std::string megabytes(std::uintmax_t bytes) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << static_cast<double>(bytes) / 1e6 << " MB";
+  return os.str();
+}
+
+// the figures in a page: the SVG in the page (its lines are decimated per pixel column:
+// figures.hpp), the PNG and the SVG as files beside it
+void figure_list(const fs::path& folder, const std::vector<const Figure*>& figures,
+                 std::ostream& os) {
+  for (const Figure* f : figures)
+    os << "<figure><img class=\"figure\" alt=\"" << escape(f->title) << "\" src=\""
+       << svg_data_uri(read_bytes(folder / f->svg)) << "\"><figcaption>" << escape(f->title)
+       << " (<a href=\"" << escape(f->png) << "\"><code>" << escape(f->png)
+       << "</code></a>, <a href=\"" << escape(f->svg) << "\"><code>" << escape(f->svg)
+       << "</code></a>)</figcaption></figure>\n";
+}
+
+// An output folder's pages: report.html with its summary, verdicts, manifest, scenario and the
+// figures of its first figure group, and report_<group>.html per further group (so that a
+// reproduction with seventeen runs in four groups is four pages of a few MB, not one of 11).
+struct FolderPages {
+  std::string heading;
+  nlohmann::json summary;
+  std::vector<fs::path> pages;       // report.html first
+  std::vector<std::string> titles;   // of the group pages
+  std::vector<std::size_t> figures;  // per page
+};
+
+std::string page_name(const std::string& group, bool first) {
+  return first ? "report.html" : "report_" + group + ".html";
+}
+
+// draws the folder's figures and writes its pages; `more` is appended to its first page (the
+// index of the folders below a folder that is one itself)
+FolderPages write_folder_pages(const fs::path& folder, const std::string& more) {
+  FolderPages out;
+  out.summary = read_summary_file((folder / "summary.json").string());
+  const nlohmann::json& s = out.summary;
   FigureOptions figure_options;
   figure_options.keep_current = true;  // a folder drawn by an earlier report is not redrawn
-  const bool campaign = is_campaign_folder(folder);
-  const std::vector<Figure> figures =
-      campaign ? write_campaign_figures(folder, figure_options) : write_figures(folder, figure_options);
-  const std::string relative = fs::relative(folder, dir).string();
-  const std::string heading =
-      campaign ? "campaign " + s["campaign"].value("name", relative) : s.value("scenario", relative);
-  os << "<section>\n<h2>" << escape(heading) << "</h2>\n<p>Folder <code>"
-     << escape(relative) << "</code></p>\n";
+  const bool campaign = is_campaign_folder(folder.string());
+  const std::vector<Figure> figures = campaign
+                                          ? write_campaign_figures(folder.string(), figure_options)
+                                          : write_figures(folder.string(), figure_options);
+  const std::string name = folder.filename().string();
+  out.heading =
+      campaign ? "campaign " + s["campaign"].value("name", name) : s.value("scenario", name);
+
+  // the groups in drawing order, with their titles (the subtitle of their figures)
+  std::vector<std::string> groups;
+  std::map<std::string, std::vector<const Figure*>> of_group;
+  for (const Figure& f : figures) {
+    if (!of_group.count(f.group)) groups.push_back(f.group);
+    of_group[f.group].push_back(&f);
+  }
+  if (groups.empty()) groups.push_back("");
+  std::map<std::string, std::string> group_title;
+  for (const auto& g : s.value("figures", nlohmann::json::array()))
+    if (g.is_object())
+      group_title[g.value("name", std::string())] = g.value("title", std::string());
+  auto title_of = [&](const std::string& g) {
+    const std::string t = group_title.count(g) ? group_title[g] : std::string();
+    return t.empty() ? g : g + ": " + t;
+  };
+
+  std::ostringstream os;
+  os << "<h1>" << escape(out.heading) << "</h1>\n<p>Folder <code>"
+     << escape(fs::absolute(folder).string()) << "</code></p>\n";
   if (!s.value("description", std::string()).empty())
     os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
   if (campaign) {
-    os << "<h3>Campaign " << escape(text(s["campaign"]["name"])) << "</h3>\n";
+    os << "<h2>Campaign " << escape(text(s["campaign"]["name"])) << "</h2>\n";
     campaign_tables(s, os);
   } else {
-    os << "<h3>Summary</h3>\n";
+    os << "<h2>Summary</h2>\n";
     summary_table(s, os);
     if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
-    os << "<h3>Scenario and software</h3>\n";
+    os << "<h2>Scenario and software</h2>\n";
     manifest_table(s, os);
   }
-  const fs::path scenario_copy = fs::path(folder) / "scenario.yaml";
+  const fs::path scenario_copy = folder / "scenario.yaml";
   if (fs::exists(scenario_copy))
     os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
        << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
-  os << "<h3>Figures</h3>\n";
-  for (const auto& f : figures) {
-    // the SVG in the page (its lines are decimated per pixel column: figures.hpp), the PNG and
-    // the SVG as files beside it
-    const std::string at = fs::relative(fs::path(folder), dir).string() + "/";
-    os << "<figure><img class=\"figure\" alt=\"" << escape(f.title) << "\" src=\""
-       << svg_data_uri(read_bytes(fs::path(folder) / f.svg)) << "\"><figcaption>" << escape(f.title)
-       << " (<a href=\"" << escape(at + f.png) << "\"><code>" << escape(f.png)
-       << "</code></a>, <a href=\"" << escape(at + f.svg) << "\"><code>" << escape(f.svg)
-       << "</code></a>)</figcaption></figure>\n";
+  os << "<h2>Figures" << (groups.size() > 1 ? ": " + escape(title_of(groups.front())) : "")
+     << "</h2>\n";
+  if (groups.size() > 1) {
+    os << "<p>The other figure groups, one page each:</p>\n<ul>\n";
+    for (std::size_t k = 1; k < groups.size(); ++k)
+      os << "<li><a href=\"" << page_name(groups[k], false) << "\">" << escape(title_of(groups[k]))
+         << "</a> (" << of_group[groups[k]].size() << " figures)</li>\n";
+    os << "</ul>\n";
+  }
+  figure_list(folder, of_group[groups.front()], os);
+  os << more;
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    std::string body = os.str();
+    if (k > 0) {
+      std::ostringstream g;
+      g << "<h1>" << escape(out.heading) << "</h1>\n<p>Figures " << escape(title_of(groups[k]))
+        << "; the folder's summary, scenario and other figures: <a href=\"report.html\">"
+           "report.html</a>.</p>\n";
+      figure_list(folder, of_group[groups[k]], g);
+      body = g.str();
+      out.titles.push_back(title_of(groups[k]));
+    }
+    const fs::path path = folder / page_name(groups[k], k == 0);
+    write_file_atomic(
+        path.string(),
+        page("robosmc report: " + out.heading + (k > 0 ? " (" + groups[k] + ")" : ""), body));
+    out.pages.push_back(path);
+    out.figures.push_back(of_group[groups[k]].size());
+  }
+  return out;
+}
+
+// an output folder in a parent's index: its tables (without figures) and links to its pages
+void index_section(const fs::path& dir, const fs::path& folder, const FolderPages& f,
+                   std::ostream& os) {
+  const std::string relative = fs::relative(folder, dir).string();
+  os << "<section>\n<h2>" << escape(f.heading) << "</h2>\n<p>Folder <code>" << escape(relative)
+     << "</code>. Figures, scenario and software: ";
+  for (std::size_t k = 0; k < f.pages.size(); ++k) {
+    const std::string href = fs::relative(f.pages[k], dir).string();
+    os << (k == 0 ? "" : ", ") << "<a href=\"" << escape(href) << "\">"
+       << escape(k == 0 ? "report.html" : f.titles[k - 1]) << "</a> (" << f.figures[k]
+       << " figures, " << megabytes(fs::file_size(f.pages[k])) << ")";
+  }
+  os << ".</p>\n";
+  const nlohmann::json& s = f.summary;
+  if (!s.value("description", std::string()).empty())
+    os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+  if (is_campaign_folder(folder.string())) {
+    campaign_tables(s, os);
+  } else {
+    summary_table(s, os);
+    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
   }
   os << "</section>\n";
 }
 
+FolderPages folder_pages(const fs::path& folder, const std::string& more) {
+  try {
+    return write_folder_pages(folder, more);
+  } catch (const nlohmann::json::exception& e) {  // a field read_summary_file does not check
+    throw ScenarioError(folder.string() + "/summary.json: not as robosmc writes it (" + e.what() +
+                        ")");
+  }
+}
+
 }  // namespace
 
-std::string write_report(const std::string& dir) {
-  const std::vector<std::string> folders = output_folders(dir);
+std::string write_report(const std::string& dir_name) {
+  const std::vector<std::string> folders = output_folders(dir_name);
   if (folders.empty())
-    throw std::invalid_argument(dir + " holds no output folder (no summary.json at or under it)");
-  std::ostringstream os;
-  os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-     << "<title>robosmc report: " << escape(fs::path(dir).filename().string()) << "</title>\n"
-     << "<style>" << kStyle << "</style></head><body>\n"
-     << "<h1>robosmc report</h1>\n<p>Folder <code>" << escape(fs::absolute(dir).string())
-     << "</code>, written by robosmc " << escape(kVersion) << ". " << folders.size()
-     << " output folder" << (folders.size() == 1 ? "" : "s") << ".</p>\n";
+    throw std::invalid_argument(dir_name +
+                                " holds no output folder (no summary.json at or under it)");
+  const fs::path dir(dir_name);
+  const bool own = fs::exists(dir / "summary.json");  // dir is an output folder itself
+  std::ostringstream index;
   // robosmc compare's matrix, in this folder or one below it (out/compare under out)
   std::vector<fs::path> matrices;
-  if (fs::exists(fs::path(dir) / "compare.json")) matrices.push_back(fs::path(dir) / "compare.json");
+  if (fs::exists(dir / "compare.json")) matrices.push_back(dir / "compare.json");
   for (const auto& entry : fs::directory_iterator(dir))
     if (entry.is_directory() && fs::exists(entry.path() / "compare.json"))
       matrices.push_back(entry.path() / "compare.json");
   std::sort(matrices.begin(), matrices.end());
   for (const auto& file : matrices)
-    compare_matrix(read_compare_file(file), fs::relative(file.parent_path(), dir).string(), os);
-  for (const auto& folder : folders) {
-    try {
-      folder_section(dir, folder, os);
-    } catch (const nlohmann::json::exception& e) {  // a field read_summary_file does not check
-      throw ScenarioError(folder + "/summary.json: not as robosmc writes it (" + e.what() + ")");
-    }
+    compare_matrix(read_compare_file(file), fs::relative(file.parent_path(), dir).string(), index);
+  const std::size_t below = folders.size() - (own ? 1 : 0);
+  if (below > 0)
+    index << "<p>" << below << " output folder" << (below == 1 ? "" : "s")
+          << (own ? " below this one" : "")
+          << ", each with its summary here and its figures on its own page(s).</p>\n";
+  for (std::size_t k = own ? 1 : 0; k < folders.size(); ++k)
+    index_section(dir, folders[k], folder_pages(folders[k], ""), index);
+
+  const fs::path path = dir / "report.html";
+  if (own) {
+    (void)folder_pages(dir,
+                       index.str().empty() ? "" : "<h2>Below this folder</h2>\n" + index.str());
+  } else {
+    write_file_atomic(
+        path.string(),
+        page("robosmc report: " + fs::weakly_canonical(dir).filename().string(),
+             "<h1>robosmc report</h1>\n<p>Folder <code>" + escape(fs::absolute(dir).string()) +
+                 "</code>.</p>\n" + index.str()));
   }
-  os << "</body></html>\n";
-  const std::string path = (fs::path(dir) / "report.html").string();
-  write_file_atomic(path, os.str());
-  return path;
+  return path.string();
 }
 
 }  // namespace robosmc::app

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "app/papers/registry.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
+#include "support/chromium.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -51,12 +53,13 @@ using test::read_file;
 
 class Report : public ::testing::Test {
  protected:
-  void SetUp() override {
-    fs::create_directories(dir_ / "run");
-    std::ofstream(dir_ / "s.yaml") << kScenario;
+  void SetUp() override { run(kScenario, "run"); }
+  // runs the scenario text into dir_/folder
+  void run(const std::string& scenario, const std::string& folder) {
+    std::ofstream(dir_ / (folder + ".yaml")) << scenario;
     RunOptions o;
-    o.scenario = (dir_ / "s.yaml").string();
-    o.out_dir = (dir_ / "run").string();
+    o.scenario = (dir_ / (folder + ".yaml")).string();
+    o.out_dir = (dir_ / folder).string();
     o.quiet = true;
     std::ostringstream out, err;
     ASSERT_EQ(run_scenario(registry(), o, out, err), 0) << err.str();
@@ -109,6 +112,59 @@ TEST_F(Report, ListsAReproductionsEnsembleClaims) {
   EXPECT_NE(html.find("<li>pd &lt; ffotsmc: " + holds_in(share) + "</li>"), std::string::npos);
 }
 
+// how many times `what` occurs in `text`
+long count(const std::string& text, const std::string& what) {
+  long n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST_F(Report, AParentGetsAnIndexAndEachFolderItsPagesOnePerFigureGroup) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
+  // a second folder whose scenario draws its controllers in two groups
+  std::string grouped = kScenario;
+  grouped.replace(grouped.find("report_tiny"), 11, "report_grouped");
+  grouped += R"(figures:
+  - name: first
+    title: "the PD"
+    controllers: [pd]
+  - name: second
+    title: "the sliding mode"
+    controllers: [ffotsmc]
+)";
+  run(grouped, "grouped");
+
+  const std::string index = read_file(write_report(dir_.string()));
+  EXPECT_EQ(count(index, "<img"), 0);  // the index holds the tables, not the figures
+  EXPECT_EQ(count(index, "<table class=\"summary\">"), 2);
+  for (const char* page : {"run/report.html", "grouped/report.html", "grouped/report_second.html"})
+    EXPECT_EQ(count(index, std::string("href=\"") + page + "\""), 1) << page;
+  EXPECT_FALSE(fs::exists(dir_ / "run" / "report_.html"));  // one group: one page
+  EXPECT_FALSE(fs::exists(dir_ / "grouped" / "report_first.html"));
+
+  // every figure of a folder is on exactly one of its pages: its group's (an estimate with the
+  // group that draws its controller)
+  for (const char* folder : {"run", "grouped"}) {
+    std::map<std::string, std::string> pages;
+    for (const auto& entry : fs::directory_iterator(dir_ / folder))
+      if (entry.path().extension() == ".html")
+        pages[entry.path().filename().string()] = read_file(entry.path());
+    long shown = 0;
+    for (const auto& [name, html] : pages) shown += count(html, "<img");
+    const std::vector<Figure> planned = planned_figures((dir_ / folder).string());
+    EXPECT_EQ(shown, static_cast<long>(planned.size())) << folder;
+    for (const Figure& f : planned) {
+      const std::string page = f.group == "second" ? "report_second.html" : "report.html";
+      EXPECT_EQ(count(pages[page], "<a href=\"" + f.svg + "\">"), 1) << folder << " " << f.svg;
+    }
+  }
+  EXPECT_EQ(planned_figures((dir_ / "grouped").string()).back().svg, "fig_estimate_ffotsmc.svg");
+  const std::string second = read_file(dir_ / "grouped" / "report_second.html");
+  EXPECT_NE(second.find("second: the sliding mode"), std::string::npos);
+  EXPECT_NE(read_file(dir_ / "grouped" / "report.html").find("href=\"report_second.html\""),
+            std::string::npos);
+}
+
 TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed (Debian: gnuplot-nox)";
   const fs::path run = dir_ / "run";
@@ -146,34 +202,13 @@ TEST_F(Report, WritesPngSvgAndASelfContainedPageThatChromiumDisplays) {
   EXPECT_NE(html.find("<td>ffotsmc</td>"), std::string::npos);
   EXPECT_NE(html.find("name: report_tiny"), std::string::npos);  // the scenario file itself
 
-  const char* chromium = "/usr/bin/chromium";
-  if (!fs::exists(chromium)) GTEST_SKIP() << "chromium not installed (Debian: chromium)";
-  // the page plus a probe: errors caught from the start, figures counted after load
-  std::string probed = html;
-  probed.insert(probed.find("<head>") + 6,
-                "<script>window.robosmcErrors=0;window.addEventListener('error',"
-                "()=>{window.robosmcErrors++;});</script>");
-  probed.insert(probed.rfind("</body>"),
-                "<script>window.addEventListener('load',()=>{const all=[...document.images];"
-                "const shown=all.filter(i=>i.complete&&i.naturalWidth>0&&"
-                "i.getBoundingClientRect().height>0).length;const p=document.createElement('p');"
-                "p.id='robosmc-check';p.textContent='figures '+shown+' of '+all.length+"
-                "' errors '+window.robosmcErrors;document.body.appendChild(p);});</script>");
-  std::ofstream(dir_ / "probe.html") << probed;
-  const std::string command =
-      std::string("timeout 90 ") + chromium +
-      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-      " --disable-background-networking --disable-component-update --disable-sync"
-      " --enable-logging=stderr --v=0 --virtual-time-budget=10000 --user-data-dir='" +
-      (dir_ / "profile").string() + "' --dump-dom 'file://" + (dir_ / "probe.html").string() +
-      "' >'" + (dir_ / "dom.html").string() + "' 2>'" + (dir_ / "chromium.log").string() + "'";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(dir_ / "chromium.log");
-  const std::string dom = read_file(dir_ / "dom.html");
-  const std::string log = read_file(dir_ / "chromium.log");
-  EXPECT_NE(dom.find("<p id=\"robosmc-check\">figures 7 of 7 errors 0</p>"), std::string::npos)
-      << dom.substr(dom.find("robosmc-check") == std::string::npos ? 0 : dom.find("robosmc-check"),
-                    200);
-  EXPECT_EQ(log.find("CONSOLE"), std::string::npos) << log;
+  if (!fs::exists(test::kChromium)) GTEST_SKIP() << "chromium not installed (Debian: chromium)";
+  const test::ChromiumResult shown = test::open_in_chromium(html, dir_);
+  ASSERT_EQ(shown.exit_status, 0) << shown.log;
+  EXPECT_EQ(shown.images, 7) << shown.log;
+  EXPECT_EQ(shown.shown, 7);
+  EXPECT_EQ(shown.errors, 0);
+  EXPECT_EQ(shown.log.find("CONSOLE"), std::string::npos) << shown.log;
 }
 
 }  // namespace
