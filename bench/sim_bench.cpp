@@ -1,11 +1,17 @@
 // Simulation overhead: a closed-loop Panda run (computed torque, 1 kHz control, MuJoCo RK4 at
 // 1 ms) against a bare MuJoCo stepping loop of the same length and integrator. The ratio of the two
 // times is robosmc's simulation overhead (controller included). Also the real-time factor of an
-// analytic plant. The loops are app/bench/sim_loops.hpp's, shared with `robosmc bench`.
+// analytic plant, and the cost of one derivative evaluation (forward dynamics with friction) of
+// the analytic models RK4 calls four times per substep. The loops are app/bench/sim_loops.hpp's,
+// shared with `robosmc bench`.
 //
 //   build/…/bench/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
+#include "robosmc/model/comau_smart3.hpp"
+#include "robosmc/model/edda.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "app/bench/sim_loops.hpp"
 
@@ -73,6 +79,41 @@ void BM_Simulator_Planar3_Pd(benchmark::State& state) {
   set_rt_factor(state);
 }
 BENCHMARK(BM_Simulator_Planar3_Pd)->Unit(benchmark::kMillisecond);
+
+/// One evaluation of the plant's derivative q̈ = M⁻¹(τ − C q̇ − g − friction), as RK4 calls it
+/// four times per substep: a new q each call (no cached angles), friction on.
+void run_derivative(benchmark::State& state, RobotModel& model) {
+  const Eigen::Index n = model.dof();
+  Vector q = Vector::LinSpaced(n, 0.1, 0.7), qdot = Vector::LinSpaced(n, -0.4, 0.5);
+  const Vector tau = Vector::LinSpaced(n, 5.0, -3.0);
+  Vector qddot = Vector::Zero(n);
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-4;
+    q[0] = 0.1 + std::sin(t);
+    model.forward_dynamics(q, qdot, tau, qddot);
+    benchmark::DoNotOptimize(qddot.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_Derivative_Edda(benchmark::State& state) {
+  EddaParams p;
+  p.viscous_friction = Vector::Constant(2, 1.0);
+  p.coulomb_friction = Vector::Constant(2, 2.0);
+  EddaModel model(p);
+  run_derivative(state, model);
+}
+BENCHMARK(BM_Derivative_Edda);
+void BM_Derivative_ComauSmart3(benchmark::State& state) {
+  PlanarArm model(comau_smart3_params());
+  run_derivative(state, model);
+}
+BENCHMARK(BM_Derivative_ComauSmart3);
+void BM_Derivative_Planar2(benchmark::State& state) {
+  PlanarArm model(PlanarArmParams::uniform(2, 0.5, 2.0));
+  run_derivative(state, model);
+}
+BENCHMARK(BM_Derivative_Planar2);
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "small_llt.hpp"
+
 namespace robosmc {
 namespace {
 
@@ -75,6 +77,29 @@ void EddaModel::bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) 
   gravity(q, h);
   h[0] += k * (-2.0 * qdot[0] * qdot[1] - qdot[1] * qdot[1]);
   h[1] += k * qdot[0] * qdot[0];
+}
+
+void EddaModel::forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                                 Eigen::Ref<Vector> qddot) {
+  // mass_matrix, bias and RobotModel::friction in their order of operations (the generic path is
+  // the reference: tests/model/edda_test.cpp)
+  const Eigen::Vector4d& th = params_.theta;
+  const double c2 = std::cos(q[1]), k = 0.3 * th[3] * std::sin(q[1]);
+  const double c12 = std::cos(q[0] + q[1]);
+  double m[3][3];
+  m[0][0] = th[0] + 0.6 * th[3] * c2;
+  m[1][0] = th[2] + 0.3 * th[3] * c2;
+  m[1][1] = th[2];
+  const double h[2] = {
+      params_.gravity * (th[1] * std::cos(q[0]) + th[3] * c12) +
+          k * (-2.0 * qdot[0] * qdot[1] - qdot[1] * qdot[1]),
+      params_.gravity * th[3] * c12 + k * qdot[0] * qdot[0]};
+  double rhs[2];
+  for (int i = 0; i < 2; ++i) {
+    const double sign = qdot[i] > 0.0 ? 1.0 : (qdot[i] < 0.0 ? -1.0 : 0.0);
+    rhs[i] = tau[i] - h[i] - (viscous_friction()[i] * qdot[i] + coulomb_friction()[i] * sign);
+  }
+  detail::small_llt_solve(2, m, rhs, qddot.data());
 }
 
 double EddaModel::potential_energy(const Vector& q) {

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "small_llt.hpp"
+
 namespace robosmc {
 namespace {
 
@@ -199,6 +201,54 @@ void PlanarArm::bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) 
   }
   double acc = 0.0;
   for (Eigen::Index a = n_ - 1; a >= 0; --a) h[a] = (acc += y_[a]);
+}
+
+template <int N>
+void PlanarArm::small_forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                                       Eigen::Ref<Vector> qddot) const noexcept {
+  // mass_matrix, bias and RobotModel::friction written out for N links, in their order of
+  // operations (the generic path is the reference: tests/model/planar_arm_test.cpp)
+  double c[N], s[N], w[N];
+  double phi = 0.0, omega = 0.0;
+  for (int a = 0; a < N; ++a) {
+    phi += q[a];
+    c[a] = std::cos(phi);
+    s[a] = std::sin(phi);
+    w[a] = (omega += qdot[a]);
+  }
+  double m[3][3], y[N];
+  for (int a = 0; a < N; ++a) {
+    y[a] = params_.gravity * rho_[a] * (ghat_.x() * s[a] - ghat_.y() * c[a]);
+    for (int b = 0; b < N; ++b) {
+      m[a][b] = P_(a, b) * (c[a] * c[b] + s[a] * s[b]);
+      y[a] += P_(a, b) * (s[a] * c[b] - c[a] * s[b]) * w[b] * w[b];
+    }
+    m[a][a] += inertia_[a];
+  }
+  // Lᵀ (·) L as suffix_sum does it: down the columns, then along the rows
+  for (int j = 0; j < N; ++j)
+    for (int i = N - 2; i >= 0; --i) m[i][j] += m[i + 1][j];
+  for (int i = 0; i < N; ++i)
+    for (int j = N - 2; j >= 0; --j) m[i][j] += m[i][j + 1];
+  double rhs[N], h = 0.0;
+  for (int a = N - 1; a >= 0; --a) {
+    m[a][a] += armature_[a];
+    h += y[a];
+    const double sign = qdot[a] > 0.0 ? 1.0 : (qdot[a] < 0.0 ? -1.0 : 0.0);
+    const double f = viscous_friction()[a] * qdot[a] + coulomb_friction()[a] * sign;
+    rhs[a] = tau[a] - h - f;
+  }
+  detail::small_llt_solve(N, m, rhs, qddot.data());
+}
+
+void PlanarArm::forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                                 Eigen::Ref<Vector> qddot) {
+  switch (n_) {
+    case 1: return small_forward_dynamics<1>(q, qdot, tau, qddot);
+    case 2: return small_forward_dynamics<2>(q, qdot, tau, qddot);
+    case 3: return small_forward_dynamics<3>(q, qdot, tau, qddot);
+    default: RobotModel::forward_dynamics(q, qdot, tau, qddot);
+  }
 }
 
 double PlanarArm::potential_energy(const Vector& q) {

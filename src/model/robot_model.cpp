@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "small_llt.hpp"
+
 namespace robosmc {
 
 void RobotModel::init_dof(Eigen::Index n) {
@@ -47,45 +49,6 @@ MaybeError RobotModel::set_friction(const Vector& viscous, const Vector& coulomb
   return std::nullopt;
 }
 
-namespace {
-
-// M x = b for n <= 3 by Eigen's LLT, operation for operation: its unblocked Cholesky (stopping
-// at a non-positive pivot, as Eigen does, and solving with what is left), then its triangular
-// solves (skipping a zero right-hand side, as Eigen does): the same numbers without the
-// dynamic-size machinery, which costs more than the arithmetic at this size
-void small_llt_solve(const Matrix& M, const Vector& b, Eigen::Ref<Vector> x) noexcept {
-  const Eigen::Index n = M.rows();
-  double l[3][3];
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j <= i; ++j) l[i][j] = M(i, j);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    double d = l[k][k];
-    if (k == 1) d -= l[1][0] * l[1][0];
-    if (k == 2) d -= l[2][0] * l[2][0] + l[2][1] * l[2][1];
-    if (d <= 0.0) break;
-    l[k][k] = d = std::sqrt(d);
-    if (k == 1 && n == 3) l[2][1] -= l[2][0] * l[1][0];
-    for (Eigen::Index i = k + 1; i < n; ++i) l[i][k] /= d;
-  }
-  double y[3];
-  for (Eigen::Index i = 0; i < n; ++i) y[i] = b[i];
-  // L y = b
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (y[i] != 0.0) {
-      y[i] /= l[i][i];
-      for (Eigen::Index j = i + 1; j < n; ++j) y[j] -= y[i] * l[j][i];
-    }
-  // Lᵀ x = y
-  for (Eigen::Index i = n - 1; i >= 0; --i) {
-    if (i == n - 2) y[i] -= l[i + 1][i] * y[i + 1];
-    if (i == n - 3) y[i] -= l[i + 1][i] * y[i + 1] + l[i + 2][i] * y[i + 2];
-    if (y[i] != 0.0) y[i] /= l[i][i];
-  }
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = y[i];
-}
-
-}  // namespace
-
 void RobotModel::forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
                                   Eigen::Ref<Vector> qddot) {
   mass_matrix(q, M_);
@@ -93,7 +56,11 @@ void RobotModel::forward_dynamics(const Vector& q, const Vector& qdot, const Vec
   friction(qdot, f_);
   rhs_ = tau - h_ - f_;
   if (dof_ <= 3) {
-    small_llt_solve(M_, rhs_, qddot);
+    const int n = static_cast<int>(dof_);
+    double m[3][3];
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) m[i][j] = M_(i, j);
+    detail::small_llt_solve(n, m, rhs_.data(), qddot.data());
     return;
   }
   llt_.compute(M_);

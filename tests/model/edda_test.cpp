@@ -115,6 +115,27 @@ TEST(Edda, ValidationNamesTheRule) {
   EXPECT_THROW(EddaModel{p}, std::invalid_argument);
 }
 
+TEST(Edda, ForwardDynamicsIsTheGenericPathBitForBit) {
+  // the fused path against RobotModel's mass_matrix + bias + friction + solve, with friction
+  // (both signs of q̇ and q̇ = 0), at random states
+  EddaParams p;
+  p.viscous_friction = Vector{{1.5, 0.7}};
+  p.coulomb_friction = Vector{{2.0, 1.1}};
+  EddaModel edda(p);
+  std::mt19937 rng(test::test_seed());
+  Vector fused(2), generic(2);
+  for (int k = 0; k < 200; ++k) {
+    const Vector q = test::random_vector(rng, 2, 4.0);
+    Vector qd = test::random_vector(rng, 2, 5.0);
+    if (k % 4 == 0) qd[k % 2] = 0.0;
+    const Vector tau = test::random_vector(rng, 2, 50.0);
+    edda.forward_dynamics(q, qd, tau, fused);
+    edda.RobotModel::forward_dynamics(q, qd, tau, generic);
+    ASSERT_EQ(fused[0], generic[0]) << "sample " << k;
+    ASSERT_EQ(fused[1], generic[1]) << "sample " << k;
+  }
+}
+
 TEST(Edda, QueriesDoNotAllocate) {
   EddaModel edda;
   const Vector q = kQ0, qdot{{0.5, -0.5}}, tau{{1.0, 2.0}};

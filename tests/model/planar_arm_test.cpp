@@ -91,6 +91,30 @@ TEST_P(PlanarArmN, EndEffectorIsTheTipOfTheLastLink) {
   EXPECT_TRUE(near(arm.end_effector_position(q), tip, {1e-14, 0.0}));
 }
 
+TEST_P(PlanarArmN, ForwardDynamicsIsTheGenericPathBitForBit) {
+  // the fused small-n path (n <= 3) against RobotModel's mass_matrix + bias + friction + solve,
+  // with friction (both signs of q̇ and q̇ = 0) and a payload, at random states
+  const Eigen::Index n = GetParam();
+  PlanarArmParams p = varied(n);
+  p.viscous_friction = Vector::LinSpaced(n, 2.0, 0.5);
+  p.coulomb_friction = Vector::LinSpaced(n, 3.0, 1.0);
+  p.payload.mass = 1.3;
+  p.payload.offset = Eigen::Vector3d(0.05, 0.0, 0.02);
+  PlanarArm arm(p);
+  std::mt19937 rng(test::test_seed());
+  Vector fused(n), generic(n);
+  for (int k = 0; k < 200; ++k) {
+    const Vector q = test::random_vector(rng, n, 4.0);
+    Vector qd = test::random_vector(rng, n, 5.0);
+    if (k % 4 == 0) qd[k % n] = 0.0;
+    const Vector tau = test::random_vector(rng, n, 50.0);
+    arm.forward_dynamics(q, qd, tau, fused);
+    arm.RobotModel::forward_dynamics(q, qd, tau, generic);
+    for (Eigen::Index i = 0; i < n; ++i)
+      ASSERT_EQ(fused[i], generic[i]) << "n " << n << " sample " << k << " joint " << i;
+  }
+}
+
 TEST_P(PlanarArmN, QueriesDoNotAllocate) {
   const Eigen::Index n = GetParam();
   PlanarArm arm(varied(n));

@@ -65,6 +65,10 @@ class EddaModel final : public RobotModel {
   void coriolis_matrix(const Vector& q, const Vector& qdot, Eigen::Ref<Matrix> C) override;
   void gravity(const Vector& q, Eigen::Ref<Vector> g) override;
   void bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) override;
+  /// M(q), the bias and friction in one pass, then RobotModel's small Cholesky: the numbers of
+  /// the generic path bit for bit, at a fraction of its cost.
+  void forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                        Eigen::Ref<Vector> qddot) override;
   double potential_energy(const Vector& q) override;
 
  private:

@@ -103,6 +103,11 @@ class PlanarArm final : public RobotModel {
   ///   + \partial V/\partial\varphi_a\big]\f$, O(n²) without forming C.
   void bias(const Vector& q, const Vector& qdot, Eigen::Ref<Vector> h) override;
   double potential_energy(const Vector& q) override;
+  /// For up to 3 links M(q) and the bias in one pass (one sin and cos per angle, fixed-size
+  /// arrays), then RobotModel's small Cholesky: the same operations as the generic
+  /// mass_matrix + bias + friction + solve, so the same numbers bit for bit, at about half the cost.
+  void forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                        Eigen::Ref<Vector> qddot) override;
 
   bool has_end_effector() const noexcept override { return true; }
   /// Tip of the last link, \f$(\sum_a l_a\cos\varphi_a, \sum_a l_a\sin\varphi_a, 0)\f$ [m].
@@ -112,6 +117,9 @@ class PlanarArm final : public RobotModel {
   void angles(const Vector& q);                  // phi_, cos_, sin_
   double dV_dphi(Eigen::Index a) const;          // ∂V/∂φ_a at the cached angles
   static void suffix_sum(Eigen::Ref<Matrix> X);  // X_ij <- Σ_{a≥i, b≥j} X_ab (i.e. Lᵀ X L)
+  template <int N>
+  void small_forward_dynamics(const Vector& q, const Vector& qdot, const Vector& tau,
+                              Eigen::Ref<Vector> qddot) const noexcept;
 
   PlanarArmParams params_;
   Eigen::Index n_;
