@@ -62,13 +62,18 @@ void BM_Simulator_Panda_Pd(benchmark::State& state) {
 }
 BENCHMARK(BM_Simulator_Panda_Pd)->Unit(benchmark::kMillisecond);
 
-/// Real-time factor of an analytic plant: a 3-link planar arm, RK4 at 0.1 ms, PD at 1 kHz.
-void BM_Simulator_Planar3_Pd(benchmark::State& state) {
+/// Real-time factor of an analytic plant: a 3-link planar arm, PD at 1 kHz, RK4 at 0.1 ms or
+/// dopri5 at 1e-10 (the scenarios' default).
+void run_planar3(benchmark::State& state, AnalyticIntegrator integrator, int substeps) {
   bench::PdHoldLoop loop;
   auto plant = std::make_unique<AnalyticPlant>(
       std::make_unique<PlanarArm>(PlanarArmParams::uniform(3, 0.5, 2.0)));
+  if (auto err = plant->set_integrator(integrator)) {
+    state.SkipWithError(err->message.c_str());
+    return;
+  }
   if (auto err = loop.configure(std::move(plant), JointState(3), Vector::Constant(3, 0.3),
-                                kDuration, 200.0, 20.0)) {
+                                kDuration, 200.0, 20.0, substeps)) {
     state.SkipWithError(err->message.c_str());
     return;
   }
@@ -78,7 +83,14 @@ void BM_Simulator_Planar3_Pd(benchmark::State& state) {
   }
   set_rt_factor(state);
 }
+void BM_Simulator_Planar3_Pd(benchmark::State& state) {
+  run_planar3(state, {AnalyticIntegrator::Type::rk4, 1e-10}, 10);
+}
 BENCHMARK(BM_Simulator_Planar3_Pd)->Unit(benchmark::kMillisecond);
+void BM_Simulator_Planar3_Pd_Dopri5(benchmark::State& state) {
+  run_planar3(state, {AnalyticIntegrator::Type::dopri5, 1e-10}, 1);
+}
+BENCHMARK(BM_Simulator_Planar3_Pd_Dopri5)->Unit(benchmark::kMillisecond);
 
 /// One evaluation of the plant's derivative q̈ = M⁻¹(τ − C q̇ − g − friction), as RK4 calls it
 /// four times per substep: a new q each call (no cached angles), friction on.

@@ -49,6 +49,30 @@ void check_sizes(const YamlNode& root, const SimulationParams& sim, const Limits
                                             over_the_limit(l.max_delay, "max_delay"));
 }
 
+// `integrator:` (docs/scenarios.md "Integrator"): how an analytic plant integrates between
+// samples; a MuJoCo plant steps with its model file's integrator and takes no such key
+void integrator(const YamlNode& root, Plant& plant) {
+  auto* analytic = dynamic_cast<AnalyticPlant*>(&plant);
+  AnalyticIntegrator settings;  // default: dopri5 at 1e-10
+  settings.type = AnalyticIntegrator::Type::dopri5;
+  if (root.has("integrator")) {
+    if (!analytic)
+      root.fail("integrator", "a MuJoCo plant steps with its model file's integrator (set it "
+                              "there, and its step with substeps); remove this key");
+    const YamlNode node = root.child("integrator");
+    settings.type = node.enumeration("type", AnalyticIntegrator::Type::dopri5,
+                                     {{"dopri5", AnalyticIntegrator::Type::dopri5},
+                                      {"rk4", AnalyticIntegrator::Type::rk4}});
+    settings.tolerance = node.number("tolerance", settings.tolerance);
+    if (settings.type == AnalyticIntegrator::Type::rk4 && node.has("tolerance"))
+      node.fail("tolerance", "rk4 takes no tolerance (its step is h / substeps)");
+    if (auto err = settings.validate()) node.fail("tolerance", err->message);
+    node.reject_unknown_keys();
+  }
+  root.accept("integrator");
+  if (analytic) (void)analytic->set_integrator(settings);  // validated above
+}
+
 /// The sizes known once it is built: integrator steps and each controller's log.
 void check_run_sizes(const YamlNode& root, const Scenario& sc, const Limits& l) {
   const Simulator& sim = sc.simulator;
@@ -314,6 +338,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   sim.sample_time = root.number("sample_time");
   sim.duration = root.number("duration");
   sim.substeps = static_cast<int>(root.integer("substeps", sim.substeps, 0, kMaxInt));
+  integrator(root, *plant);
   sim.seed = root.unsigned_integer("seed", sim.seed);
   if (root.has("sensors")) sim.sensors = sensors(root.child("sensors"), n);
   root.accept("sensors");

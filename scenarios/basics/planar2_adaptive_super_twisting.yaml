@@ -19,7 +19,7 @@ trajectory:
   phase: [-1.5707963267948966, -1.5707963267948966]
 sample_time: 0.001   # s
 duration: 5.0        # s
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 3
 sensors:
   position_noise_std: 1.0e-5    # rad

@@ -18,7 +18,7 @@ trajectory:
   duration: 2.0
 sample_time: 0.001   # s
 duration: 4.0        # s
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 42
 sensors:
   position_noise_std: 2.0e-5    # rad

@@ -17,7 +17,7 @@ trajectory:
   duration: 2.0
 sample_time: 0.001   # s
 duration: 4.0        # s
-substeps: 10         # RK4 at 0.1 ms
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 1
 metrics:
   settling_band: 0.001  # rad

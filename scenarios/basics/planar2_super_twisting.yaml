@@ -19,7 +19,7 @@ trajectory:
   duration: 2.0
 sample_time: 0.001   # s
 duration: 4.0        # s
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 torque_disturbances:
   - kind: constant
     amplitude: [2.0, -1.0]      # N·m

@@ -45,7 +45,7 @@ plant:
   type: comau_smart3
 initial_state:
   q: [0.0, 0.0, 0.0]
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 trajectory:
   type: sinusoid
   offset: [0.2, 0.3, 0.3]

@@ -44,7 +44,7 @@ plant:
   type: edda
 initial_state:
   q: [0.0, 0.0]
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 trajectory:
   type: sinusoid
   offset: [0.25, 0.25]

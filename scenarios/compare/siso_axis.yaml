@@ -2,7 +2,7 @@
 #
 # Common to every controller (the fairness rules of docs/compare.md):
 #  - reference x_d = 0.1 (1 - cos 2t) rad, starting at rest on the initial state;
-#  - h = 1 ms, RK4 at 0.1 ms, 4 s; the same seed, so the same noise sequence for everyone;
+#  - h = 1 ms, dopri5 at 1e-10, 4 s; the same seed, so the same noise sequence for everyone;
 #  - sensors: Gaussian noise sigma = 1e-5 rad on x, 1e-3 rad/s on x';
 #  - torque disturbance d = 10 sin 10t N m (Wang 2020 Sec. 4.1);
 #  - model knowledge: the plant's own model (m = 6.7, c = 2400) everywhere; ffotsmc_spo's
@@ -43,7 +43,7 @@ plant:
   damping: 2400.0  # kg m^2 / s
 sample_time: 0.001
 duration: 4.0
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 1
 trajectory:
   type: sinusoid

@@ -17,7 +17,7 @@ trajectory:
   duration: 2.0            # s, stand-in (the paper does not give it)
 sample_time: 0.001         # s, t_s
 duration: 3.0              # s, stand-in
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 1
 acceleration_perturbations:
   # eta of (34), band-limited: the bounds of (40)-(42) drawn every sample, then low-passed

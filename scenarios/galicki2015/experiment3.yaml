@@ -19,7 +19,7 @@ trajectory:
   phase: [1.5707963267948966, 0.0]   # (cos t, sin t)
 sample_time: 1.0e-4   # s: the paper gives none (see docs/galicki2015.md, the step sweep)
 duration: 8.0         # s
-substeps: 4
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 seed: 1
 sensors:
   position_noise_std: [1.0e-8, 1.0e-8]   # rad: the paper's eta = 1e-8 X(t), X ~ N(0, 1)

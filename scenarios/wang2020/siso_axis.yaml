@@ -11,7 +11,7 @@ plant:
   damping: 2400.0  # kg m^2 / s
 sample_time: 0.001   # s: STAND-IN, the paper does not state it
 duration: 5.0        # s: STAND-IN (Figure 3's span is not legible)
-substeps: 10
+integrator: {type: dopri5}   # tolerance 1e-10: error-controlled, friction events (docs/scenarios.md)
 trajectory:
   type: constant
   q: 0.0

@@ -2,7 +2,9 @@
 /// \file
 /// Plants: the simulated robot, integrated between control samples with the torque held (ZOH).
 ///
-/// - AnalyticPlant integrates an analytic RobotModel with classic RK4 at h/k (k substeps).
+/// - AnalyticPlant integrates an analytic RobotModel with classic RK4 at h/k (k substeps), or
+///   with Dormand–Prince 5(4) under error control, Coulomb friction's switches located as events
+///   and a joint that stops against its static friction held (stick–slip).
 /// - MujocoPlant steps a MuJoCo model with MuJoCo's own integrator (the model file's choice)
 ///   at timestep h/k.
 /// Both evaluate the external perturbations (torque disturbances and acceleration-level
@@ -10,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "robosmc/core/error.hpp"
 #include "robosmc/core/types.hpp"
@@ -56,31 +59,102 @@ class Plant {
                             Eigen::Ref<Vector> qddot) noexcept = 0;
 };
 
-/// RK4 on q̈ = M⁻¹(τ + d − C q̇ − g − friction) + a.
+/// How an AnalyticPlant integrates between samples.
+struct AnalyticIntegrator {
+  enum class Type {
+    rk4,    ///< classic RK4 at h/k; friction's sign(q̇) evaluated at every stage as it falls
+    dopri5  ///< Dormand–Prince 5(4), error-controlled, with friction events (see AnalyticPlant)
+  };
+  Type type = Type::rk4;  ///< a plant built in code starts as rk4; a scenario's default is dopri5
+  /// dopri5: the error allowed per step, relative and absolute alike: |err_i| <= tol (1 + |y_i|)
+  /// in the RMS over q and q̇ (Hairer, Nørsett & Wanner, Solving ODEs I, II.4). In (0, 1e-3].
+  double tolerance = 1e-10;
+
+  MaybeError validate() const;
+};
+
+/// What the dopri5 integrator has done since reset().
+struct IntegratorCounts {
+  long steps = 0;        ///< accepted steps
+  long rejected = 0;     ///< steps rejected by the error test
+  long evaluations = 0;  ///< derivative evaluations
+  long events = 0;       ///< friction events located (a stop, a reversal, a breakaway)
+  long forced = 0;       ///< steps accepted at the shortest step with the error test failed
+};
+
+/// q̈ = M⁻¹(τ + d − C q̇ − g − friction) + a, integrated by RK4 at h/k, or by dopri5:
+///
+/// Dormand–Prince 5(4) with its error estimate, a step-size controller (factor 0.9 err^(−1/5),
+/// within [0.2, 5]) and its fourth-order dense output; the step size carries over from sample to
+/// sample and every sample ends on a step; a step is at most h/k (k = substeps, default 1 here). Coulomb friction F_c sign(q̇) makes the right-hand side
+/// discontinuous, which an error-controlled method steps through badly; so each joint with
+/// F_c > 0 is in a mode held through a step: sliding forwards (friction −F_c), backwards (+F_c),
+/// or stuck (q̇_i = 0 held, the friction torque whatever keeps q̈_i = 0, as Filippov's solution).
+/// The events that change a mode are found on the dense output (Illinois' method, to 1e-15 s)
+/// and a step is cut there: a sliding joint's q̇_i reaching 0 (then it sticks if the friction
+/// torque that holds it is within ±F_c, or reverses), and a stuck joint's holding torque
+/// reaching ±F_c (breakaway). Static and sliding friction are the model's one F_c. A step is
+/// never shorter than 1e-9 h: one that is is accepted as it is, and counted.
 class AnalyticPlant final : public Plant {
  public:
   explicit AnalyticPlant(std::unique_ptr<RobotModel> model);
   RobotModel& model() noexcept override { return *model_; }
-  std::string integrator() const override { return "rk4"; }
+  std::string integrator() const override;
   MaybeError set_timing(double sample_time, int substeps) override;
-  int default_substeps(double) const override { return 10; }
+  /// Not real-time safe. On error nothing changes.
+  MaybeError set_integrator(const AnalyticIntegrator& integrator);
+  const AnalyticIntegrator& integrator_settings() const noexcept { return integrator_; }
+  /// 10 for rk4 (RK4 at h/10); 1 for dopri5 (steps up to h, as its error control allows).
+  int default_substeps(double) const override {
+    return integrator_.type == AnalyticIntegrator::Type::rk4 ? 10 : 1;
+  }
   void reset(const JointState& x0) override;
   const JointState& state() const noexcept override { return x_; }
   void advance(double t, const Vector& tau, const ExternalInput& external) noexcept override;
   void acceleration(double t, const Vector& tau, const ExternalInput& external,
-                    Eigen::Ref<Vector> qddot) noexcept override {
-    derivative(t, x_, tau, external, qddot);
-  }
+                    Eigen::Ref<Vector> qddot) noexcept override;
+  const IntegratorCounts& counts() const noexcept { return counts_; }
+  /// dopri5: joint i's friction mode, +1 / −1 sliding forwards / backwards, 0 stuck (also 0
+  /// where F_c = 0 and q̇_i = 0). Meaningful after an advance().
+  double friction_mode(Eigen::Index i) const noexcept { return mode_[i]; }
 
  private:
   void derivative(double t, const JointState& x, const Vector& tau, const ExternalInput& external,
                   Eigen::Ref<Vector> qddot) noexcept;
+  void advance_rk4(double t, const Vector& tau, const ExternalInput& external) noexcept;
+  void advance_dopri5(double t, const Vector& tau, const ExternalInput& external) noexcept;
+  // dopri5: y = (q, q̇); dy = (q̇, q̈) with the friction modes held
+  void rhs(double t, const Vector& y, const Vector& tau, const ExternalInput& external,
+           Eigen::Ref<Vector> dy) noexcept;
+  // one Dormand–Prince step of size h from (t, y0_) with k_[0] = f(t, y0_): y1_, k_[1..6], the
+  // error estimate; returns the error norm
+  double dopri_step(double t, double h, const Vector& tau, const ExternalInput& external) noexcept;
+  void dense(double theta, Eigen::Ref<Vector> y) const noexcept;  // y at t + theta h, after a step
+  // the modes made consistent at (t, y0_): stuck joints whose holding torque exceeds F_c slide
+  void resolve_modes(double t, const Vector& y, const Vector& tau,
+                     const ExternalInput& external) noexcept;
+  // g_i(t, y) >= 0 while joint i keeps its mode; evaluates the right-hand side for a stuck joint
+  double event_function(Eigen::Index i, double t, const Vector& y, const Vector& tau,
+                        const ExternalInput& external) noexcept;
+
   std::unique_ptr<RobotModel> model_;
-  double dt_ = 0.0;
+  AnalyticIntegrator integrator_;
+  double dt_ = 0.0, sample_time_ = 0.0;
   int substeps_ = 1;
   JointState x_, stage_;
   Vector k1q_, k2q_, k3q_, k4q_, k1v_, k2v_, k3v_, k4v_;
   Vector torque_, accel_;
+  // dopri5
+  Vector y0_, y1_, yt_, dy_, err_, mode_, hold_, mode_save_, g1_;
+  Matrix k_;         // 2n × 7 stages
+  Matrix dense_;     // 2n × 5 dense-output coefficients of the last step
+  Matrix m_, minv_;  // M(q) and M⁻¹(q) for the stuck joints' holding torques
+  Matrix a_ss_;      // (M⁻¹)_SS
+  Eigen::LLT<Matrix> llt_;
+  std::vector<Eigen::Index> stuck_;  // the joints stuck at the last evaluation (capacity n)
+  double h_ = 0.0;  // the step size the controller proposes next
+  bool modes_ready_ = false;
+  IntegratorCounts counts_;
 };
 
 /// MuJoCo's mj_step with the command and disturbance applied as qfrc_applied (generalized forces,

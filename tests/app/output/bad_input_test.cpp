@@ -283,5 +283,35 @@ TEST_F(BadInput, MessagesNameTheKeyTheUserWrote) {
   expect_bad(base_, {"sead=4"}, {"s.yaml: --set sead=4: sead: unknown key 'sead'"});
 }
 
+TEST_F(BadInput, AnIntegratorThePlantCannotUseNamesTheKeyAndTheRule) {
+  const std::string line = "integrator: {type: dopri5}";
+  expect_bad(base_, {"integrator.type=euler"}, {"integrator.type", "'euler'", "dopri5", "rk4"});
+  expect_bad(base_, {"integrator.tolerance=0"},
+             {"integrator", "tolerance = 0 must be in (0, 1e-3]"});
+  expect_bad(base_, {"integrator.tolerance=0.1"}, {"tolerance = 0.1 must be in (0, 1e-3]"});
+  expect_bad(edit(base_, line, "integrator: {type: rk4, tolerance: 1.0e-10}"), {},
+             {"s.yaml: line 20", "rk4 takes no tolerance"});
+  expect_bad(edit(base_, line, "integrator: {type: dopri5, tol: 1.0e-10}"), {},
+             {"line 20", "unknown key 'tol'"});
+  // a MuJoCo plant integrates with its model file's choice
+  std::string panda =
+      test::read_file(ROBOSMC_SOURCE_DIR "/scenarios/basics/panda_computed_torque_via_points.yaml");
+  panda = edit(panda, "file: ../../robots/", "file: " ROBOSMC_SOURCE_DIR "/robots/");
+  expect_bad(panda, {"integrator.type=dopri5"},
+             {"integrator", "a MuJoCo plant steps with its model file's integrator"});
+}
+
+TEST_F(BadInput, TheIntegratorChosenIsTheOneRecordedInTheSummary) {
+  ASSERT_EQ(run(base_), kExitOk) << err_;
+  EXPECT_NE(test::read_file(dir_ / "out" / "summary.json")
+                .find("\"integrator\": \"dopri5 (tolerance 1e-10)\""),
+            std::string::npos);
+  const std::string rk4 = edit(base_, "integrator: {type: dopri5}",
+                               "integrator: {type: rk4}\nsubsteps: 10");
+  ASSERT_EQ(run(rk4), kExitOk) << err_;
+  EXPECT_NE(test::read_file(dir_ / "out" / "summary.json").find("\"integrator\": \"rk4\""),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace robosmc::app
