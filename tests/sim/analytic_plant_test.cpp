@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "robosmc/model/comau_smart3.hpp"
+#include "robosmc/model/edda.hpp"
 #include "robosmc/model/planar_arm.hpp"
+#include "robosmc/model/siso_axis.hpp"
 #include "robosmc/sim/plant.hpp"
 #include "support/alloc_counter.hpp"
 
@@ -102,29 +107,76 @@ TEST(AnalyticPlantDopri5, ADrivenJointReversesAtRestWhenTheTorqueExceedsTheFrict
   EXPECT_EQ(plant->counts().events, 1);  // the stop, resolved at once into the reversal
 }
 
-// the COMAU stand-in (Coulomb F_s = 10, 10, 3 N·m) under a PD tracking a slow sine with rests:
-// sliding, stops, reversals and stuck spells on every joint
-JointState comau_run(AnalyticIntegrator integrator, int substeps,
-                     IntegratorCounts* counts = nullptr) {
-  AnalyticPlant plant(std::make_unique<PlanarArm>(comau_smart3_params()));
+// a plant under a gravity-compensated PD tracking a slow sine with rests (its positive half on the
+// last joint): with Coulomb friction, sliding, stops, reversals and stuck spells on every joint
+struct Tracking {
+  std::function<std::unique_ptr<RobotModel>()> model;
+  Vector q0, kp, kd;
+  double amplitude = 0.3;
+};
+
+JointState tracking_run(const Tracking& c, AnalyticIntegrator integrator, int substeps,
+                        IntegratorCounts* counts = nullptr) {
+  AnalyticPlant plant(c.model());
   EXPECT_FALSE(plant.set_timing(1e-3, substeps));
   EXPECT_FALSE(plant.set_integrator(integrator));
-  JointState x0(3);
-  x0.q << 0.1, -0.2, 0.3;
+  JointState x0(c.q0.size());
+  x0.q = c.q0;
   plant.reset(x0);
-  Vector tau(3), g(3);
-  PlanarArm model(comau_smart3_params());
+  const Eigen::Index n = c.q0.size();
+  Vector tau(n), g(n), qd(n);
+  const auto model = c.model();
   for (long k = 0; k < 3000; ++k) {
-    const double t = 1e-3 * double(k);
-    const double s = std::sin(2.0 * t);
-    const Vector qd = x0.q + 0.3 * Vector{{s, -s, std::max(0.0, s)}};
-    model.gravity(plant.state().q, g);
-    tau = g + Vector{{400.0, 300.0, 40.0}}.cwiseProduct(qd - plant.state().q) -
-          Vector{{40.0, 30.0, 4.0}}.cwiseProduct(plant.state().qdot);
+    const double t = 1e-3 * double(k), s = std::sin(2.0 * t);
+    for (Eigen::Index i = 0; i < n; ++i)
+      qd[i] = c.q0[i] + c.amplitude * (i == n - 1 ? std::max(0.0, s) : (i % 2 ? -s : s));
+    model->gravity(plant.state().q, g);
+    tau = g + c.kp.cwiseProduct(qd - plant.state().q) - c.kd.cwiseProduct(plant.state().qdot);
     plant.advance(t, tau, kNone);
   }
   if (counts) *counts = plant.counts();
   return plant.state();
+}
+
+const Tracking kComau{[] { return std::make_unique<PlanarArm>(comau_smart3_params()); },
+                      Vector{{0.1, -0.2, 0.3}}, Vector{{400.0, 300.0, 40.0}},
+                      Vector{{40.0, 30.0, 4.0}}};
+
+JointState comau_run(AnalyticIntegrator integrator, int substeps,
+                     IntegratorCounts* counts = nullptr) {
+  return tracking_run(kComau, integrator, substeps, counts);
+}
+
+TEST(AnalyticPlantDopri5, EveryAnalyticPlantIsWithinTheToleranceOfItsReferenceSolution) {
+  // at 1e-10 with steps up to h against 1e-13 with steps up to h/50
+  using T = AnalyticIntegrator::Type;
+  EddaParams galicki2;  // Galicki's experiment 2: 5 sign(q̇) on both joints
+  galicki2.coulomb_friction = Vector::Constant(2, 5.0);
+  PlanarArmParams planar = PlanarArmParams::uniform(2, 0.5, 2.0);
+  planar.viscous_friction = Vector::Constant(2, 0.5);
+  planar.coulomb_friction = Vector::Constant(2, 1.0);
+  const std::vector<std::pair<const char*, Tracking>> cases = {
+      {"comau_smart3", kComau},
+      {"edda (Coulomb 5)",
+       {[galicki2] { return std::make_unique<EddaModel>(galicki2); }, Vector{{-0.7, 0.7}},
+        Vector{{200.0, 100.0}}, Vector{{20.0, 10.0}}}},
+      {"edda",
+       {[] { return std::make_unique<EddaModel>(); }, Vector{{-0.7, 0.7}}, Vector{{200.0, 100.0}},
+        Vector{{20.0, 10.0}}}},
+      {"siso_axis",
+       {[] { return std::make_unique<SisoAxis>(SisoAxisParams{}); }, Vector{{0.0}}, Vector{{5e4}},
+        Vector{{0.0}}}},
+      {"planar_arm(2) with friction",
+       {[planar] { return std::make_unique<PlanarArm>(planar); }, Vector{{0.2, 0.4}},
+        Vector{{100.0, 50.0}}, Vector{{10.0, 5.0}}}}};
+  for (const auto& [name, c] : cases) {
+    IntegratorCounts counts;
+    const JointState x = tracking_run(c, {T::dopri5, 1e-10}, 1, &counts);
+    const JointState ref = tracking_run(c, {T::dopri5, 1e-13}, 50);
+    EXPECT_LE((x.q - ref.q).cwiseAbs().maxCoeff(), 1e-9) << name;
+    EXPECT_LE((x.qdot - ref.qdot).cwiseAbs().maxCoeff(), 1e-8) << name;
+    EXPECT_EQ(counts.forced, 0) << name;
+  }
 }
 
 TEST(AnalyticPlantDopri5, ComauWithFrictionIsWithinTheToleranceOfItsReferenceSolution) {
