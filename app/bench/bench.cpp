@@ -230,18 +230,26 @@ double max_q_difference(const RunResult& a, const RunResult& b) {
 }
 
 /// The real-time factor of an analytic plant: the closed loop (PD hold at 1 kHz, metrics and log
-/// included) and the plant alone (Plant::advance, zero torque), each at the plant's default RK4
-/// substeps and at one substep per 1 ms sample, with what one substep costs in accuracy: the
-/// largest joint-position difference of the closed loop from a 100-substep run.
+/// included) and the plant alone (Plant::advance, zero torque), by dopri5 at 1e-10 (the
+/// scenarios' default) and by RK4 at its default 10 substeps and at one per 1 ms sample, with
+/// each one's accuracy: the largest joint-position difference of the closed loop from a reference
+/// by dopri5 at 1e-13 with steps of at most h/50.
 nlohmann::json measure_real_time(const std::string& plant_yaml, double duration, int reps) {
   const YamlNode plant_node(YAML::Load(plant_yaml), "plant", "bench");
   const std::string type = plant_node.string("type");
   const Eigen::Index n = registry().make_plant(plant_node, "")->dof();
-  const int default_substeps = registry().make_plant(plant_node, "")->default_substeps(1e-3);
-  auto closed_loop = [&](int substeps) {
+  using Type = AnalyticIntegrator::Type;
+  auto make_plant = [&](const AnalyticIntegrator& integrator) {
+    auto plant = registry().make_plant(plant_node, "");
+    if (auto* analytic = dynamic_cast<AnalyticPlant*>(plant.get()))
+      if (auto e = analytic->set_integrator(integrator))
+        throw std::runtime_error(type + ": " + e->message);
+    return plant;
+  };
+  auto closed_loop = [&](const AnalyticIntegrator& integrator, int substeps) {
     auto loop = std::make_unique<bench::PdHoldLoop>();
-    if (auto e = loop->configure(registry().make_plant(plant_node, ""), JointState(n),
-                                 Vector::Constant(n, 0.3), duration, 200.0, 20.0, substeps))
+    if (auto e = loop->configure(make_plant(integrator), JointState(n), Vector::Constant(n, 0.3),
+                                 duration, 200.0, 20.0, substeps))
       throw std::runtime_error(type + ": " + e->message);
     return loop;
   };
@@ -252,36 +260,48 @@ nlohmann::json measure_real_time(const std::string& plant_yaml, double duration,
   };
   nlohmann::json j = {{"plant", type},
                       {"dof", n},
-                      {"integrator", "RK4, PD hold at 1 kHz"},
+                      {"integrator", "dopri5 (1e-10) and RK4, PD hold at 1 kHz"},
+                      {"reference", "dopri5 at 1e-13, steps <= h/50"},
                       {"simulated_s", duration},
                       {"repetitions", reps}};
-  auto fine_loop = closed_loop(100);
+  auto fine_loop = closed_loop({Type::dopri5, 1e-13}, 50);
   const RunResult fine = run_ok(*fine_loop);
-  for (const int substeps : {default_substeps, 1}) {
-    const std::string key = substeps == 1 ? "one_substep" : "default_substeps";
-    auto loop = closed_loop(substeps);
+  struct Row {
+    const char* key;
+    AnalyticIntegrator integrator;
+    int substeps;
+  };
+  for (const Row& row :
+       {Row{"dopri5", {Type::dopri5, 1e-10}, 1}, Row{"default_substeps", {Type::rk4, 1e-10}, 10},
+        Row{"one_substep", {Type::rk4, 1e-10}, 1}}) {
+    auto loop = closed_loop(row.integrator, row.substeps);
     const RunResult r = run_ok(*loop);
     const auto [wall, cpu] = time_runs(reps, [&] { run_ok(*loop); });
     bench::PlantAloneLoop alone;
-    if (auto e = alone.configure(registry().make_plant(plant_node, ""), JointState(n), substeps))
+    if (auto e = alone.configure(make_plant(row.integrator), JointState(n), row.substeps))
       throw std::runtime_error(type + ": " + e->message);
     double sink = 0.0;
     const auto [alone_wall, alone_cpu] = time_runs(reps, [&] { sink += alone.run(duration); });
     (void)alone_cpu;
-    j[key] = {{"substeps", substeps},
-              {"step_ms", 1.0 / substeps},
-              {"wall_s", wall},
-              {"cpu_s", cpu},
-              {"real_time_factor", duration / wall},
-              {"plant_alone_wall_s", alone_wall},
-              {"plant_alone_real_time_factor", duration / alone_wall},
-              {"derivative_evaluations_per_simulated_s", 4000.0 * substeps},
-              {"ns_per_derivative_plant_alone", 1e9 * alone_wall / (duration * 4000.0 * substeps)},
-              {"max_q_error_vs_100_substeps_rad", max_q_difference(r, fine)},
-              {"sink", std::isfinite(sink)}};
+    // derivative evaluations of one run of the plant alone (RK4: 4 per substep)
+    const double evaluations =
+        row.integrator.type == Type::dopri5
+            ? static_cast<double>(alone.plant().integrator_counts().evaluations)
+            : 4000.0 * row.substeps * duration;
+    j[row.key] = {{"integrator", row.integrator.type == Type::dopri5 ? "dopri5 (1e-10)" : "rk4"},
+                  {"substeps", row.substeps},
+                  {"wall_s", wall},
+                  {"cpu_s", cpu},
+                  {"real_time_factor", duration / wall},
+                  {"plant_alone_wall_s", alone_wall},
+                  {"plant_alone_real_time_factor", duration / alone_wall},
+                  {"derivative_evaluations_per_simulated_s", evaluations / duration},
+                  {"ns_per_derivative_plant_alone", 1e9 * alone_wall / evaluations},
+                  {"max_q_error_vs_reference_rad", max_q_difference(r, fine)},
+                  {"sink", std::isfinite(sink)}};
   }
-  // the figure with the target, as before: the closed loop at the default substeps
-  const auto& d = j["default_substeps"];
+  // the figure with the target: the closed loop as a scenario runs it (dopri5)
+  const auto& d = j["dopri5"];
   j["wall_s"] = d["wall_s"];
   j["cpu_s"] = d["cpu_s"];
   j["real_time_factor"] = d["real_time_factor"];
@@ -334,25 +354,27 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
     out << line;
   }
   out << "\nreal-time factor of the analytic plants (simulated s / wall-clock s): the closed loop "
-         "(PD hold at 1 kHz, metrics and log included; the target is on its default-substep "
-         "figure) and the plant alone (Plant::advance, zero torque), at the default RK4 substeps "
-         "and at one per 1 ms sample; q error: largest |q| difference of the closed loop from "
-         "100 substeps\n";
-  std::snprintf(line, sizeof(line), "  %-14s %4s %8s %12s %12s %11s %12s  %s\n", "plant", "dof",
-                "substeps", "closed loop x", "plant alone x", "ns / deriv.", "q error rad",
+         "(PD hold at 1 kHz, metrics and log included; the target is on the dopri5 figure, the "
+         "scenarios' default) and the plant alone (Plant::advance, zero torque), by dopri5 at "
+         "1e-10 and by RK4 at 10 and 1 substeps per 1 ms sample; q error: largest |q| difference "
+         "of the closed loop from dopri5 at 1e-13 with steps <= h/50\n";
+  std::snprintf(line, sizeof(line), "  %-14s %4s %-15s %13s %13s %11s %12s  %s\n", "plant", "dof",
+                "integrator", "closed loop x", "plant alone x", "ns / deriv.", "q error rad",
                 "target (> 10,000x)");
   out << line;
   for (const auto& r : j["real_time_factor"])
-    for (const char* key : {"default_substeps", "one_substep"}) {
+    for (const char* key : {"dopri5", "default_substeps", "one_substep"}) {
       const auto& v = r[key];
-      const bool main = std::string(key) == "default_substeps";
-      std::snprintf(line, sizeof(line), "  %-14s %4d %8d %13s %13s %11s %12.1e  %s\n",
-                    main ? r["plant"].get<std::string>().c_str() : "",
-                    r["dof"].get<int>(), v["substeps"].get<int>(),
+      const bool main = std::string(key) == "dopri5";
+      const std::string integrator = main ? v["integrator"].get<std::string>()
+                                          : "rk4 x" + std::to_string(v["substeps"].get<int>());
+      std::snprintf(line, sizeof(line), "  %-14s %4d %-15s %13s %13s %11s %12.1e  %s\n",
+                    main ? r["plant"].get<std::string>().c_str() : "", r["dof"].get<int>(),
+                    integrator.c_str(),
                     format_fixed(v["real_time_factor"].get<double>(), 0).c_str(),
                     format_fixed(v["plant_alone_real_time_factor"].get<double>(), 0).c_str(),
                     format_fixed(v["ns_per_derivative_plant_alone"].get<double>(), 1).c_str(),
-                    v["max_q_error_vs_100_substeps_rad"].get<double>(),
+                    v["max_q_error_vs_reference_rad"].get<double>(),
                     main ? verdict(r["target_met"].get<bool>()).c_str() : "-");
       out << line;
     }

@@ -187,6 +187,7 @@ class PlantAloneLoop {
     tau_ = Vector::Zero(plant_->dof());
     return plant_->set_timing(1e-3, substeps);
   }
+  const Plant& plant() const noexcept { return *plant_; }
   /// Returns the final q[0], to keep the loop observable.
   double run(double duration) {
     plant_->reset(x0_);

@@ -127,6 +127,12 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                       {"held_commands", {{"input_not_finite", r.input_not_finite},
                                          {"output_not_finite", r.output_not_finite}}},
                       {"faults_injected", r.faults_injected}};
+  if (r.integrator.steps > 0)  // an error-controlled plant integrator (dopri5)
+    j["integrator_counts"] = {{"steps", r.integrator.steps},
+                              {"rejected", r.integrator.rejected},
+                              {"evaluations", r.integrator.evaluations},
+                              {"friction_events", r.integrator.events},
+                              {"forced", r.integrator.forced}};
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }

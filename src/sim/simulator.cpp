@@ -348,6 +348,7 @@ RunResult Simulator::run(Controller& controller) {
   }
   log.conservativeResize(k, cols);
   result.metrics = metrics.result();
+  result.integrator = plant_->integrator_counts();
   return result;
 }
 

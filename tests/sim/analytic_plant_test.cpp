@@ -71,7 +71,7 @@ TEST(AnalyticPlantDopri5, ACoastingJointStopsWhereTheClosedFormSaysAndStaysStuck
   EXPECT_NEAR(plant->state().q[0], qs, 1e-10);
   EXPECT_EQ(plant->state().qdot[0], 0.0);  // held at rest, not chattering about it
   EXPECT_EQ(plant->friction_mode(0), 0.0);
-  EXPECT_EQ(plant->counts().events, 1);
+  EXPECT_EQ(plant->integrator_counts().events, 1);
   const double q_stopped = plant->state().q[0];
   run(*plant, 500, 0.9 * fc, kNone, 2000);  // below the static friction: still stuck
   EXPECT_EQ(plant->state().q[0], q_stopped);
@@ -90,7 +90,7 @@ TEST(AnalyticPlantDopri5, ABreakawayInsideASampleIsLocatedAndTheSlideFollowsTheC
   EXPECT_NEAR(plant->state().q[0], -0.2 + slope / (6.0 * kJ) * std::pow(t - tb, 3), 1e-10);
   EXPECT_NEAR(plant->state().qdot[0], slope / (2.0 * kJ) * std::pow(t - tb, 2), 1e-10);
   EXPECT_EQ(plant->friction_mode(0), 1.0);
-  EXPECT_EQ(plant->counts().events, 1);
+  EXPECT_EQ(plant->integrator_counts().events, 1);
 }
 
 TEST(AnalyticPlantDopri5, ADrivenJointReversesAtRestWhenTheTorqueExceedsTheFriction) {
@@ -104,7 +104,7 @@ TEST(AnalyticPlantDopri5, ADrivenJointReversesAtRestWhenTheTorqueExceedsTheFrict
   EXPECT_NEAR(plant->state().q[0], q1 - fc / kJ * dt * dt, 1e-10);
   EXPECT_NEAR(plant->state().qdot[0], -2.0 * fc / kJ * dt, 1e-10);
   EXPECT_EQ(plant->friction_mode(0), -1.0);
-  EXPECT_EQ(plant->counts().events, 1);  // the stop, resolved at once into the reversal
+  EXPECT_EQ(plant->integrator_counts().events, 1);  // the stop, resolved at once into the reversal
 }
 
 // a plant under a gravity-compensated PD tracking a slow sine with rests (its positive half on the
@@ -134,7 +134,7 @@ JointState tracking_run(const Tracking& c, AnalyticIntegrator integrator, int su
     tau = g + c.kp.cwiseProduct(qd - plant.state().q) - c.kd.cwiseProduct(plant.state().qdot);
     plant.advance(t, tau, kNone);
   }
-  if (counts) *counts = plant.counts();
+  if (counts) *counts = plant.integrator_counts();
   return plant.state();
 }
 

@@ -35,6 +35,15 @@ class ExternalInput {
                         Eigen::Ref<Vector> acceleration) const noexcept = 0;
 };
 
+/// What a plant's integrator has done since reset() (an error-controlled one; zeros otherwise).
+struct IntegratorCounts {
+  long steps = 0;        ///< accepted steps
+  long rejected = 0;     ///< steps rejected by the error test
+  long evaluations = 0;  ///< derivative evaluations
+  long events = 0;       ///< friction events located (a stop, a reversal, a breakaway)
+  long forced = 0;       ///< steps accepted at the shortest step with the error test failed
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -57,6 +66,7 @@ class Plant {
   /// No allocation.
   virtual void acceleration(double t, const Vector& tau, const ExternalInput& external,
                             Eigen::Ref<Vector> qddot) noexcept = 0;
+  virtual IntegratorCounts integrator_counts() const noexcept { return {}; }
 };
 
 /// How an AnalyticPlant integrates between samples.
@@ -71,15 +81,6 @@ struct AnalyticIntegrator {
   double tolerance = 1e-10;
 
   MaybeError validate() const;
-};
-
-/// What the dopri5 integrator has done since reset().
-struct IntegratorCounts {
-  long steps = 0;        ///< accepted steps
-  long rejected = 0;     ///< steps rejected by the error test
-  long evaluations = 0;  ///< derivative evaluations
-  long events = 0;       ///< friction events located (a stop, a reversal, a breakaway)
-  long forced = 0;       ///< steps accepted at the shortest step with the error test failed
 };
 
 /// q̈ = M⁻¹(τ + d − C q̇ − g − friction) + a, integrated by RK4 at h/k, or by dopri5:
@@ -113,7 +114,7 @@ class AnalyticPlant final : public Plant {
   void advance(double t, const Vector& tau, const ExternalInput& external) noexcept override;
   void acceleration(double t, const Vector& tau, const ExternalInput& external,
                     Eigen::Ref<Vector> qddot) noexcept override;
-  const IntegratorCounts& counts() const noexcept { return counts_; }
+  IntegratorCounts integrator_counts() const noexcept override { return counts_; }
   /// dopri5: joint i's friction mode, +1 / −1 sliding forwards / backwards, 0 stuck (also 0
   /// where F_c = 0 and q̇_i = 0). Meaningful after an advance().
   double friction_mode(Eigen::Index i) const noexcept { return mode_[i]; }

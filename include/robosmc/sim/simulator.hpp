@@ -102,6 +102,7 @@ struct RunResult {
   long input_not_finite = 0;          ///< samples where the controller held its command (input)
   long output_not_finite = 0;         ///< samples where the controller held its command (law)
   long faults_injected = 0;  ///< (sample, joint) pairs the faults corrupted (sim/faults.hpp)
+  IntegratorCounts integrator;  ///< the plant integrator's steps and events (dopri5; else zeros)
 };
 
 /// Runs controllers on one plant, trajectory and set of conditions. Not real-time: it allocates the

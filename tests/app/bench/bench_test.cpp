@@ -84,13 +84,18 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
     expect_positive_finite(r, "wall_s");
     expect_positive_finite(r, "real_time_factor");
     EXPECT_TRUE(r.contains("target_met"));
+    // the scenarios' integrator is accurate to its tolerance against the finer reference, and
+    // RK4 at the same cost per sample is not better
+    const double dopri5 = r["dopri5"]["max_q_error_vs_reference_rad"].get<double>();
+    EXPECT_LE(dopri5, 1e-9) << r["plant"];
+    EXPECT_GE(r["one_substep"]["max_q_error_vs_reference_rad"].get<double>(), dopri5) << r["plant"];
   }
   EXPECT_EQ(plants, (std::set<std::string>{"siso_axis", "edda", "comau_smart3", "planar_arm"}));
 
   // the table names every figure and says which targets hold
   const std::string table = out.str();
-  for (const char* word :
-       {"galicki_tsm", "memory: fast (SOE)", "bare s", "comau_smart3", "preemption", "targets: "})
+  for (const char* word : {"galicki_tsm", "memory: fast (SOE)", "bare s", "comau_smart3",
+                           "dopri5 (1e-10)", "rk4 x10", "preemption", "targets: "})
     EXPECT_NE(table.find(word), std::string::npos) << word << " missing from\n" << table;
 }
 

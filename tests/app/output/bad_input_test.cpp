@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/output/run_scenario.hpp"
@@ -303,14 +304,20 @@ TEST_F(BadInput, AnIntegratorThePlantCannotUseNamesTheKeyAndTheRule) {
 
 TEST_F(BadInput, TheIntegratorChosenIsTheOneRecordedInTheSummary) {
   ASSERT_EQ(run(base_), kExitOk) << err_;
-  EXPECT_NE(test::read_file(dir_ / "out" / "summary.json")
-                .find("\"integrator\": \"dopri5 (tolerance 1e-10)\""),
-            std::string::npos);
-  const std::string rk4 = edit(base_, "integrator: {type: dopri5}",
-                               "integrator: {type: rk4}\nsubsteps: 10");
+  nlohmann::json s = nlohmann::json::parse(test::read_file(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(s["integrator"], "dopri5 (tolerance 1e-10)");
+  for (const auto& r : s["runs"]) {  // at least one step per sample, six evaluations per step
+    const nlohmann::json& c = r["integrator_counts"];
+    EXPECT_GE(c["steps"].get<long>(), r["samples"].get<long>()) << r["controller"];
+    EXPECT_GE(c["evaluations"].get<long>(), 6 * c["steps"].get<long>()) << r["controller"];
+    EXPECT_EQ(c["forced"], 0);
+  }
+  const std::string rk4 =
+      edit(base_, "integrator: {type: dopri5}", "integrator: {type: rk4}\nsubsteps: 10");
   ASSERT_EQ(run(rk4), kExitOk) << err_;
-  EXPECT_NE(test::read_file(dir_ / "out" / "summary.json").find("\"integrator\": \"rk4\""),
-            std::string::npos);
+  s = nlohmann::json::parse(test::read_file(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(s["integrator"], "rk4");
+  EXPECT_FALSE(s["runs"][0].contains("integrator_counts"));
 }
 
 }  // namespace
