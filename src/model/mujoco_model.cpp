@@ -329,8 +329,13 @@ Eigen::Vector3d MujocoModel::end_effector_position(const Vector& q) {
   if (!has_end_effector())
     return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   set_kinematics(q);
-  const mjtNum* x =
-      ee_site_ >= 0 ? scratch_->site_xpos + 3 * ee_site_ : scratch_->xpos + 3 * ee_body_;
+  return end_effector_position_in(scratch_);
+}
+
+Eigen::Vector3d MujocoModel::end_effector_position_in(const mjData_* data) const noexcept {
+  if (!has_end_effector())
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const mjtNum* x = ee_site_ >= 0 ? data->site_xpos + 3 * ee_site_ : data->xpos + 3 * ee_body_;
   return Eigen::Vector3d(x[0], x[1], x[2]);
 }
 

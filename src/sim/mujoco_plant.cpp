@@ -77,14 +77,37 @@ void MujocoPlant::advance(double t, const Vector& tau, const ExternalInput& exte
   mjModel* m = model_->mj_model();
   mjData* d = data_;
   const double h = m->opt.timestep;
+  const bool split = m->opt.integrator == mjINT_EULER || m->opt.integrator == mjINT_RK4;
   for (int s = 0; s < substeps_; ++s) {
     apply(t + s * h, tau, external);
-    mj_step(m, d);
+    if (!split) {
+      mj_step(m, d);
+    } else {
+      // mj_step's parts, so that the end effector of the step's start is read off its own
+      // kinematics instead of a second mj_kinematics (tests/sim/mujoco_plant_test.cpp: the same
+      // states bit for bit as mj_step)
+      mj_checkPos(m, d);
+      mj_checkVel(m, d);
+      mj_forward(m, d);
+      mj_checkAcc(m, d);
+      if (mjENABLED(mjENBL_FWDINV)) mj_compareFwdInv(m, d);
+      if (s == 0 && model_->has_end_effector())
+        step_start_ee_ = model_->end_effector_position_in(d);
+      if (m->opt.integrator == mjINT_RK4)
+        mj_RungeKutta(m, d, 4);
+      else
+        mj_Euler(m, d);
+    }
     for (Eigen::Index i = 0; i < x_.dof(); ++i) {
       x_.q[i] = d->qpos[i];
       x_.qdot[i] = d->qvel[i];
     }
   }
+}
+
+bool MujocoPlant::end_effector_from_step() const noexcept {
+  const int integrator = model_->mj_model()->opt.integrator;
+  return model_->has_end_effector() && (integrator == mjINT_EULER || integrator == mjINT_RK4);
 }
 
 void MujocoPlant::acceleration(double t, const Vector& tau, const ExternalInput& external,

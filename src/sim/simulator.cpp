@@ -311,18 +311,16 @@ RunResult Simulator::run(Controller& controller) {
     }
     const Eigen::Index truth_column = c;
     c += truth.size();
-    if (has_task) {
-      if (k == desired_ee_samples_) {
-        desired_ee_.row(k) = kinematics_->end_effector_position(ref.q).transpose();
-        ++desired_ee_samples_;
-      }
-      const Eigen::Vector3d task_error =
-          desired_ee_.row(k).transpose() - kinematics_->end_effector_position(x.q);
-      for (int j = 0; j < 3; ++j) log(k, c++) = task_error[j];
-      metrics.add(t, e, tau, &task_error);
-    } else {
-      metrics.add(t, e, tau);
+    const Eigen::Index task_column = c;
+    if (has_task && k == desired_ee_samples_) {
+      desired_ee_.row(k) = kinematics_->end_effector_position(ref.q).transpose();
+      ++desired_ee_samples_;
     }
+    // the end effector of x: from the plant's own step where it computes it (MuJoCo), after
+    // advance() below; otherwise from the model now, before x moves on
+    Eigen::Vector3d actual_ee = Eigen::Vector3d::Zero();
+    const bool ee_from_step = has_task && plant_->end_effector_from_step();
+    if (has_task && !ee_from_step) actual_ee = kinematics_->end_effector_position(x.q);
     // perturbations for this sample, then integrate with τ held
     for (auto& p : torque_perturbations_) p.on_sample(t, rng_);
     for (auto& p : accel_perturbations_) p.on_sample(t, rng_);
@@ -332,6 +330,14 @@ RunResult Simulator::run(Controller& controller) {
       for (Eigen::Index j = 0; j < truth.size(); ++j) log(k, truth_column + j) = truth[j];
     }
     plant_->advance(t, tau, external);
+    if (has_task) {
+      if (ee_from_step) actual_ee = plant_->step_start_end_effector();
+      const Eigen::Vector3d task_error = desired_ee_.row(k).transpose() - actual_ee;
+      for (int j = 0; j < 3; ++j) log(k, task_column + j) = task_error[j];
+      metrics.add(t, e, tau, &task_error);
+    } else {
+      metrics.add(t, e, tau);
+    }
     // divergence: non-finite or runaway state
     const JointState& next = plant_->state();
     if (!next.q.allFinite() || !next.qdot.allFinite() ||

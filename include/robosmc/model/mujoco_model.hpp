@@ -76,6 +76,9 @@ class MujocoModel final : public RobotModel {
   bool has_end_effector() const noexcept override { return ee_site_ >= 0 || ee_body_ >= 0; }
   /// `site_xpos` of the end-effector site (or `xpos` of the body) after mj_kinematics [m].
   Eigen::Vector3d end_effector_position(const Vector& q) override;
+  /// The same position read from `data`, whose kinematics are current (e.g. after mj_forward):
+  /// how a plant gets it from its own step for free. NaN without an end effector.
+  Eigen::Vector3d end_effector_position_in(const mjData_* data) const noexcept;
 
   /// Fixes a rigid payload to the end effector: the body of the `ee_site` (the payload's offset
   /// and inertia are in the site's frame) or the `ee_body` (in the body's frame) gets the union's

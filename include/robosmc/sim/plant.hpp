@@ -10,6 +10,7 @@
 /// Both evaluate the external perturbations (torque disturbances and acceleration-level
 /// perturbations) at every integrator stage / step.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,13 @@ class Plant {
   virtual void acceleration(double t, const Vector& tau, const ExternalInput& external,
                             Eigen::Ref<Vector> qddot) noexcept = 0;
   virtual IntegratorCounts integrator_counts() const noexcept { return {}; }
+  /// True when advance() computes the end-effector position of the state it starts from on the
+  /// way (MuJoCo's step computes the kinematics anyway), so the caller need not: then
+  /// step_start_end_effector() holds it [m] after each advance().
+  virtual bool end_effector_from_step() const noexcept { return false; }
+  virtual Eigen::Vector3d step_start_end_effector() const noexcept {
+    return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
 };
 
 /// How an AnalyticPlant integrates between samples.
@@ -177,6 +185,11 @@ class MujocoPlant final : public Plant {
   /// mj_forward on the simulated state with the torque applied (qacc); leaves qpos, qvel alone.
   void acceleration(double t, const Vector& tau, const ExternalInput& external,
                     Eigen::Ref<Vector> qddot) noexcept override;
+  /// Euler and RK4 models: mj_step is taken as its parts (the same operations) and the end
+  /// effector read off the first substep's mj_forward; an implicit-integrator model steps by
+  /// mj_step and says false.
+  bool end_effector_from_step() const noexcept override;
+  Eigen::Vector3d step_start_end_effector() const noexcept override { return step_start_ee_; }
 
  private:
   /// qfrc_applied = τ + d(t, x) + M(q) a(t, x) for the current state.
@@ -187,6 +200,7 @@ class MujocoPlant final : public Plant {
   int substeps_ = 1;
   JointState x_;
   Vector torque_, accel_, m_accel_;
+  Eigen::Vector3d step_start_ee_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace robosmc
