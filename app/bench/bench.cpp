@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <ctime>
 
 #include <algorithm>
@@ -30,6 +33,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kUpdateTargetUs = 2.0;      // median update() on 7 DOF [µs]
+constexpr double kTailTargetUs = 3.0;        // 99.9th percentile of FFOTSMCSPO on 7 DOF [µs]
 constexpr double kOverheadTarget = 1.2;      // robosmc / bare MuJoCo [-]
 constexpr double kRealTimeTarget = 10000.0;  // simulated s per wall-clock s [-]
 
@@ -46,11 +50,43 @@ double thread_cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// the p-quantile (nearest rank below) of v
+double quantile(std::vector<double> v, double p) {
+  const auto at = v.begin() + static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), at, v.end());
+  return *at;
+}
+
 double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
 }
+
+// this thread pinned to the CPU it runs on while the object lives (no migration mid-measurement);
+// pinned() is false where the affinity cannot be set
+class PinnedThread {
+ public:
+  PinnedThread() {
+    if (pthread_getaffinity_np(pthread_self(), sizeof(saved_), &saved_) != 0) return;
+    const int cpu = sched_getcpu();
+    if (cpu < 0) return;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    pinned_ = pthread_setaffinity_np(pthread_self(), sizeof(one), &one) == 0;
+  }
+  ~PinnedThread() {
+    if (pinned_) (void)pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
+  }
+  PinnedThread(const PinnedThread&) = delete;
+  PinnedThread& operator=(const PinnedThread&) = delete;
+  bool pinned() const { return pinned_; }
+
+ private:
+  cpu_set_t saved_{};
+  bool pinned_ = false;
+};
 
 std::string verdict(bool met) {
   return met ? "met" : "NOT met";
@@ -135,6 +171,7 @@ nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
   ControllerContext ctx{n, u.sample_time, [&] { return plant.model(plant_node, ""); }};
   auto c = registry().make_controller(YamlNode(node, "controller", "bench"), ctx);
   const Vector q0 = n == 7 ? bench::panda_home() : Vector(Vector::Zero(n));
+  const PinnedThread pin;
   const std::vector<double> times = time_updates(*c, q0, u.sample_time, warmup, calls);
   nlohmann::json j = {{"controller", u.type},
                       {"variant", u.variant},
@@ -142,11 +179,18 @@ nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
                       {"dof", n},
                       {"sample_time_s", u.sample_time},
                       {"calls", calls},
+                      {"pinned", pin.pinned()},
                       {"median_us", median(times)},
+                      {"p99_us", quantile(times, 0.99)},
+                      {"p999_us", quantile(times, 0.999)},
                       {"max_us", *std::max_element(times.begin(), times.end())}};
   if (n == 7) {
     j["target_median_us"] = kUpdateTargetUs;
     j["target_met"] = j["median_us"].get<double>() < kUpdateTargetUs;
+  }
+  if (n == 7 && u.type == "ffotsmc_spo") {
+    j["target_p999_us"] = kTailTargetUs;
+    j["target_p999_met"] = j["p999_us"].get<double>() <= kTailTargetUs;
   }
   return j;
 }
@@ -316,17 +360,20 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   char line[256];
   out << "update() time, each call timed alone (steady_clock), " << j["update_calls"].get<int>()
       << " calls after " << j["update_warmup"].get<int>()
-      << " warm-up; max includes preemption on a shared machine\n";
-  std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s  %s\n", "controller", "variant",
-                "plant", "median us", "max us", "target (7 DOF: median < 2 us)");
+      << " warm-up, the thread pinned to one CPU; max includes preemption on a shared machine\n";
+  std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s  %s\n", "controller",
+                "variant", "plant", "median us", "p99.9 us", "max us",
+                "target (7 DOF: median < 2 us; FFOTSMCSPO p99.9 <= 3 us)");
   out << line;
   for (const auto& u : j["update"]) {
-    const std::string target =
-        u.contains("target_met") ? verdict(u["target_met"].get<bool>()) : "-";
-    std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s  %s\n",
+    std::string target = u.contains("target_met") ? verdict(u["target_met"].get<bool>()) : "-";
+    if (u.contains("target_p999_met"))
+      target += ", p99.9 " + verdict(u["target_p999_met"].get<bool>());
+    std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s  %s\n",
                   u["controller"].get<std::string>().c_str(),
                   u["variant"].get<std::string>().c_str(), u["plant"].get<std::string>().c_str(),
                   format_fixed(u["median_us"].get<double>(), 3).c_str(),
+                  format_fixed(u["p999_us"].get<double>(), 2).c_str(),
                   format_fixed(u["max_us"].get<double>(), 1).c_str(), target.c_str());
     out << line;
   }
@@ -395,7 +442,7 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
     }
   }
   const int warmup = options.quick ? 200 : 2000;
-  const int calls = options.quick ? 2000 : 20000;
+  const int calls = options.quick ? 2000 : 1'000'000;  // the tail needs 10^6 (issue 13 item 6)
   const double sim_s = options.quick ? 0.5 : 5.0;
   const int reps = options.quick ? 1 : 5;
   nlohmann::json j = {{"quick", options.quick},
@@ -422,10 +469,11 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
   int targets = 0, met = 0;
   for (const char* section : {"update", "simulation_overhead", "real_time_factor"})
     for (const auto& entry : j[section])
-      if (entry.contains("target_met")) {
-        ++targets;
-        met += entry["target_met"].get<bool>() ? 1 : 0;
-      }
+      for (const char* key : {"target_met", "target_p999_met"})
+        if (entry.contains(key)) {
+          ++targets;
+          met += entry[key].get<bool>() ? 1 : 0;
+        }
   j["targets"] = targets;
   j["targets_met"] = met;
   print_table(j, out);

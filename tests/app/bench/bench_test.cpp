@@ -60,7 +60,10 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
     got.insert(u["controller"].get<std::string>() + "/" + u["plant"].get<std::string>());
     expect_positive_finite(u, "median_us");
     expect_positive_finite(u, "max_us");
-    EXPECT_GE(u["max_us"].get<double>(), u["median_us"].get<double>());
+    EXPECT_GE(u["max_us"].get<double>(), u["p999_us"].get<double>());
+    EXPECT_GE(u["p999_us"].get<double>(), u["p99_us"].get<double>());
+    EXPECT_GE(u["p99_us"].get<double>(), u["median_us"].get<double>());
+    EXPECT_EQ(u.contains("target_p999_met"), u["dof"] == 7 && u["controller"] == "ffotsmc_spo");
     EXPECT_EQ(u["calls"].get<int>(), j["update_calls"].get<int>());
     EXPECT_EQ(u.contains("target_met"), u["dof"].get<int>() == 7) << u.dump();
   }
