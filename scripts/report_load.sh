@@ -11,7 +11,8 @@ chromium=/usr/bin/chromium
 [[ -x $chromium ]] || { echo "report_load.sh: $chromium not found (Debian: chromium)" >&2; exit 2; }
 [[ -d $dir ]] || { echo "report_load.sh: $dir: not a folder" >&2; exit 2; }
 profile=$(mktemp -d)
-trap 'rm -rf "$profile"' EXIT
+copy=""
+trap 'rm -rf "$profile"; [[ -z $copy ]] || rm -f "$copy"' EXIT
 probe='<script>window.addEventListener("load",()=>{setTimeout(()=>{const t=performance.getEntriesByType("navigation")[0];const all=[...document.images];const shown=all.filter(i=>i.complete&&i.naturalWidth>0).length;const p=document.createElement("p");p.id="robosmc-load";p.textContent="load "+Math.round(t.loadEventEnd)+" ms, figures "+shown+" of "+all.length;document.body.appendChild(p);},0);});</script>'
 printf '%-72s %9s %10s %12s %7s\n' page MB load_ms figures wall_s
 worst=0

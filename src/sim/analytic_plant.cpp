@@ -107,8 +107,10 @@ void AnalyticPlant::acceleration(double t, const Vector& tau, const ExternalInpu
     derivative(t, x_, tau, external, qddot);
     return;
   }
-  // the modes this command would give, without changing the plant's
+  // the modes this command would give, without changing the plant's (or its counts: this is a
+  // query, not integration work)
   const Eigen::Index n = model_->dof();
+  const IntegratorCounts counts = counts_;
   yt_ << x_.q, x_.qdot;
   mode_save_ = mode_;
   if (!modes_ready_)
@@ -117,6 +119,7 @@ void AnalyticPlant::acceleration(double t, const Vector& tau, const ExternalInpu
   rhs(t, yt_, tau, external, dy_);
   qddot = dy_.tail(n);
   mode_ = mode_save_;
+  counts_ = counts;
 }
 
 void AnalyticPlant::advance_rk4(double t, const Vector& tau,
@@ -316,9 +319,7 @@ void AnalyticPlant::advance_dopri5(double t, const Vector& tau,
       const auto keeps = [sliding](double g) { return sliding ? g > 0.0 : g >= 0.0; };
       if (keeps(g1_[i])) continue;
       // Illinois' method on g_i(θ), g_i(0) >= 0; the bracket's far side is kept
-      double lo = 0.0, hi = 1.0, ghi = g1_[i], glo = 0.0;
-      dense(0.0, yt_);
-      glo = event_function(i, tc, yt_, tau, external);
+      double lo = 0.0, hi = 1.0, ghi = g1_[i], glo = event_function(i, tc, y0_, tau, external);
       int side = 0;
       for (int it = 0; it < 100 && (hi - lo) * h > 1e-15; ++it) {
         double theta = glo != ghi ? (lo * -ghi + hi * glo) / (glo - ghi) : 0.5 * (lo + hi);
@@ -338,13 +339,13 @@ void AnalyticPlant::advance_dopri5(double t, const Vector& tau,
       if (hi < first) first = hi, event = i;
     }
     if (event >= 0) {
-      if (first < 1.0) {  // the step again, to the event
+      if (first < 1.0) {  // the step again, to the event (shorter than one that passed the test)
         h *= first;
         (void)dopri_step(tc, h, tau, external);
       }
       ++counts_.events;
       ++counts_.steps;
-      tc = first < 1.0 || h != remaining ? tc + h : t_end;
+      tc = h == remaining ? t_end : tc + h;
       y0_ = y1_;
       if (mode_[event] != 0.0) {  // stopped: stuck unless the holding torque exceeds F_c
         y0_[n + event] = 0.0;

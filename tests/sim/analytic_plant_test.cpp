@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -115,8 +116,13 @@ struct Tracking {
   double amplitude = 0.3;
 };
 
-JointState tracking_run(const Tracking& c, AnalyticIntegrator integrator, int substeps,
-                        IntegratorCounts* counts = nullptr) {
+// the state after every sample: one row per sample
+struct Path {
+  Matrix q, qdot;
+};
+
+Path tracking_run(const Tracking& c, AnalyticIntegrator integrator, int substeps,
+                  IntegratorCounts* counts = nullptr) {
   AnalyticPlant plant(c.model());
   EXPECT_FALSE(plant.set_timing(1e-3, substeps));
   EXPECT_FALSE(plant.set_integrator(integrator));
@@ -126,6 +132,7 @@ JointState tracking_run(const Tracking& c, AnalyticIntegrator integrator, int su
   const Eigen::Index n = c.q0.size();
   Vector tau(n), g(n), qd(n);
   const auto model = c.model();
+  Path path{Matrix(3000, n), Matrix(3000, n)};
   for (long k = 0; k < 3000; ++k) {
     const double t = 1e-3 * double(k), s = std::sin(2.0 * t);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -133,22 +140,23 @@ JointState tracking_run(const Tracking& c, AnalyticIntegrator integrator, int su
     model->gravity(plant.state().q, g);
     tau = g + c.kp.cwiseProduct(qd - plant.state().q) - c.kd.cwiseProduct(plant.state().qdot);
     plant.advance(t, tau, kNone);
+    path.q.row(k) = plant.state().q.transpose();
+    path.qdot.row(k) = plant.state().qdot.transpose();
   }
   if (counts) *counts = plant.integrator_counts();
-  return plant.state();
+  return path;
 }
 
 const Tracking kComau{[] { return std::make_unique<PlanarArm>(comau_smart3_params()); },
                       Vector{{0.1, -0.2, 0.3}}, Vector{{400.0, 300.0, 40.0}},
                       Vector{{40.0, 30.0, 4.0}}};
 
-JointState comau_run(AnalyticIntegrator integrator, int substeps,
-                     IntegratorCounts* counts = nullptr) {
+Path comau_run(AnalyticIntegrator integrator, int substeps, IntegratorCounts* counts = nullptr) {
   return tracking_run(kComau, integrator, substeps, counts);
 }
 
 TEST(AnalyticPlantDopri5, EveryAnalyticPlantIsWithinTheToleranceOfItsReferenceSolution) {
-  // at 1e-10 with steps up to h against 1e-13 with steps up to h/50
+  // at 1e-10 with steps up to h against 1e-13 with steps up to h/50, at every sample of 3 s
   using T = AnalyticIntegrator::Type;
   EddaParams galicki2;  // Galicki's experiment 2: 5 sign(q̇) on both joints
   galicki2.coulomb_friction = Vector::Constant(2, 5.0);
@@ -170,29 +178,45 @@ TEST(AnalyticPlantDopri5, EveryAnalyticPlantIsWithinTheToleranceOfItsReferenceSo
        {[planar] { return std::make_unique<PlanarArm>(planar); }, Vector{{0.2, 0.4}},
         Vector{{100.0, 50.0}}, Vector{{10.0, 5.0}}}}};
   for (const auto& [name, c] : cases) {
-    IntegratorCounts counts;
-    const JointState x = tracking_run(c, {T::dopri5, 1e-10}, 1, &counts);
-    const JointState ref = tracking_run(c, {T::dopri5, 1e-13}, 50);
+    IntegratorCounts counts, reference_counts;
+    const Path x = tracking_run(c, {T::dopri5, 1e-10}, 1, &counts);
+    const Path ref = tracking_run(c, {T::dopri5, 1e-13}, 50, &reference_counts);
+    // the plants with Coulomb friction stop and reverse, at the same events in both runs
+    const bool friction = c.model()->coulomb_friction().maxCoeff() > 0.0;
+    EXPECT_EQ(counts.events > 0, friction) << name;
+    EXPECT_EQ(counts.events, reference_counts.events) << name;
     EXPECT_LE((x.q - ref.q).cwiseAbs().maxCoeff(), 1e-9) << name;
     EXPECT_LE((x.qdot - ref.qdot).cwiseAbs().maxCoeff(), 1e-8) << name;
     EXPECT_EQ(counts.forced, 0) << name;
+    std::cout << name << ": max over the samples |q − q_ref| "
+              << (x.q - ref.q).cwiseAbs().maxCoeff() << " rad, " << counts.events
+              << " friction events\n";
   }
 }
 
 TEST(AnalyticPlantDopri5, ComauWithFrictionIsWithinTheToleranceOfItsReferenceSolution) {
   using T = AnalyticIntegrator::Type;
   IntegratorCounts counts, reference_counts;
-  const JointState x = comau_run({T::dopri5, 1e-10}, 1, &counts);
+  const Path x = comau_run({T::dopri5, 1e-10}, 1, &counts);
   // the reference: 1e-13 and steps of at most 20 µs (50 per sample)
-  const JointState ref = comau_run({T::dopri5, 1e-13}, 50, &reference_counts);
-  EXPECT_LE((x.q - ref.q).cwiseAbs().maxCoeff(), 1e-9) << (x.q - ref.q).transpose();
-  EXPECT_LE((x.qdot - ref.qdot).cwiseAbs().maxCoeff(), 1e-8) << (x.qdot - ref.qdot).transpose();
+  const Path ref = comau_run({T::dopri5, 1e-13}, 50, &reference_counts);
+  EXPECT_LE((x.q - ref.q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((x.qdot - ref.qdot).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_GT(counts.events, 6);  // the run has its stops and reversals
   EXPECT_EQ(counts.events, reference_counts.events);
   EXPECT_EQ(counts.forced, 0);
-  // RK4 at 10 substeps, which steps through sign(q̇) as it falls, is far off
-  const JointState rk4 = comau_run({T::rk4, 1e-10}, 10);
-  EXPECT_GT((rk4.q - ref.q).cwiseAbs().maxCoeff(), 1e-6);
+  // RK4, which steps through sign(q̇) as it falls, is far off and converges only to first
+  // order: ten times the substeps, about a tenth of the error. That it converges towards the
+  // dopri5 solution is the check independent of dopri5 (the 1e-13 run shares its event logic)
+  const double rk4_10 = (comau_run({T::rk4, 1e-10}, 10).q - ref.q).cwiseAbs().maxCoeff();
+  const double rk4_100 = (comau_run({T::rk4, 1e-10}, 100).q - ref.q).cwiseAbs().maxCoeff();
+  EXPECT_GT(rk4_10, 1e-6);
+  EXPECT_GT(rk4_100, rk4_10 / 30.0);  // fourth order would be 1e4 times smaller
+  EXPECT_LT(rk4_100, rk4_10);
+  std::cout << "COMAU with friction, 3 s, max over the samples |q − q_ref| [rad]: dopri5 1e-10 "
+            << (x.q - ref.q).cwiseAbs().maxCoeff() << " (" << double(counts.evaluations) / 3000.0
+            << " evaluations per sample, " << counts.events << " friction events); RK4 x10 "
+            << rk4_10 << ", x100 " << rk4_100 << "\n";
 }
 
 TEST(AnalyticPlantDopri5, WithoutFrictionItAgreesWithRk4AtATinyStep) {
@@ -211,6 +235,8 @@ TEST(AnalyticPlantDopri5, WithoutFrictionItAgreesWithRk4AtATinyStep) {
   };
   const JointState x = solve({T::dopri5, 1e-12}, 1), rk4 = solve({T::rk4, 1e-12}, 400);
   EXPECT_LE((x.q - rk4.q).cwiseAbs().maxCoeff(), 1e-10) << (x.q - rk4.q).transpose();
+  std::cout << "3-link arm without friction, 1 s, max |q_dopri5(1e-12) − q_RK4(h/400)| [rad]: "
+            << (x.q - rk4.q).cwiseAbs().maxCoeff() << "\n";
   EXPECT_LE((x.qdot - rk4.qdot).cwiseAbs().maxCoeff(), 1e-9);
 }
 
@@ -225,8 +251,10 @@ TEST(AnalyticPlantDopri5, AdvanceDoesNotAllocateWithStuckAndSlidingJoints) {
   tau[2] += 20.0;
   test::AllocationScope scope;
   for (long k = 0; k < 200; ++k) plant.advance(1e-3 * double(k), tau, kNone);
+  const long evaluations = plant.integrator_counts().evaluations;
   plant.acceleration(0.2, tau, kNone, qdd);
   EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(plant.integrator_counts().evaluations, evaluations);  // a query, not a step
   EXPECT_EQ(plant.friction_mode(0), 0.0);
   EXPECT_EQ(plant.friction_mode(1), 0.0);
   EXPECT_EQ(plant.friction_mode(2), 1.0);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "robosmc/control/pd.hpp"
 #include "robosmc/control/zero_torque.hpp"
@@ -433,35 +435,41 @@ TEST(Simulator, MujocoPlantAgreesWithTheAnalyticPlant) {
   EXPECT_LT(analytic_vs_mujoco(true), 1e-5);
 }
 
-// The task-space error of every sample is p(q_d) − p(q) from the logged q_d and q, bit for bit,
-// in a first run and in a second one that reuses the reference's end-effector positions.
-TEST(Simulator, TaskErrorIsTheKinematicsOfTheLoggedJointsInEveryRun) {
-  const PlanarArmParams arm = PlanarArmParams::uniform(3, 0.5, 2.0);
+// Runs a PD (gains kp, kp/10; `gravity` compensated by `gravity_model` when given) on `plant`
+// along a sinusoid about `offset`, twice, and checks that the task-space error of every sample is
+// p(q_d) − p(q) of the logged q_d and q by `kinematics`, bit for bit: in a first run and in a
+// second one that reuses the reference's end-effector positions.
+void expect_task_error_is_the_kinematics(std::unique_ptr<Plant> plant, RobotModel& kinematics,
+                                         const Vector& offset, double kp,
+                                         std::unique_ptr<RobotModel> gravity_model = nullptr) {
+  const Eigen::Index n = offset.size();
   SinusoidParams sp;
-  sp.offset = Vector::Constant(3, 0.2);
-  sp.amplitude = Vector::Constant(3, 0.3);
-  sp.omega = Vector::Constant(3, 2.0);
-  sp.phase = Vector::Zero(3);
+  sp.offset = offset;
+  sp.amplitude = Vector::Constant(n, 0.3);
+  sp.omega = Vector::Constant(n, 2.0);
+  sp.phase = Vector::Zero(n);
   SimulationParams p;
   p.sample_time = 1e-3;
   p.duration = 0.5;
+  JointState x0(n);
+  x0.q = offset;
   Simulator sim;
-  ASSERT_FALSE(sim.configure(p, std::make_unique<AnalyticPlant>(std::make_unique<PlanarArm>(arm)),
-                             std::make_unique<SinusoidTrajectory>(sp), JointState(3)));
+  ASSERT_FALSE(sim.configure(p, std::move(plant), std::make_unique<SinusoidTrajectory>(sp), x0));
   PdParams g;
-  g.kp = Vector::Constant(3, 200.0);
-  g.kd = Vector::Constant(3, 20.0);
+  g.kp = Vector::Constant(n, kp);
+  g.kd = Vector::Constant(n, kp / 10.0);
+  g.gravity_compensation = gravity_model != nullptr;
   PdController pd;
-  ASSERT_FALSE(pd.configure(g));
-  PlanarArm kinematics(arm);
+  ASSERT_FALSE(pd.configure(g, std::move(gravity_model)));
+  double largest = 0.0;
   for (int run = 0; run < 2; ++run) {
     const RunResult r = sim.run(pd);
     ASSERT_EQ(r.log.data.rows(), p.samples());
     const Eigen::Index ex = r.log.data.cols() - 3;
     ASSERT_EQ(r.log.columns[static_cast<std::size_t>(ex)], "ee_err_x");
     for (Eigen::Index k = 0; k < r.log.data.rows(); ++k) {
-      Vector q(3), qd(3);
-      for (Eigen::Index i = 0; i < 3; ++i) {
+      Vector q(n), qd(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
         q[i] = r.log.data(k, 1 + 4 * i);
         qd[i] = r.log.data(k, 2 + 4 * i);
       }
@@ -469,8 +477,30 @@ TEST(Simulator, TaskErrorIsTheKinematicsOfTheLoggedJointsInEveryRun) {
           kinematics.end_effector_position(qd) - kinematics.end_effector_position(q);
       for (Eigen::Index j = 0; j < 3; ++j)
         ASSERT_EQ(r.log.data(k, ex + j), expected[j]) << "run " << run << ", sample " << k;
+      largest = std::max(largest, expected.norm());
     }
   }
+  EXPECT_GT(largest, 1e-4);  // the arm tracks with an error: the check is not of zeros
+}
+
+TEST(Simulator, TaskErrorIsTheKinematicsOfTheLoggedJointsInEveryRun) {
+  const PlanarArmParams arm = PlanarArmParams::uniform(3, 0.5, 2.0);
+  PlanarArm kinematics(arm);
+  expect_task_error_is_the_kinematics(
+      std::make_unique<AnalyticPlant>(std::make_unique<PlanarArm>(arm)), kinematics,
+      Vector::Constant(3, 0.2), 200.0);
+}
+
+// MuJoCo's plant reads the end effector off its own step (MujocoPlant::end_effector_from_step):
+// the same numbers as the model's kinematics of the logged joints
+TEST(Simulator, TaskErrorOfTheMujocoPlantIsTheKinematicsOfTheLoggedJoints) {
+  const std::string panda = ROBOSMC_SOURCE_DIR "/robots/panda_arm_torque.xml";
+  auto plant = std::make_unique<MujocoPlant>(MujocoModel::load(panda));
+  ASSERT_TRUE(plant->end_effector_from_step());
+  auto kinematics = MujocoModel::load(panda);
+  expect_task_error_is_the_kinematics(std::move(plant), *kinematics,
+                                      Vector{{0.0, -0.3, 0.0, -1.8, 0.0, 1.6, -0.8}}, 400.0,
+                                      MujocoModel::load(panda));
 }
 
 TEST(Simulator, TheLoopDoesNotAllocatePerSample) {
