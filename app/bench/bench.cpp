@@ -8,6 +8,7 @@
 #include <ctime>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,9 @@
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
+#include "robosmc/fractional/grunwald_letnikov.hpp"
+#include "robosmc/fractional/soe_bank.hpp"
+#include "robosmc/fractional/soe_operator.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -196,6 +200,100 @@ nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
 }
 
 // ---- simulation --------------------------------------------------------------------------------
+
+// ---- fractional operators ----------------------------------------------------------------------
+
+/// One update of a 7-DOF controller's fractional operator (D^0.7 of seven channels at 2 ms) after
+/// an 18,750-sample history (Wang 2020's 37.5 s experiment), for each implementation: full-memory
+/// GL, the 50-term window (eq. (35)), seven SoeOperators, and one SoeBank with each SIMD kernel
+/// (fast memory at 1e-6). Median ns per update over batches. Targets: full memory / bank >= 200,
+/// bank / window <= 1.5.
+nlohmann::json measure_fractional(bool quick) {
+  constexpr std::size_t kChannels = 7, kHistory = 18'750, kTable = 4096;
+  constexpr double kOrder = 0.7, kStep = 2e-3, kTolerance = 1e-6;
+  using Sample = std::array<double, kChannels>;
+  std::vector<Sample> table(kTable);  // precomputed inputs: the time is the operators'
+  for (std::size_t k = 0; k < kTable; ++k)
+    for (std::size_t c = 0; c < kChannels; ++c)
+      table[k][c] = std::sin(kStep * static_cast<double>(k) + 0.5 * static_cast<double>(c));
+  const int reps = quick ? 3 : 7;
+  // ns per update of `update_all(in, out)`: the history filled, then `reps` batches timed
+  auto time_updates_of = [&](auto update_all, int batch) {
+    Sample out{};
+    std::size_t k = 0;
+    for (; k < kHistory; ++k) update_all(table[k % kTable], out);
+    std::vector<double> ns;
+    double sink = 0.0;
+    for (int r = 0; r < reps; ++r) {
+      const Clock::time_point start = Clock::now();
+      for (int b = 0; b < batch; ++b, ++k) {
+        update_all(table[k % kTable], out);
+        sink += out[0];
+      }
+      ns.push_back(1e9 * seconds_since(start) / batch);
+    }
+    if (!std::isfinite(sink)) throw std::runtime_error("fractional bench: non-finite output");
+    return median(ns);
+  };
+  auto operators = [&](auto prototype, const auto& params, int batch) {
+    std::vector<decltype(prototype)> ops(kChannels);
+    for (auto& op : ops)
+      if (auto e = op.configure(params)) throw std::runtime_error(e->message);
+    return time_updates_of(
+        [&](const Sample& in, Sample& out) {
+          for (std::size_t c = 0; c < kChannels; ++c) out[c] = ops[c].update(in[c]);
+        },
+        batch);
+  };
+  auto bank_ns = [&](const SoeParams& params, SoeKernel kernel, int batch) {
+    SoeBank bank;
+    if (auto e = bank.configure(std::vector<SoeParams>(kChannels, params), kernel))
+      throw std::runtime_error(e->message);
+    return time_updates_of([&](const Sample& in, Sample& out) { bank.update(in, out); }, batch);
+  };
+  const int fast_batch = quick ? 2000 : 200'000;
+  const int full_batch = quick ? 20 : 500;
+  GlParams gl;
+  gl.order = kOrder;
+  gl.sample_time = kStep;
+  gl.memory = GlMemory::full(static_cast<double>(kHistory + reps * full_batch + 1) * kStep);
+  GlParams window = gl;
+  window.memory = GlMemory::window(50);
+  SoeParams soe;
+  soe.order = kOrder;
+  soe.sample_time = kStep;
+  soe.tolerance = kTolerance;
+  soe.max_history = 1'000'000;
+  SoeOperator one;
+  if (auto e = one.configure(soe)) throw std::runtime_error(e->message);
+
+  const PinnedThread pin;
+  const double full_ns = operators(GrunwaldLetnikov{}, gl, full_batch);
+  const double window_ns = operators(GrunwaldLetnikov{}, window, fast_batch);
+  const double separate_ns = operators(SoeOperator{}, soe, fast_batch);
+  const double portable_ns = bank_ns(soe, SoeKernel::portable, fast_batch);
+  const SoeKernel best = best_soe_kernel();
+  const double bank =
+      best == SoeKernel::avx2 ? bank_ns(soe, SoeKernel::avx2, fast_batch) : portable_ns;
+  nlohmann::json j = {{"operator", "D^0.7, 7 channels, h = 2 ms, after 18,750 samples"},
+                      {"tolerance", kTolerance},
+                      {"exponentials", one.num_exponentials()},
+                      {"pinned", pin.pinned()},
+                      {"full_memory_ns", full_ns},
+                      {"window50_ns", window_ns},
+                      {"soe_operators_ns", separate_ns},
+                      {"soe_bank_portable_ns", portable_ns},
+                      {"kernel", to_string(best)},
+                      {"soe_bank_ns", bank},
+                      {"full_over_bank", full_ns / bank},
+                      {"bank_over_window", bank / window_ns},
+                      {"target_full_over_bank", 200.0},
+                      {"target_bank_over_window", 1.5},
+                      {"target_met", full_ns / bank >= 200.0},
+                      {"target_window_met", bank / window_ns <= 1.5}};
+  if (best == SoeKernel::avx2) j["soe_bank_avx2_ns"] = bank;
+  return j;
+}
 
 /// Wall-clock seconds of the bare loop and the closed loop, alternated `reps` times (medians).
 nlohmann::json measure_overhead(bool computed_torque, double duration, int reps) {
@@ -380,6 +478,28 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
          "integrator; medians of alternated runs; the target is on wall-clock time; the CPU ratio, "
          "from this thread's CPU time, is less disturbed by other processes)\n";
+  const auto& f = j["fractional"][0];
+  out << "\nfractional operator of a 7-DOF law: " << f["operator"].get<std::string>()
+      << "; ns per update of all 7 channels (median of batches); fast memory at 1e-6, "
+      << f["exponentials"].get<std::size_t>() << " exponentials per channel\n";
+  std::snprintf(line, sizeof(line), "  %12s %10s %15s %15s %11s  %-22s %s\n", "full memory",
+                "window 50", "7 SoeOperators", "bank portable",
+                ("bank " + f["kernel"].get<std::string>()).c_str(), "full / bank (>= 200)",
+                "bank / window (<= 1.5)");
+  out << line;
+  std::snprintf(line, sizeof(line), "  %12s %10s %15s %15s %11s  %-22s %s\n",
+                format_fixed(f["full_memory_ns"].get<double>(), 0).c_str(),
+                format_fixed(f["window50_ns"].get<double>(), 1).c_str(),
+                format_fixed(f["soe_operators_ns"].get<double>(), 1).c_str(),
+                format_fixed(f["soe_bank_portable_ns"].get<double>(), 1).c_str(),
+                format_fixed(f["soe_bank_ns"].get<double>(), 1).c_str(),
+                (format_fixed(f["full_over_bank"].get<double>(), 0) + " " +
+                 verdict(f["target_met"].get<bool>()))
+                    .c_str(),
+                (format_fixed(f["bank_over_window"].get<double>(), 2) + " " +
+                 verdict(f["target_window_met"].get<bool>()))
+                    .c_str());
+  out << line;
   out << "  bare s: MuJoCo holding the arm at rest (gravity compensation); replay s: MuJoCo alone "
          "stepping the closed loop's own torques (the same states, so the same physics cost)\n";
   std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
@@ -458,6 +578,7 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
     j["simulation_overhead"] = {measure_overhead(true, sim_s, reps),
                                 measure_overhead(false, sim_s, reps)};
     j["real_time_factor"] = nlohmann::json::array();
+    j["fractional"] = nlohmann::json::array({measure_fractional(options.quick)});
     const std::string planar = "{type: planar_arm, lengths: [0.5, 0.5, 0.5], masses: [2, 2, 2]}";
     for (const std::string plant :
          {"{type: siso_axis}", "{type: edda}", "{type: comau_smart3}", planar.c_str()})
@@ -467,9 +588,9 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
     return kExitFailure;
   }
   int targets = 0, met = 0;
-  for (const char* section : {"update", "simulation_overhead", "real_time_factor"})
+  for (const char* section : {"update", "fractional", "simulation_overhead", "real_time_factor"})
     for (const auto& entry : j[section])
-      for (const char* key : {"target_met", "target_p999_met"})
+      for (const char* key : {"target_met", "target_p999_met", "target_window_met"})
         if (entry.contains(key)) {
           ++targets;
           met += entry[key].get<bool>() ? 1 : 0;

@@ -8,6 +8,9 @@
 ///   with std::chrono::steady_clock after a warm-up; median and worst case (the worst case on a
 ///   shared machine includes preemption; both include one clock read, some tens of ns).
 ///   Target: median under 2 µs on 7 DOF.
+/// - the fractional operator of a 7-DOF law (D^0.7 on seven channels at 2 ms after 18,750
+///   samples): full-memory GL, the 50-term window, seven SoeOperators and one SoeBank per SIMD
+///   kernel, ns per update. Targets: full memory / bank >= 200, bank / window <= 1.5.
 /// - simulation overhead: a closed-loop Panda run (robosmc's Simulator, computed torque at 1 kHz,
 ///   MuJoCo RK4 at 1 ms) against a bare MuJoCo stepping loop of the same length and integrator
 ///   (bench/sim_loops.hpp, shared with bench/sim_bench.cpp); also with a PD hold (no model in the

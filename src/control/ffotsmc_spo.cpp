@@ -126,28 +126,55 @@ MaybeError FfotsmcSpoParams::validate(Eigen::Index n) const {
   return std::nullopt;
 }
 
-MaybeError FfotsmcSpoController::Operator::configure(const GlParams& p, bool use_fast,
-                                                     double tolerance) {
+MaybeError FfotsmcSpoController::Operators::configure(const std::vector<GlParams>& joints,
+                                                      bool use_fast, double tolerance) {
   fast = use_fast;
-  if (!fast) return gl.configure(p);
-  SoeParams s;
-  s.order = p.order;
-  s.sample_time = p.sample_time;
-  s.tolerance = tolerance;
-  s.max_history = static_cast<std::size_t>(std::lround(p.memory.max_duration / p.sample_time)) + 1;
-  s.caputo = p.caputo;
-  return soe.configure(s);
+  if (fast) {
+    std::vector<SoeParams> channels(joints.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const GlParams& p = joints[j];
+      channels[j].order = p.order;
+      channels[j].sample_time = p.sample_time;
+      channels[j].tolerance = tolerance;
+      channels[j].max_history =
+          static_cast<std::size_t>(std::lround(p.memory.max_duration / p.sample_time)) + 1;
+      channels[j].caputo = p.caputo;
+    }
+    return soe.configure(channels, std::nullopt, "joint");
+  }
+  gl.assign(joints.size(), GrunwaldLetnikov{});
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (auto err = gl[j].configure(joints[j]))
+      return with_context(err, "joint " + std::to_string(j) + ": ");
+  return std::nullopt;
 }
 
-void FfotsmcSpoController::Operator::reset(double initial) noexcept {
-  if (fast)
+void FfotsmcSpoController::Operators::reset(const Vector& initial) noexcept {
+  if (fast) {
+    soe.reset(std::span<const double>(initial.data(), static_cast<std::size_t>(initial.size())));
+    return;
+  }
+  for (std::size_t j = 0; j < gl.size(); ++j) gl[j].reset(initial[static_cast<Eigen::Index>(j)]);
+}
+
+void FfotsmcSpoController::Operators::reset(double initial) noexcept {
+  if (fast) {
     soe.reset(initial);
-  else
-    gl.reset(initial);
+    return;
+  }
+  for (auto& op : gl) op.reset(initial);
 }
 
-double FfotsmcSpoController::Operator::update(double sample) noexcept {
-  return fast ? soe.update(sample) : gl.update(sample);
+void FfotsmcSpoController::Operators::update(const Vector& samples, Vector& out) noexcept {
+  if (fast) {
+    soe.update(std::span<const double>(samples.data(), static_cast<std::size_t>(samples.size())),
+               std::span<double>(out.data(), static_cast<std::size_t>(out.size())));
+    return;
+  }
+  for (std::size_t j = 0; j < gl.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    out[i] = gl[j].update(samples[i]);
+  }
 }
 
 MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
@@ -159,29 +186,28 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
                               ? GlMemory::window(params.window_terms)
                               : GlMemory::full(params.memory_duration);
   std::vector<SlidingPerturbationObserver> spo(static_cast<std::size_t>(n));
-  std::vector<Operator> surface(static_cast<std::size_t>(n)), reaching(surface.size()),
-      composite(surface.size());
+  std::vector<GlParams> ps(spo.size()), pr(spo.size()), pc(spo.size());
   for (Eigen::Index j = 0; j < n; ++j) {
     const auto u = static_cast<std::size_t>(j);
-    const std::string where = "joint " + std::to_string(j) + ": ";
-    if (auto err = spo[u].configure(params.observer(j))) return with_context(err, where);
-    GlParams ps;  // Caputo D^α e, eq. (18) with Property 2
-    ps.order = params.alpha[j];
-    ps.sample_time = h;
-    ps.memory = memory;
-    ps.caputo = true;
-    GlParams pr = ps;  // Riemann–Liouville D^{2−β−α}, eq. (27)
-    pr.order = 2.0 - params.beta[j] - params.alpha[j];
-    pr.caputo = false;
-    GlParams pc = composite_gl_params(params.alpha[j], h, memory);  // D¹D^{−α}D¹
-    pc.caputo = true;
-    if (auto err = surface[u].configure(ps, fast, params.fast_tolerance))
-      return with_context(err, where + "D^alpha: ");
-    if (auto err = reaching[u].configure(pr, fast, params.fast_tolerance))
-      return with_context(err, where + "D^(2-beta-alpha): ");
-    if (auto err = composite[u].configure(pc, fast, params.fast_tolerance))
-      return with_context(err, where + "D^1 D^-alpha D^1: ");
+    if (auto err = spo[u].configure(params.observer(j)))
+      return with_context(err, "joint " + std::to_string(j) + ": ");
+    ps[u].order = params.alpha[j];  // Caputo D^α e, eq. (18) with Property 2
+    ps[u].sample_time = h;
+    ps[u].memory = memory;
+    ps[u].caputo = true;
+    pr[u] = ps[u];  // Riemann–Liouville D^{2−β−α}, eq. (27)
+    pr[u].order = 2.0 - params.beta[j] - params.alpha[j];
+    pr[u].caputo = false;
+    pc[u] = composite_gl_params(params.alpha[j], h, memory);  // D¹D^{−α}D¹
+    pc[u].caputo = true;
   }
+  Operators surface, reaching, composite;
+  if (auto err = surface.configure(ps, fast, params.fast_tolerance))
+    return with_context(err, "D^alpha: ");
+  if (auto err = reaching.configure(pr, fast, params.fast_tolerance))
+    return with_context(err, "D^(2-beta-alpha): ");
+  if (auto err = composite.configure(pc, fast, params.fast_tolerance))
+    return with_context(err, "D^1 D^-alpha D^1: ");
   params_ = params;
   spo_ = std::move(spo);
   surface_ = std::move(surface);
@@ -194,6 +220,7 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
   set_dof(n, std::move(names));
+  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_}) *v = Vector::Zero(n);
   std::vector<std::string> truth;
   for (Eigen::Index j = 1; j <= n; ++j) truth.push_back("psi_" + std::to_string(j));
   set_truth_signal_names(std::move(truth));
@@ -225,29 +252,38 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   const auto& x = in.measured;
   const auto& r = in.reference;
   const FfotsmcSpoParams& p = params_;
-  Status status = Status::ok;
-  for (Eigen::Index j = 0; j < dof(); ++j) {
-    const auto u = static_cast<std::size_t>(j);
-    const double e = x.q[j] - r.q[j];  // eq. (5)
-    const double f = p.lambda1[j] * sig(e, p.r1[j]);
-    if (first_) {
-      surface_[u].reset(e);
-      reaching_[u].reset(0.0);
-      composite_[u].reset(f);
-    } else {
-      // the observer advances over the last sample with the ū it was given; its status is not
-      // the command's (the inputs are finite here, and it holds a finite Ψ̂ whatever happens)
-      (void)spo_[u].update(x.q[j], ubar_[j], x.qdot[j]);
-      psi_hat_[j] = spo_[u].psi_hat();
+  const Eigen::Index n = dof();
+  // the operators of all joints advance together (one SoeBank call each with fast memory)
+  for (Eigen::Index j = 0; j < n; ++j) {
+    e_[j] = x.q[j] - r.q[j];  // eq. (5)
+    f_[j] = p.lambda1[j] * sig(e_[j], p.r1[j]);
+  }
+  if (first_) {
+    surface_.reset(e_);
+    reaching_.reset(0.0);
+    composite_.reset(f_);
+  } else {
+    // the observer advances over the last sample with the ū it was given; its status is not
+    // the command's (the inputs are finite here, and it holds a finite Ψ̂ whatever happens)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      auto& spo = spo_[static_cast<std::size_t>(j)];
+      (void)spo.update(x.q[j], ubar_[j], x.qdot[j]);
+      psi_hat_[j] = spo.psi_hat();
     }
-    // Wang 2020, eq. (18)
-    const double s = surface_[u].update(e) + f;
-    s_[j] = s;
-    // eq. (27)
-    const double reach = reaching_[u].update(-p.k1[j] * s - p.k2[j] * sig(s, p.r2[j]));
-    const double surface_term = composite_[u].update(f);
+  }
+  // Wang 2020, eq. (18)
+  surface_.update(e_, s_);
+  s_ += f_;
+  // eq. (27)
+  for (Eigen::Index j = 0; j < n; ++j)
+    reach_in_[j] = -p.k1[j] * s_[j] - p.k2[j] * sig(s_[j], p.r2[j]);
+  reaching_.update(reach_in_, reach_);
+  composite_.update(f_, composite_out_);
+  Status status = Status::ok;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double s = s_[j];
     double ubar =
-        (reach - surface_term - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) / p.eta[j];
+        (reach_[j] - composite_out_[j] - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) / p.eta[j];
     // eq. (14): τ = M_o η ū + C_o ẋ
     double t = p.m_o[j] * p.eta[j] * ubar + p.c_o[j] * x.qdot[j];
     if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {

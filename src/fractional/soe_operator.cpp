@@ -7,17 +7,12 @@
 #include <numbers>
 #include <string>
 
-#include "kernels.hpp"
-#include "robosmc/fractional/grunwald_letnikov.hpp"
-
 namespace robosmc {
 namespace {
 
 constexpr std::size_t kExhaustive = 4096;  // weights checked one by one up to here
 constexpr double kGridRatio = 1.002;       // then on a geometric grid
 constexpr double kTau = 2.0;               // nodes with s < kTau / L are lumped
-constexpr std::size_t kPad = 4;            // exponentials padded to a multiple of this
-constexpr double kWeightShare = 0.25;      // weights are fitted to this share of the tolerance
 
 // ln|Γ(x)|: std::lgamma also writes the sign to the global signgam, a data race when controllers
 // are configured in several threads at once; glibc's lgamma_r returns it here, with the same value
@@ -265,168 +260,20 @@ MaybeError SoeParams::validate() const {
 }
 
 MaybeError SoeOperator::configure(const SoeParams& params) {
-  configured_ = false;
-  status_ = Status::not_configured;
   if (auto e = params.validate()) return e;
-  // integer part m = ⌈q⌉, fractional part p = q − m in (−1, 0]
-  const int m = static_cast<int>(std::ceil(params.order));
-  const double p = params.order - m;
-  ExponentialSum sum;
-  sum.order = p;
-  if (p != 0.0) {
-    if (auto e = fit_exponential_sum(p, kWeightShare * params.tolerance, params.exact_terms,
-                                     params.max_history, sum))
-      return with_context(e, "SoeOperator: ");
+  // the bank names the channel ("channel 0: ..."); one operator has none
+  if (auto e = bank_.configure(std::span<const SoeParams>(&params, 1))) {
+    const std::string prefix = "channel 0: ";
+    const bool named = e->message.starts_with(prefix);
+    return Error{"SoeOperator: " + e->message.substr(named ? prefix.size() : 0)};
   }
-  params_ = params;
-  sum_ = std::move(sum);
-  m_ = m;
-  p_ = p;
-  h_ = params.sample_time;
-  k0_ = p == 0.0 ? 1 : params.exact_terms;
-  window_w_ = gl_weights(p, k0_);
-  ring_.assign(2 * k0_, 0.0);
-  const std::size_t n = sum_.exponents.size();
-  const std::size_t padded = (n + kPad - 1) / kPad * kPad;
-  a_.assign(padded, 0.0);
-  b_.assign(padded, 0.0);
-  hist_.assign(padded, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    a_[i] = std::exp(-sum_.exponents[i]);
-    b_[i] = sum_.coefficients[i] * std::exp(-sum_.exponents[i] * static_cast<double>(k0_));
-  }
-  level_.assign(static_cast<std::size_t>(std::abs(m)), 0.0);
-  level_c_.assign(level_.size(), 0.0);
-  scale_ = std::pow(h_, -p);
-  configured_ = true;
-  reset(0.0);
   return std::nullopt;
 }
 
-void SoeOperator::reset(double initial_value) noexcept {
-  if (!configured_) return;
-  std::fill(ring_.begin(), ring_.end(), 0.0);
-  std::fill(hist_.begin(), hist_.end(), 0.0);
-  std::fill(level_.begin(), level_.end(), 0.0);
-  std::fill(level_c_.begin(), level_c_.end(), 0.0);
-  pos_ = 0;
-  initial_ = std::isfinite(initial_value) ? initial_value : 0.0;
-  last_input_ = initial_;
-  value_ = 0.0;
-  // w_{K0}^{(p)}: the first tail weight, advanced by the recursion at each step past K0
-  w_next_ = window_w_.back() * (1.0 - (p_ + 1.0) / static_cast<double>(k0_));
-  tail_weight_sum_ = 0.0;
-  g_max_ = 0.0;
-  status_ = Status::ok;
-  steps_ = beyond_ = non_finite_ = 0;
-}
-
 double SoeOperator::update(double sample) noexcept {
-  if (!configured_) {
-    status_ = Status::not_configured;
-    return value_ = 0.0;
-  }
-  Status status = Status::ok;
-  if (!std::isfinite(sample)) {
-    sample = last_input_;
-    status = Status::input_not_finite;
-    ++non_finite_;
-  }
-  last_input_ = sample;
-  const double g = integer_part(sample, level_.data(), level_c_.data());
-
-  // the sample leaving the exact window feeds the history sums; then g joins the window
-  const double leaving = ring_[pos_ + k0_ - 1];
-  const double y = fractional_part(g, leaving, hist_.data());
-  pos_ = pos_ == 0 ? k0_ - 1 : pos_ - 1;
-  ring_[pos_] = g;
-  ring_[pos_ + k0_] = g;
-  ++steps_;
-
-  // error-bound bookkeeping (three flops): Σ_{j=K0}^{k} w_j^{(p)} and max |g|
-  const std::uint64_t k = steps_ - 1;
-  if (k >= k0_ && k <= sum_.max_history) {
-    tail_weight_sum_ += w_next_;
-    w_next_ *= 1.0 - (p_ + 1.0) / static_cast<double>(k + 1);
-  }
-  g_max_ = std::max(g_max_, std::abs(g));
-  if (k > sum_.max_history && sum_.exponents.size() > 0) {
-    ++beyond_;
-    if (status == Status::ok) status = Status::beyond_memory;
-  }
-
-  if (!std::isfinite(y)) {
-    status_ = Status::output_not_finite;
-    return value_;
-  }
-  status_ = status;
-  return value_ = y;
-}
-
-double SoeOperator::integer_part(double sample, double* level, double* level_c) const noexcept {
-  double g = params_.caputo ? sample - initial_ : sample;
-  const std::size_t levels = level_.size();
-  if (m_ > 0) {
-    // m backward differences / h
-    for (std::size_t l = 0; l < levels; ++l) {
-      const double d = (g - level_[l]) / h_;
-      level[l] = g;
-      g = d;
-    }
-  } else if (m_ < 0) {
-    // |m| running sums · h, compensated (Kahan)
-    for (std::size_t l = 0; l < levels; ++l) {
-      const double y = g * h_ - level_c_[l];
-      const double t = level_[l] + y;
-      level_c[l] = (t - level_[l]) - y;
-      level[l] = t;
-      g = t;
-    }
-  }
-  return g;
-}
-
-double SoeOperator::fractional_part(double g, double leaving, double* hist) const noexcept {
-  // exact window Σ_{j < K0} w_j^{(p)} g_{k−j}: g at j = 0, then g_{k−1} … from the ring
-  double sum =
-      g + (k0_ > 1 ? detail::dot(window_w_.data() + 1, ring_.data() + pos_, k0_ - 1) : 0.0);
-  // tail: H_i ← e^{−s_i} H_i + g_{k−K0};  Σ_i c_i e^{−s_i K0} H_i
-  const std::size_t n = a_.size();
-  double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
-  for (std::size_t i = 0; i < n; i += 4) {
-    const double h0 = a_[i] * hist_[i] + leaving;
-    const double h1 = a_[i + 1] * hist_[i + 1] + leaving;
-    const double h2 = a_[i + 2] * hist_[i + 2] + leaving;
-    const double h3 = a_[i + 3] * hist_[i + 3] + leaving;
-    t0 += b_[i] * h0;
-    t1 += b_[i + 1] * h1;
-    t2 += b_[i + 2] * h2;
-    t3 += b_[i + 3] * h3;
-    if (hist != nullptr) {
-      hist[i] = h0;
-      hist[i + 1] = h1;
-      hist[i + 2] = h2;
-      hist[i + 3] = h3;
-    }
-  }
-  sum += (t0 + t1) + (t2 + t3);
-  return sum * scale_;
-}
-
-double SoeOperator::peek(double sample) const noexcept {
-  if (!configured_) return 0.0;
-  if (!std::isfinite(sample)) sample = last_input_;
-  double level[10], level_c[10];  // |m| <= 10
-  const double g = integer_part(sample, level, level_c);
-  const double y = fractional_part(g, ring_[pos_ + k0_ - 1], nullptr);
-  return std::isfinite(y) ? y : value_;
-}
-
-double SoeOperator::error_bound() const noexcept {
-  if (!configured_) return 0.0;
-  if (steps_ > sum_.max_history + 1 && sum_.exponents.size() > 0)
-    return std::numeric_limits<double>::infinity();
-  return kWeightShare * params_.tolerance * scale_ * g_max_ * tail_weight_sum_;
+  double y = 0.0;
+  bank_.update(std::span<const double>(&sample, 1), std::span<double>(&y, 1));
+  return y;
 }
 
 }  // namespace robosmc

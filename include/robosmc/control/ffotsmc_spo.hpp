@@ -41,7 +41,7 @@
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/sliding_perturbation_observer.hpp"
 #include "robosmc/fractional/grunwald_letnikov.hpp"
-#include "robosmc/fractional/soe_operator.hpp"
+#include "robosmc/fractional/soe_bank.hpp"
 
 namespace robosmc {
 
@@ -49,7 +49,7 @@ namespace robosmc {
 enum class FractionalMemory : std::uint8_t {
   window,  ///< the last `window_terms` samples (the paper's 50, eq. (35))
   full,    ///< every sample up to `memory_duration`
-  fast,    ///< full memory by sums of exponentials (SoeOperator) to `fast_tolerance`
+  fast,    ///< full memory by sums of exponentials (a SoeBank) to `fast_tolerance`
 };
 std::string_view to_string(FractionalMemory m) noexcept;
 
@@ -122,19 +122,22 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
-  /// One fractional operator with the selected memory.
-  struct Operator {
-    GrunwaldLetnikov gl;
-    SoeOperator soe;
+  /// One fractional operator per joint with the selected memory: a GrunwaldLetnikov each
+  /// (window, full) or one SoeBank for all joints (fast).
+  struct Operators {
+    std::vector<GrunwaldLetnikov> gl;
+    SoeBank soe;
     bool fast = false;
-    MaybeError configure(const GlParams& p, bool use_fast, double tolerance);
+    MaybeError configure(const std::vector<GlParams>& joints, bool use_fast, double tolerance);
+    void reset(const Vector& initial) noexcept;
     void reset(double initial) noexcept;
-    double update(double sample) noexcept;
+    void update(const Vector& samples, Vector& out) noexcept;
   };
   FfotsmcSpoParams params_;
   std::vector<SlidingPerturbationObserver> spo_;
-  std::vector<Operator> surface_, reaching_, composite_;  // D^α, D^{2−β−α}, D¹D^{−α}D¹
+  Operators surface_, reaching_, composite_;  // D^α, D^{2−β−α}, D¹D^{−α}D¹
   Vector s_, psi_hat_, ubar_;
+  Vector e_, f_, reach_in_, reach_, composite_out_;  // per-sample scratch, sized by configure()
   bool first_ = true;
 };
 

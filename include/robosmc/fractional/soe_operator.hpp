@@ -64,46 +64,16 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <span>
-#include <vector>
 
 #include "robosmc/core/error.hpp"
 #include "robosmc/core/status.hpp"
+#include "robosmc/fractional/exponential_sum.hpp"
+#include "robosmc/fractional/soe_bank.hpp"
 
 namespace robosmc {
 
-/// ŵ_j = Σ_i c_i e^{−s_i j}, an approximation of the GL weights w_j^{(p)}, p ∈ (−1, 0), for
-/// K0 ≤ j ≤ L with relative error max_relative_error (SoeOperator fits it to tolerance / 4).
-struct ExponentialSum {
-  double order = 0.0;                ///< p [-]
-  std::size_t exact_terms = 0;       ///< K0 [samples]
-  std::size_t max_history = 0;       ///< L [samples]
-  std::vector<double> exponents;     ///< s_i [1/sample], ascending
-  std::vector<double> coefficients;  ///< c_i [-], all > 0
-  double step = 0.0;                 ///< the trapezoidal step Δu in ln s that met the tolerance
-  double max_relative_error = 0.0;   ///< measured max |ŵ_j − w_j| / w_j over K0 ≤ j ≤ L
-};
-
-/// Builds the exponential sum for order p ∈ (−1, 0) with max relative error <= tolerance over
-/// exact_terms <= j <= max_history (see the file comment). Not real-time safe (allocates; a few ms).
-/// Errors name the argument and the rule; also if the tolerance cannot be met.
-MaybeError fit_exponential_sum(double order, double tolerance, std::size_t exact_terms,
-                               std::size_t max_history, ExponentialSum& out);
-
-/// Parameters of a SoeOperator.
-struct SoeParams {
-  double order = 0.5;                   ///< q [-]; |q| <= 10
-  double sample_time = 2e-3;            ///< h [s], > 0
-  double tolerance = 1e-6;              ///< relative error target [-], in [1e-11, 0.1]: the tail
-                                        ///< weights are fitted to tolerance / 4 (relative)
-  std::size_t max_history = 1'000'000;  ///< L: the bound holds up to L samples since reset
-  std::size_t exact_terms = 8;          ///< K0: weights applied exactly, in [1, 4096]
-  bool caputo = false;                  ///< subtract the initial value (Property 2); q > 0
-
-  MaybeError validate() const;
-};
-
-/// The fast long-memory GL operator (see the file comment for the maths, cost and error).
+/// The fast long-memory GL operator (see the file comment for the maths, cost and error): one
+/// channel of a SoeBank, the same bits.
 ///
 /// Real-time contract as GrunwaldLetnikov: configure() allocates and fits the exponentials;
 /// reset() and update() never allocate; update() is noexcept, costs a fixed K0 + 2n
@@ -115,67 +85,47 @@ class SoeOperator {
   MaybeError configure(const SoeParams& params);
 
   /// Clears the history; `initial_value` is f(t0) (subtracted when caputo). Real-time safe.
-  void reset(double initial_value = 0.0) noexcept;
+  void reset(double initial_value = 0.0) noexcept { bank_.reset(initial_value); }
 
   /// Pushes f_k, returns y_k. Real-time safe: noexcept, no allocation, fixed cost.
   double update(double sample) noexcept;
 
   /// The value update(sample) would return, without changing the state (for implicit schemes:
   /// the value is affine in the sample). Real-time safe.
-  double peek(double sample) const noexcept;
+  double peek(double sample) const noexcept { return bank_.peek(0, sample); }
 
-  double value() const noexcept { return value_; }
-  Status status() const noexcept { return status_; }
-  bool configured() const noexcept { return configured_; }
-  const SoeParams& params() const noexcept { return params_; }
+  double value() const noexcept { return configured() ? bank_.value(0) : 0.0; }
+  Status status() const noexcept { return configured() ? bank_.status(0) : Status::not_configured; }
+  bool configured() const noexcept { return bank_.configured(); }
+  const SoeParams& params() const noexcept { return configured() ? bank_.params(0) : unset_; }
 
   /// n, the number of exponentials (0 for integer orders or L <= K0).
-  std::size_t num_exponentials() const noexcept { return sum_.exponents.size(); }
+  std::size_t num_exponentials() const noexcept {
+    return configured() ? bank_.num_exponentials(0) : 0;
+  }
   /// The fitted sum (order p = q − ⌈q⌉, measured error, ...).
-  const ExponentialSum& exponential_sum() const noexcept { return sum_; }
+  const ExponentialSum& exponential_sum() const noexcept {
+    return configured() ? bank_.exponential_sum(0) : no_sum_;
+  }
   /// m = ⌈q⌉: backward differences (m > 0) or running sums (m < 0) applied before the sum.
-  int integer_steps() const noexcept { return m_; }
+  int integer_steps() const noexcept { return configured() ? bank_.integer_steps(0) : 0; }
 
   /// The bound ε_w h^{−p} max|g| Σ_{j=K0}^{k} w_j^{(p)} on |value() − full-memory GL| for the last
   /// step (rounding not included); +∞ past max_history. Real-time safe.
-  double error_bound() const noexcept;
+  double error_bound() const noexcept { return bank_.error_bound(0); }
 
-  std::uint64_t steps() const noexcept { return steps_; }
-  std::uint64_t steps_beyond_memory() const noexcept { return beyond_; }
-  std::uint64_t non_finite_inputs() const noexcept { return non_finite_; }
+  std::uint64_t steps() const noexcept { return bank_.steps(); }
+  std::uint64_t steps_beyond_memory() const noexcept {
+    return configured() ? bank_.steps_beyond_memory(0) : 0;
+  }
+  std::uint64_t non_finite_inputs() const noexcept {
+    return configured() ? bank_.non_finite_inputs(0) : 0;
+  }
 
  private:
-  SoeParams params_{};
-  bool configured_ = false;
-  ExponentialSum sum_;
-  int m_ = 0;                     // ⌈q⌉
-  double p_ = 0.0;                // q − m
-  std::size_t k0_ = 1;            // exact window length
-  std::vector<double> window_w_;  // w_j^{(p)}, j < K0
-  std::vector<double> ring_;      // 2 K0: g newest first from pos_, mirrored
-  std::size_t pos_ = 0;
-  std::vector<double> a_, b_, hist_;  // e^{−s_i}, c_i e^{−s_i K0}, history sums (padded)
-  std::vector<double> level_;         // per integer step: previous input (∇) or running sum (Σ)
-  std::vector<double> level_c_;       // Kahan compensation of the running sums
-
-  // g_k from the sample (integer steps); writes the new level state into level/level_c
-  double integer_part(double sample, double* level, double* level_c) const noexcept;
-  // h^{−p} (window + tail) for the new g before it is pushed; the history sums after the step
-  // go into hist (nullptr: not stored)
-  double fractional_part(double g, double leaving, double* hist) const noexcept;
-  double h_ = 0.0;
-  double scale_ = 1.0;            // h^{−p}
-  double initial_ = 0.0;
-  double last_input_ = 0.0;
-  double value_ = 0.0;
-  // error bound bookkeeping: w_k^{(p)} by recursion, Σ_{j=K0}^{k} w_j^{(p)}, max |g|
-  double w_next_ = 0.0;
-  double tail_weight_sum_ = 0.0;
-  double g_max_ = 0.0;
-  Status status_ = Status::not_configured;
-  std::uint64_t steps_ = 0;
-  std::uint64_t beyond_ = 0;
-  std::uint64_t non_finite_ = 0;
+  SoeBank bank_;
+  inline static const SoeParams unset_{};
+  inline static const ExponentialSum no_sum_{};
 };
 
 }  // namespace robosmc

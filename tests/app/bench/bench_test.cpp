@@ -73,6 +73,19 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
     if (u["controller"] == "ffotsmc_spo" && u["dof"] == 7) memories.insert(u["variant"]);
   EXPECT_EQ(memories.size(), 2u);
 
+  // the fractional operator: every implementation timed, the ratios from those times
+  ASSERT_EQ(j["fractional"].size(), 1u);
+  const auto& f = j["fractional"][0];
+  for (const char* key :
+       {"full_memory_ns", "window50_ns", "soe_operators_ns", "soe_bank_portable_ns", "soe_bank_ns"})
+    expect_positive_finite(f, key);
+  EXPECT_GT(f["exponentials"].get<int>(), 0);
+  EXPECT_DOUBLE_EQ(f["full_over_bank"].get<double>(),
+                   f["full_memory_ns"].get<double>() / f["soe_bank_ns"].get<double>());
+  EXPECT_EQ(f["target_met"].get<bool>(), f["full_over_bank"].get<double>() >= 200.0);
+  EXPECT_EQ(f["target_window_met"].get<bool>(), f["bank_over_window"].get<double>() <= 1.5);
+  EXPECT_EQ(f.contains("soe_bank_avx2_ns"), f["kernel"] == "avx2");
+
   ASSERT_EQ(j["simulation_overhead"].size(), 2u);
   for (const auto& o : j["simulation_overhead"]) {
     expect_positive_finite(o, "bare_mujoco_s");
@@ -98,7 +111,8 @@ TEST(BenchCommand, QuickRunWritesEveryFigure) {
   // the table names every figure and says which targets hold
   const std::string table = out.str();
   for (const char* word : {"galicki_tsm", "memory: fast (SOE)", "bare s", "comau_smart3",
-                           "dopri5 (1e-10)", "rk4 x10", "preemption", "targets: "})
+                           "dopri5 (1e-10)", "rk4 x10", "preemption", "7 SoeOperators",
+                           "full / bank", "targets: "})
     EXPECT_NE(table.find(word), std::string::npos) << word << " missing from\n" << table;
 }
 
