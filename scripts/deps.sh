@@ -18,6 +18,7 @@ ROBOSMC_PACKAGES=(
   libbenchmark-dev     # benchmarks
   gnuplot-nox          # figures (robosmc plot, robosmc report)
   chromium             # the report's browser test (headless)
+  valgrind             # robosmc bench --instructions (callgrind and its client-request header)
 )
 
 robosmc_missing_packages() {

@@ -169,6 +169,15 @@ if(TARGET robosmc_cli)
                    list planar_arm)
   robosmc_cli_test(list_unknown_type_exits_2 2 "no controller or plant type 'pdd' \\(known: zero_torque, pd" list pdd)
   robosmc_cli_test(version 0 "0\\.1\\.0" --version)
+  # every controller's instruction counts under callgrind, the worst path found and named
+  robosmc_cli_test(bench_instructions_quick 0
+                   "ffotsmc_spo +spo_method: explicit_euler, feed: hold +panda \\(7\\)[^\n]* 1\\.00  met\n.*adaptive_smc .*targets: [0-9]+ of 17 met"
+                   bench --instructions --quick)
+  # without valgrind: a message naming it, exit 1
+  add_test(NAME cli.bench_instructions_without_valgrind_exits_1
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-E;env;PATH=/nonexistent;$<TARGET_FILE:robosmc_cli>;bench;--instructions"
+                   -DSTATUS=1 "-DREGEX=needs valgrind on PATH \\(Debian package valgrind\\)"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
   # a stated stability condition violated: exit 2 naming value, index and rule, nothing written
   robosmc_cli_test(super_twisting_gains_exit_2 2
                    "k2\\[0\\] = 110 must be > 117.013888889 with k1\\[0\\] = 15, L\\[0\\] = 100 \\(strict quadratic Lyapunov function of Moreno & Osorio 2012"

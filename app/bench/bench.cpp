@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "app/bench/sim_loops.hpp"
+#include "app/bench/update_cases.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
@@ -41,7 +42,7 @@ constexpr double kTailTargetUs = 3.0;        // 99.9th percentile of FFOTSMCSPO 
 constexpr double kOverheadTarget = 1.2;      // robosmc / bare MuJoCo [-]
 constexpr double kRealTimeTarget = 10000.0;  // simulated s per wall-clock s [-]
 
-std::string panda_file() { return bundled_path("robots/panda_arm_torque.xml"); }
+using bench_cases::panda_file;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -98,96 +99,73 @@ std::string verdict(bool met) {
 
 // ---- update() ----------------------------------------------------------------------------------
 
-/// One controller on one plant: the registry's defaults plus `keys`.
-struct UpdateCase {
-  std::string type;
-  std::string variant;  ///< what `keys` change, for the table
-  std::string plant;    ///< a label
-  std::string plant_yaml;
-  double sample_time;  ///< [s], the paper's
-  std::string keys;    ///< extra YAML keys of the controller node, "" = none
+using bench_cases::UpdateCase;
+
+/// Call times [µs] and when each call started [ms since the first].
+struct CallTimes {
+  std::vector<double> us, start_ms;
 };
 
-std::vector<UpdateCase> update_cases() {
-  const std::string panda = "{type: mujoco, file: '" + panda_file() + "'}";
-  return {
-      {"ffotsmc_spo", "defaults", "siso_axis", "{type: siso_axis}", 1e-3, ""},
-      {"ffotsmc_spo", "memory: window (50 terms, the default)", "panda (7)", panda, 2e-3,
-       "{memory: window, window_terms: 50}"},
-      {"ffotsmc_spo", "memory: fast (SOE)", "panda (7)", panda, 2e-3, "{memory: fast}"},
-      {"galicki_tsm", "defaults", "edda (2)", "{type: edda}", 1e-4, ""},
-      {"first_order_smc", "defaults", "edda (2)", "{type: edda}", 1e-4, ""},
-      {"inner_loop_pd", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
-      {"ssosm", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
-      {"issosm", "defaults", "comau_smart3 (3)", "{type: comau_smart3}", 1e-3, ""},
-      {"pd", "gravity_compensation: true", "panda (7)", panda, 1e-3,
-       "{gravity_compensation: true}"},
-      {"computed_torque", "defaults", "panda (7)", panda, 1e-3, ""},
-      {"super_twisting", "discretization: explicit", "panda (7)", panda, 1e-3,
-       "{discretization: explicit}"},
-      {"super_twisting", "discretization: implicit (the default)", "panda (7)", panda, 1e-3, ""},
-      {"adaptive_super_twisting", "defaults", "panda (7)", panda, 1e-3, ""},
-      {"boundary_layer_smc", "discretization: implicit (box QP)", "panda (7)", panda, 1e-3,
-       "{discretization: implicit}"},
-      {"adaptive_smc", "discretization: implicit (box QP)", "panda (7)", panda, 1e-3,
-       "{discretization: implicit}"},
-  };
+/// Times `calls` calls of `call(k)` after `warmup` untimed ones, each alone (steady_clock).
+template <typename Call>
+CallTimes time_calls(int warmup, int calls, Call call) {
+  CallTimes t;
+  t.us.reserve(static_cast<std::size_t>(calls));
+  t.start_ms.reserve(static_cast<std::size_t>(calls));
+  Clock::time_point first{};
+  for (int k = 0; k < warmup + calls; ++k) {
+    const Clock::time_point start = Clock::now();
+    call(k);
+    const Clock::time_point stop = Clock::now();
+    if (k < warmup) continue;
+    if (k == warmup) first = start;
+    t.us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    t.start_ms.push_back(std::chrono::duration<double, std::milli>(start - first).count());
+  }
+  return t;
 }
 
-/// update() times [µs] of `calls` calls after `warmup` untimed ones, along a sinusoidal
-/// reference about `q0` with a small tracking error (so every branch of a law is exercised).
-std::vector<double> time_updates(Controller& c, const Vector& q0, double h, int warmup, int calls) {
-  const Eigen::Index n = q0.size();
-  JointState x(n);
-  Reference r(n);
-  Vector tau(n);
-  x.q = q0;
-  c.reset(x, 0.0);
-  std::vector<double> times;
-  times.reserve(static_cast<std::size_t>(calls));
-  for (int k = 0; k < warmup + calls; ++k) {
-    const double t = h * (k + 1);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double phase = t + 0.5 * static_cast<double>(i);
-      r.q[i] = q0[i] + 0.2 * std::sin(phase);
-      r.qdot[i] = 0.2 * std::cos(phase);
-      r.qddot[i] = -0.2 * std::sin(phase);
-      r.qdddot[i] = -0.2 * std::cos(phase);
-      x.q[i] = r.q[i] + 0.01 * std::sin(3.0 * t);
-      x.qdot[i] = r.qdot[i] + 0.03 * std::cos(3.0 * t);
-    }
-    const Clock::time_point start = Clock::now();
-    (void)c.update({t, x, r}, tau);  // timed only: the status is not what is measured
-    const Clock::time_point stop = Clock::now();
-    if (k >= warmup)
-      times.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-  }
-  return times;
+/// Median, tail and the slow calls (over 5× the median): how many, and the median wall-clock gap
+/// between them — a gap of 1 ms (or 4 ms) is the kernel's timer tick interrupting the call.
+nlohmann::json tail_figures(const CallTimes& t) {
+  const double med = median(t.us);
+  std::vector<double> slow_starts, gaps;
+  for (std::size_t k = 0; k < t.us.size(); ++k)
+    if (t.us[k] > 5.0 * med) slow_starts.push_back(t.start_ms[k]);
+  for (std::size_t i = 1; i < slow_starts.size(); ++i)
+    gaps.push_back(slow_starts[i] - slow_starts[i - 1]);
+  return {{"median_us", med},
+          {"p99_us", quantile(t.us, 0.99)},
+          {"p999_us", quantile(t.us, 0.999)},
+          {"max_us", *std::max_element(t.us.begin(), t.us.end())},
+          {"slow_calls", slow_starts.size()},
+          {"slow_calls_per_ms", static_cast<double>(slow_starts.size()) / std::max(t.start_ms.back(), 1e-9)},
+          {"slow_gap_median_ms", gaps.empty() ? 0.0 : median(gaps)}};
+}
+
+/// update() along a sinusoidal reference about `q0` with a small tracking error (the tracking
+/// phase of bench_cases::UpdateInput).
+CallTimes time_updates(Controller& c, const Vector& q0, double h, int warmup, int calls) {
+  bench_cases::UpdateInput in(q0.size());
+  Vector tau(q0.size());
+  in.x.q = q0;
+  c.reset(in.x, 0.0);
+  return time_calls(warmup, calls, [&](int k) {
+    in.set(q0, h, k, 0.0);
+    (void)c.update({in.t, in.x, in.r}, tau);  // timed only: the status is not what is measured
+  });
 }
 
 nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
-  const YamlNode plant_node(YAML::Load(u.plant_yaml), "plant", "bench");
-  const PlantType& plant = registry().plant_type(plant_node);
-  auto model = plant.model(plant_node, "");
-  const Eigen::Index n = model->dof();
-  YAML::Node node = u.keys.empty() ? YAML::Node(YAML::NodeType::Map) : YAML::Load(u.keys);
-  node["type"] = u.type;
-  ControllerContext ctx{n, u.sample_time, [&] { return plant.model(plant_node, ""); }};
-  auto c = registry().make_controller(YamlNode(node, "controller", "bench"), ctx);
-  const Vector q0 = n == 7 ? bench::panda_home() : Vector(Vector::Zero(n));
+  auto c = bench_cases::make_controller(u);
+  const Eigen::Index n = c->dof();
+  const Vector q0 = bench_cases::start_position(n);
   const PinnedThread pin;
-  const std::vector<double> times = time_updates(*c, q0, u.sample_time, warmup, calls);
-  nlohmann::json j = {{"controller", u.type},
-                      {"variant", u.variant},
-                      {"plant", u.plant},
-                      {"dof", n},
-                      {"sample_time_s", u.sample_time},
-                      {"calls", calls},
-                      {"pinned", pin.pinned()},
-                      {"median_us", median(times)},
-                      {"p99_us", quantile(times, 0.99)},
-                      {"p999_us", quantile(times, 0.999)},
-                      {"max_us", *std::max_element(times.begin(), times.end())}};
+  nlohmann::json j = {{"controller", u.type}, {"variant", u.variant},
+                      {"plant", u.plant},     {"dof", n},
+                      {"sample_time_s", u.sample_time}, {"calls", calls},
+                      {"pinned", pin.pinned()}};
+  j.update(tail_figures(time_updates(*c, q0, u.sample_time, warmup, calls)));
   if (n == 7) {
     j["target_median_us"] = kUpdateTargetUs;
     j["target_met"] = j["median_us"].get<double>() < kUpdateTargetUs;
@@ -199,7 +177,22 @@ nlohmann::json measure_update(const UpdateCase& u, int warmup, int calls) {
   return j;
 }
 
-// ---- simulation --------------------------------------------------------------------------------
+/// The machine's own tail: a fixed arithmetic workload of about the 7-DOF laws' median (no memory
+/// traffic, no calls, the same instructions every time) timed as update() is. What its p99.9
+/// exceeds its median by, no code path can be blamed for.
+nlohmann::json measure_machine_tail(int warmup, int calls) {
+  const PinnedThread pin;
+  volatile double seed = 1.0;
+  double x = seed;
+  const CallTimes t = time_calls(warmup, calls, [&](int) {
+    for (int i = 0; i < 160; ++i) x = std::sqrt(x + 1.0);  // ~1 µs of dependent square roots
+  });
+  seed = x;
+  nlohmann::json j = {{"workload", "160 dependent square roots"}, {"calls", calls},
+                      {"pinned", pin.pinned()}};
+  j.update(tail_figures(t));
+  return j;
+}
 
 // ---- fractional operators ----------------------------------------------------------------------
 
@@ -459,25 +452,33 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
   out << "update() time, each call timed alone (steady_clock), " << j["update_calls"].get<int>()
       << " calls after " << j["update_warmup"].get<int>()
       << " warm-up, the thread pinned to one CPU; max includes preemption on a shared machine\n";
-  std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s  %s\n", "controller",
-                "variant", "plant", "median us", "p99.9 us", "max us",
-                "target (7 DOF: median < 2 us; FFOTSMCSPO p99.9 <= 3 us)");
+  std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s %8s %7s  %s\n",
+                "controller", "variant", "plant", "median us", "p99.9 us", "max us", "slow/ms",
+                "gap ms", "target (7 DOF: median < 2 us; FFOTSMCSPO p99.9 <= 3 us)");
   out << line;
+  auto row = [&](const nlohmann::json& u, const std::string& controller,
+                 const std::string& variant, const std::string& plant, const std::string& target) {
+    std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s %8s %7s  %s\n",
+                  controller.c_str(), variant.c_str(), plant.c_str(),
+                  format_fixed(u["median_us"].get<double>(), 3).c_str(),
+                  format_fixed(u["p999_us"].get<double>(), 2).c_str(),
+                  format_fixed(u["max_us"].get<double>(), 1).c_str(),
+                  format_fixed(u["slow_calls_per_ms"].get<double>(), 2).c_str(),
+                  format_fixed(u["slow_gap_median_ms"].get<double>(), 3).c_str(), target.c_str());
+    out << line;
+  };
   for (const auto& u : j["update"]) {
     std::string target = u.contains("target_met") ? verdict(u["target_met"].get<bool>()) : "-";
     if (u.contains("target_p999_met"))
       target += ", p99.9 " + verdict(u["target_p999_met"].get<bool>());
-    std::snprintf(line, sizeof(line), "  %-23s %-40s %-17s %10s %10s %10s  %s\n",
-                  u["controller"].get<std::string>().c_str(),
-                  u["variant"].get<std::string>().c_str(), u["plant"].get<std::string>().c_str(),
-                  format_fixed(u["median_us"].get<double>(), 3).c_str(),
-                  format_fixed(u["p999_us"].get<double>(), 2).c_str(),
-                  format_fixed(u["max_us"].get<double>(), 1).c_str(), target.c_str());
-    out << line;
+    row(u, u["controller"].get<std::string>(), u["variant"].get<std::string>(),
+        u["plant"].get<std::string>(), target);
   }
-  out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
-         "integrator; medians of alternated runs; the target is on wall-clock time; the CPU ratio, "
-         "from this thread's CPU time, is less disturbed by other processes)\n";
+  const auto& m = j["machine_tail"];
+  row(m, "(the machine)", m["workload"].get<std::string>(), "-", "-");
+  out << "  slow/ms: calls over 5x their median per ms of wall clock; gap: the median time between "
+         "them (1 ms: the kernel's timer tick). The machine row times a workload of the same "
+         "instructions every call: its p99.9 is the floor any code's p99.9 meets here\n";
   const auto& f = j["fractional"][0];
   out << "\nfractional operator of a 7-DOF law: " << f["operator"].get<std::string>()
       << "; ns per update of all 7 channels (median of batches); fast memory at 1e-6, "
@@ -500,6 +501,9 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
                  verdict(f["target_window_met"].get<bool>()))
                     .c_str());
   out << line;
+  out << "\nsimulation overhead on the Panda (robosmc closed loop / bare MuJoCo, same length and "
+         "integrator; medians of alternated runs; the target is on wall-clock time; the CPU ratio, "
+         "from this thread's CPU time, is less disturbed by other processes)\n";
   out << "  bare s: MuJoCo holding the arm at rest (gravity compensation); replay s: MuJoCo alone "
          "stepping the closed loop's own torques (the same states, so the same physics cost)\n";
   std::snprintf(line, sizeof(line), "  %-28s %6s %9s %10s %8s %10s  %-15s %9s %8s  %s\n",
@@ -573,8 +577,9 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
                        "preemption and one steady_clock read"}};
   try {
     j["update"] = nlohmann::json::array();
-    for (const UpdateCase& u : update_cases())
+    for (const UpdateCase& u : bench_cases::update_cases())
       j["update"].push_back(measure_update(u, warmup, calls));
+    j["machine_tail"] = measure_machine_tail(warmup, calls);
     j["simulation_overhead"] = {measure_overhead(true, sim_s, reps),
                                 measure_overhead(false, sim_s, reps)};
     j["real_time_factor"] = nlohmann::json::array();
