@@ -16,6 +16,7 @@ ROBOSMC_PACKAGES=(
   clang-14 libclang-rt-14-dev  # the sanitizer passes and the libFuzzer targets (scripts/test.sh, fuzz.sh)
   lld-14               # their linker: an instrumented test links in 0.7 s, not 2.3 s
   libbenchmark-dev     # benchmarks
+  libboost-dev         # bench/odeint_bench: Boost.Odeint's Dormand–Prince beside ours (headers)
   gnuplot-nox          # figures (robosmc plot, robosmc report)
   chromium             # the report's browser test (headless)
   valgrind             # robosmc bench --instructions (callgrind and its client-request header)

@@ -254,7 +254,7 @@ void AnalyticPlant::dense(double theta, Eigen::Ref<Vector> y) const noexcept {
           (dense_.col(1) + one * (dense_.col(2) + theta * (dense_.col(3) + one * dense_.col(4))));
 }
 
-void AnalyticPlant::resolve_modes(double t, const Vector& y, const Vector& tau,
+bool AnalyticPlant::resolve_modes(double t, const Vector& y, const Vector& tau,
                                   const ExternalInput& external) noexcept {
   const Eigen::Index n = model_->dof();
   const Vector& fc = model_->coulomb_friction();
@@ -266,9 +266,10 @@ void AnalyticPlant::resolve_modes(double t, const Vector& y, const Vector& tau,
     double excess = 0.0;
     for (const Eigen::Index i : stuck_)
       if (std::abs(hold_[i]) - fc[i] > excess) excess = std::abs(hold_[i]) - fc[i], worst = i;
-    if (worst < 0) return;
+    if (worst < 0) return true;  // dy_ is the derivative under these modes
     mode_[worst] = sign_of(hold_[worst]);
   }
+  return false;
 }
 
 double AnalyticPlant::event_function(Eigen::Index i, double t, const Vector& y, const Vector& tau,
@@ -290,8 +291,10 @@ void AnalyticPlant::advance_dopri5(double t, const Vector& tau,
     for (Eigen::Index i = 0; i < n; ++i) mode_[i] = sign_of(x_.qdot[i]);
     modes_ready_ = true;
   }
-  resolve_modes(t, y0_, tau, external);  // the held torque is new: a stuck joint may break away
-  rhs(t, y0_, tau, external, k_.col(0));
+  // the held torque is new: a stuck joint may break away; the derivative it ends with is the
+  // step's first stage (the same evaluation, not repeated)
+  if (!resolve_modes(t, y0_, tau, external)) rhs(t, y0_, tau, external, dy_);
+  k_.col(0) = dy_;
   if (!(h_ > 0.0)) h_ = dt_;
   double tc = t;
   for (long step = 0; tc < t_end; ++step) {
@@ -354,8 +357,8 @@ void AnalyticPlant::advance_dopri5(double t, const Vector& tau,
         rhs(tc, y0_, tau, external, dy_);
         mode_[event] = sign_of(hold_[event]);
       }
-      resolve_modes(tc, y0_, tau, external);
-      rhs(tc, y0_, tau, external, k_.col(0));
+      if (!resolve_modes(tc, y0_, tau, external)) rhs(tc, y0_, tau, external, dy_);
+      k_.col(0) = dy_;
       continue;
     }
     ++counts_.steps;

@@ -139,8 +139,9 @@ class AnalyticPlant final : public Plant {
   // error estimate; returns the error norm
   double dopri_step(double t, double h, const Vector& tau, const ExternalInput& external) noexcept;
   void dense(double theta, Eigen::Ref<Vector> y) const noexcept;  // y at t + theta h, after a step
-  // the modes made consistent at (t, y0_): stuck joints whose holding torque exceeds F_c slide
-  void resolve_modes(double t, const Vector& y, const Vector& tau,
+  // the modes made consistent at (t, y0_): stuck joints whose holding torque exceeds F_c slide;
+  // true when dy_ then holds the right-hand side under the final modes (its last evaluation)
+  bool resolve_modes(double t, const Vector& y, const Vector& tau,
                      const ExternalInput& external) noexcept;
   // g_i(t, y) >= 0 while joint i keeps its mode; evaluates the right-hand side for a stuck joint
   double event_function(Eigen::Index i, double t, const Vector& y, const Vector& tau,
