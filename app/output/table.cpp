@@ -68,8 +68,4 @@ std::string format_general(double v, int significant) {
   return printf_double("%.*g", significant, v);
 }
 
-std::string format_mean_sd(const std::string& mean, const std::string& sd) {
-  return mean + " ± " + sd;
-}
-
 }  // namespace robosmc::app

@@ -66,7 +66,5 @@ std::string format_fixed(double v, int decimals);
 /// v with at most `significant` digits, as printf "%.{significant}g" and an ostream's default
 /// format: format_general(0.0123456, 3) = "0.0123", format_general(1600, 3) = "1.6e+03".
 std::string format_general(double v, int significant);
-/// "mean ± sd" of two formatted numbers.
-std::string format_mean_sd(const std::string& mean, const std::string& sd);
 
 }  // namespace robosmc::app

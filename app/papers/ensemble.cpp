@@ -117,6 +117,41 @@ stats::Proportion verdict_share(const DrawVerdicts& holds, double level) {
   return stats::wilson(yes, holds.size(), level);
 }
 
+namespace {
+
+struct FewSeeds {  // the finite values of a few seeds: mean, sd and the estimate as printed
+  double sd = 0.0;
+  std::string estimate;  // "m [lo, hi]", empty when no value is finite
+};
+
+FewSeeds few_seeds(const std::vector<double>& values) {
+  std::vector<double> finite;
+  for (double v : values)
+    if (std::isfinite(v)) finite.push_back(v);
+  if (finite.empty()) return {};
+  double mean = 0.0, sq = 0.0;
+  for (double v : finite) mean += v;
+  mean /= double(finite.size());
+  for (double v : finite) sq += (v - mean) * (v - mean);
+  return {finite.size() > 1 ? std::sqrt(sq / double(finite.size() - 1)) : 0.0,
+          stats::format_estimate(mean, stats::bootstrap_mean_ci(finite))};
+}
+
+}  // namespace
+
+std::string mean_ci_sd(const std::vector<double>& values) {
+  const FewSeeds f = few_seeds(values);
+  if (f.estimate.empty()) return "—";
+  char spread[32];
+  std::snprintf(spread, sizeof(spread), "%.2g", f.sd);
+  return f.estimate + " sd " + spread;
+}
+
+std::string supported_mean(const std::vector<double>& values) {
+  const FewSeeds f = few_seeds(values);
+  return f.estimate.empty() ? "—" : f.estimate.substr(0, f.estimate.find(" ["));
+}
+
 std::string holds_in(const stats::Proportion& share) {
   // the count too: format_share prints only the digits the CI supports, so 1 of 200 reads "0 %"
   return "holds in " + stats::format_share(share) + " of " + std::to_string(share.trials) +

@@ -64,6 +64,14 @@ stats::Proportion verdict_share(const DrawVerdicts& holds, double level = 0.95);
 /// supports, so the count is given too: 1 of 200 prints as "0 % [0, 3]").
 std::string holds_in(const stats::Proportion& share);
 
+/// The mean of a few seeds' values as its bootstrap 95 % CI supports, then their spread:
+/// "0.0100 [0.0087, 0.0114] sd 0.0023" (stats::format_estimate; the sd to two significant
+/// digits). NaN values are left out; none finite → "—".
+std::string mean_ci_sd(const std::vector<double>& values);
+
+/// The mean alone, with the digits the same interval supports ("0.0100"); "—" as above.
+std::string supported_mean(const std::vector<double>& values);
+
 /// {claim, holds_in: successes, draws: trials, share, ci: [low, high], text: holds_in(share)}.
 nlohmann::json claim_json(const std::string& claim, const stats::Proportion& share);
 

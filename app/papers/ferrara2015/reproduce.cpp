@@ -147,15 +147,34 @@ std::map<std::string, Stats> run_all(const std::string& file, int seeds,
   return stats;
 }
 
-std::string pm(const Stats& s, double Sample::*f) {
-  return format_mean_sd(format_general(s.mean(f), 4), format_general(s.sd(f), 2));
+std::vector<double> values_of(const Stats& s, double Sample::*f) {
+  std::vector<double> values;
+  for (const auto& r : s.runs) values.push_back(r.*f);
+  return values;
+}
+
+// the mean with the digits its seeds support, and their spread (mean_ci_sd)
+std::string pm(const Stats& s, double Sample::*f) { return mean_ci_sd(values_of(s, f)); }
+
+// the means of joint i's RMS, of the end-effector RMS [mm] and of the chattering, each with the
+// digits its seeds support
+std::string joint_means(const Stats& s) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> v;
+    for (const auto& r : s.runs) v.push_back(r.joint_rms[i]);
+    out += (i ? ", " : "") + supported_mean(v);
+  }
+  return out;
 }
 
 void print_table(const std::string& title, const std::map<std::string, Stats>& stats,
                  std::ostream& out, std::ostream* csv) {
-  out << "\n" << title << " (" << stats.begin()->second.runs.size() << " seeds, mean ± sd)\n";
+  out << "\n" << title << " (" << stats.begin()->second.runs.size()
+      << " seeds: ||e||_RMS as mean [95 % CI of the mean] sd, the other columns as means, every "
+         "number with the digits its CI supports)\n";
   const Table table({{"controller", 13},
-                     {"||e||_RMS rad", 22},
+                     {"||e||_RMS rad", 40},
                      {"Table III", 11},
                      {"per-joint RMS rad", 30},
                      {"EE path RMS mm", 20},
@@ -166,11 +185,10 @@ void print_table(const std::string& title, const std::map<std::string, Stats>& s
     if (it == stats.end()) continue;
     const Stats& s = it->second;
     const Eigen::Vector3d j = s.mean(&Sample::joint_rms);
-    const std::string joints = format_general(j[0], 3) + ", " + format_general(j[1], 3) + ", " +
-                               format_general(j[2], 3);
-    table.row(out, {name, pm(s, &Sample::rms), format_general(table3, 4), joints,
-                    format_general(1e3 * s.mean(&Sample::ee_rms), 4),
-                    format_general(s.mean(&Sample::chattering), 4)});
+    std::vector<double> ee_mm = values_of(s, &Sample::ee_rms);
+    for (double& v : ee_mm) v *= 1e3;
+    table.row(out, {name, pm(s, &Sample::rms), format_general(table3, 4), joint_means(s),
+                    supported_mean(ee_mm), supported_mean(values_of(s, &Sample::chattering))});
     if (csv)
       *csv << title << ',' << name << ',' << s.mean(&Sample::rms) << ',' << s.sd(&Sample::rms)
            << ',' << j[0] << ',' << j[1] << ',' << j[2] << ',' << s.mean(&Sample::ee_rms) << ','
@@ -359,7 +377,7 @@ int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, st
 
     // PD gains: the same closed-loop bandwidth and around it
     out << "\nPD gains (kp = w^2, kd = 2 w), held and band-limited noise, " << kSeeds
-        << " seeds:\n";
+        << " seeds, ||e||_RMS as mean [95 % CI of the mean] sd:\n";
     const Table gains({{"", 4, Align::left, " kp = "},
                        {"", 6, Align::left, " kd = "},
                        {"", 4, Align::left, "  held "},

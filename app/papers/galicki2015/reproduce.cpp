@@ -128,21 +128,11 @@ const Row* find(const std::vector<Row>& rows, const std::string& name) {
   return nullptr;
 }
 
-std::string mean_sd(const std::vector<double>& v, bool scientific = true) {
-  double m = 0.0, s = 0.0;
-  int n = 0;
-  for (double x : v)
-    if (!std::isnan(x)) {
-      m += x;
-      ++n;
-    }
-  if (n == 0) return "—";
-  m /= n;
-  for (double x : v)
-    if (!std::isnan(x)) s += (x - m) * (x - m);
-  s = n > 1 ? std::sqrt(s / (n - 1)) : 0.0;
-  return format_mean_sd(scientific ? sci(m) : fix(m), scientific ? sci(s) : fix(s)) +
-         (n < int(v.size()) ? " (" + std::to_string(int(v.size()) - n) + " never)" : "");
+// the mean with the digits its seeds support, and their spread (mean_ci_sd); "(k never)": seeds
+// whose value is NaN (the run never reached it)
+std::string mean_sd(const std::vector<double>& v) {
+  const auto missing = std::count_if(v.begin(), v.end(), [](double x) { return std::isnan(x); });
+  return mean_ci_sd(v) + (missing > 0 ? " (" + std::to_string(missing) + " never)" : "");
 }
 
 }  // namespace
@@ -279,7 +269,7 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     seconds_per_draw =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / seeds;
     out << "## Experiment 3: experiment 1 + 1e−8·N(0,1) on q, " << seeds
-        << " seeds (mean ± sd)\n\n";
+        << " seeds (mean [95 % CI of the mean] sd)\n\n";
     const Table noisy_table = Table::markdown({"controller", "diverged runs", "converged at [s]",
                                                "steady ‖e‖ max [rad]", "steady chattering [N·m/s]"});
     noisy_table.header(out);
@@ -293,7 +283,7 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
         ch.push_back(run[c].steady_chattering);
       }
       noisy_table.row(out, {noisy[0][c].name, std::to_string(div) + "/" + std::to_string(seeds),
-                            div == seeds ? "—" : mean_sd(tc, false), div == seeds ? "—" : mean_sd(ss),
+                            div == seeds ? "—" : mean_sd(tc), div == seeds ? "—" : mean_sd(ss),
                             div == seeds ? "—" : mean_sd(ch)});
     }
     exp[2] = noisy[0];

@@ -80,11 +80,5 @@ TEST(TableFormat, GeneralAsAnOstreamsDefault) {
   EXPECT_EQ(format_general(0.000123456, 4), os.str());
 }
 
-TEST(TableFormat, MeanSd) {
-  EXPECT_EQ(format_mean_sd(format_general(0.01234567, 4), format_general(0.000456, 2)),
-            "0.01235 ± 0.00046");
-  EXPECT_EQ(format_mean_sd("1.00e-04", "2.0e-06"), "1.00e-04 ± 2.0e-06");
-}
-
 }  // namespace
 }  // namespace robosmc::app

@@ -128,6 +128,29 @@ TEST(BundledCampaigns, LoadWithTheDrawsAndPerturbationsTheReproductionsState) {
   EXPECT_NE(galicki.scenario_file.find("experiment3.yaml"), std::string::npos);
 }
 
+TEST(FewSeeds, TheMeanHasOnlyTheDigitsItsIntervalSupports) {
+  // ten seeds about 0.01 with sd ~0.0023: the mean's CI is ~±0.0014, so four decimals, not the
+  // 0.009977 a fixed four significant digits printed
+  const std::vector<double> v = {0.0121, 0.0083, 0.0074, 0.0131, 0.0102,
+                                 0.0065, 0.0118, 0.0096, 0.0089, 0.0119};
+  const std::string line = mean_ci_sd(v);
+  const st::Interval ci = st::bootstrap_mean_ci(v);
+  double mean = 0.0;
+  for (double x : v) mean += x / 10.0;
+  EXPECT_EQ(line.substr(0, line.find(" sd ")), st::format_estimate(mean, ci)) << line;
+  EXPECT_EQ(line.substr(0, 7), "0.0100 ") << line;
+  EXPECT_NE(line.find(" sd 0.0022"), std::string::npos) << line;  // sd to two digits
+  EXPECT_EQ(supported_mean(v), "0.0100");
+  // NaN values (runs that never reached the value) are left out; none finite prints a dash
+  std::vector<double> with_nan = v;
+  with_nan.push_back(nan);
+  EXPECT_EQ(mean_ci_sd(with_nan), line);
+  EXPECT_EQ(mean_ci_sd({nan, nan}), "—");
+  EXPECT_EQ(supported_mean({}), "—");
+  // equal values: a zero-width interval prints the mean alone
+  EXPECT_EQ(mean_ci_sd({4.5709, 4.5709, 4.5709}), "4.5709 sd 0");
+}
+
 // ---- each paper's ensemble section on a shortened copy ----------------------------------------
 
 class PaperEnsembles : public ::testing::Test {
