@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/output/output_folder.hpp"
@@ -33,6 +34,9 @@ namespace robosmc::app {
 namespace {
 
 constexpr int kSeeds = 10;
+constexpr double kT0 = 0.1;                                    // s, the scenarios' t0
+constexpr double kTf = 2.0;                                    // s, their t_f (the cubic's end)
+constexpr double kUmaxTable1[3] = {630.0, 2130.0, 10250.0};  // Table I, as the scenarios
 const Vector kLengths = ComauSmart3Params{}.lengths;
 
 struct Sample {  // one run's numbers
@@ -145,6 +149,30 @@ std::map<std::string, Stats> run_all(const std::string& file, int seeds,
   }
   folder->finish();
   return stats;
+}
+
+// F = s̈ + w along a run (ξ̇2 = F − w, u̇ = w): the sample differences of ṡ + u over h, ṡ the
+// true sliding rate (truth signal sdot_i); the largest |F_i| over the differences that start in
+// (from, to], per joint
+Eigen::Vector3d perturbation_bound_from_data(const RunResult& result, double from, double to) {
+  const Matrix& d = result.log.data;
+  auto col = [&](const std::string& name) {
+    if (const auto j = result.log.column(name)) return *j;
+    throw std::runtime_error("the log has no column " + name);
+  };
+  const Eigen::Index t = col("t");
+  Eigen::Vector3d f0 = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Index sdot = col("sdot_" + std::to_string(i + 1)),
+                       u = col("u_" + std::to_string(i + 1));
+    for (Eigen::Index k = 0; k + 1 < d.rows(); ++k) {
+      if (!(d(k, t) > from + 1e-9 && d(k, t) <= to + 1e-9)) continue;
+      const double f =
+          (d(k + 1, sdot) + d(k + 1, u) - d(k, sdot) - d(k, u)) / (d(k + 1, t) - d(k, t));
+      f0[i] = std::max(f0[i], std::abs(f));
+    }
+  }
+  return f0;
 }
 
 std::vector<double> values_of(const Stats& s, double Sample::*f) {
@@ -375,6 +403,94 @@ int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, st
     out << "\nMechanism: |d eta/dt| of the held noise is up to 2 * bound / t_s = (4e4, 1.6e5, 2e5) "
            "rad/s^3 vs U_max = (630, 2130, 10250); band-limited: <= (400, 1600, 2000)\n";
 
+    // mechanism 4: F0 measured, the bound (13) needs: F = s̈ + w along SSOSM's run
+    out << "\nMechanism: F0 from data, max |F| = max |d(sdot + u)/dt| per joint along the SSOSM run "
+           "(Table I gains, seed 1; xi2' = F - w, u' = w) while the arm moves (t0, t_f] and at rest "
+           "after it (t_f, 3 s], and the (13) margin U_max - max(F0/(alpha* G1), 4 F0/(3 G1 - "
+           "alpha* G2)) each gives (G1 = G2 = 1)\n";
+    for (const char* noise : {"none", "held", "band"}) {
+      LoadOptions o;
+      if (std::string(noise) == "none") o.overrides = {"acceleration_perturbations=[]"};
+      o.overrides.push_back("seed=1");
+      o.controllers = {"ssosm"};
+      const std::string file = std::string(noise) == "band" ? "comau_table1_band_limited_noise.yaml"
+                                                            : "comau_table1_held_noise.yaml";
+      Scenario sc = load_scenario(scenario_path(file), registry(), o);
+      const ScenarioRuns runs = run_controllers(sc, nullptr);
+      for (const auto& [window, from, to] :
+           {std::tuple{"moving (t0, t_f]", kT0, kTf}, std::tuple{"at rest (t_f, 3 s]", kTf, 3.0}}) {
+        const Eigen::Vector3d f0 = perturbation_bound_from_data(runs.runs.at(0).result, from, to);
+        Eigen::Vector3d margin;
+        for (int i = 0; i < 3; ++i)
+          margin[i] = kUmaxTable1[i] - suboptimal_u_max_bound(0.9, f0[i], 1.0, 1.0);
+        out << "  noise " << std::setw(4) << std::left << noise << std::right << " " << std::setw(18)
+            << std::left << window << std::right << " F0 = (" << format_general(f0[0], 3) << ", "
+            << format_general(f0[1], 3) << ", " << format_general(f0[2], 3)
+            << ") rad/s^3  margin = (" << format_general(margin[0], 3) << ", "
+            << format_general(margin[1], 3) << ", " << format_general(margin[2], 3) << ")  (13) "
+            << (margin.minCoeff() > 0.0 ? "holds" : "is violated") << '\n';
+      }
+    }
+
+    // the free choices: t0, the cubic's duration (= t_f), the noise's corner
+    out << "\nSensitivity of ISSOSM vs SSOSM to the free choices (Table I gains, band-limited noise, "
+        << kSeeds << " seeds per point; ||e||_RMS means with the digits their CI supports; "
+           "'x/10': seeds where that ISSOSM beats SSOSM)\n";
+    const Table grid({{"t0 s", 6},
+                      {"cubic s", 8},
+                      {"corner rad/s", 13},
+                      {"ssosm", 10},
+                      {"issosm", 10},
+                      {"issosm_zero", 12},
+                      {"issosm_fd", 10},
+                      {"issosm < ssosm", 15},
+                      {"zero < ssosm", 13},
+                      {"fd < ssosm"}},
+                     "  ");
+    grid.header(out);
+    std::ostringstream grid_csv;
+    grid_csv << "t0,cubic,corner,controller,seed,rms_norm\n";
+    int decided_points = 0, points = 0;
+    for (double t0 : {0.05, 0.1, 0.2})
+      for (double cubic : {1.5, 2.0, 2.5})
+        for (double corner : {5.0, 10.0, 20.0}) {
+          std::vector<std::string> set = {"trajectory.duration=" + format_general(cubic, 6),
+                                          "duration=" + format_general(cubic + 1.0, 6),
+                                          "acceleration_perturbations.0.bandwidth=" +
+                                              format_general(corner, 6)};
+          for (const char* c : {"ssosm", "issosm", "issosm_zero", "issosm_fd"}) {
+            set.push_back(std::string("controllers.") + c + ".t0=" + format_general(t0, 6));
+            if (std::string(c) != "ssosm")
+              set.push_back(std::string("controllers.") + c + ".tf=" + format_general(cubic, 6));
+          }
+          const auto st = run_all("comau_table1_band_limited_noise.yaml", kSeeds, set,
+                                  {"ssosm", "issosm", "issosm_zero", "issosm_fd"});
+          const std::vector<double> ss = values_of(st.at("ssosm"), &Sample::rms);
+          auto beats = [&](const char* c) {
+            const std::vector<double> v = values_of(st.at(c), &Sample::rms);
+            int k = 0;
+            for (std::size_t i = 0; i < v.size(); ++i) k += v[i] < ss[i];
+            return k;
+          };
+          const int b = beats("issosm"), z = beats("issosm_zero"), f = beats("issosm_fd");
+          ++points;
+          decided_points += (b == 0 && z == 0 && f == 0);
+          grid.row(out, {format_general(t0, 3), format_general(cubic, 3), format_general(corner, 3),
+                         supported_mean(ss), supported_mean(values_of(st.at("issosm"), &Sample::rms)),
+                         supported_mean(values_of(st.at("issosm_zero"), &Sample::rms)),
+                         supported_mean(values_of(st.at("issosm_fd"), &Sample::rms)),
+                         std::to_string(b) + "/" + std::to_string(kSeeds),
+                         std::to_string(z) + "/" + std::to_string(kSeeds),
+                         std::to_string(f) + "/" + std::to_string(kSeeds)});
+          for (const auto& [name, stats] : st)
+            for (std::size_t i = 0; i < stats.runs.size(); ++i)
+              grid_csv << t0 << ',' << cubic << ',' << corner << ',' << name << ',' << i + 1 << ','
+                       << stats.runs[i].rms << '\n';
+        }
+    out << "  ISSOSM (every sdot(t0) choice) loses to SSOSM on every seed at " << decided_points
+        << " of " << points << " points\n";
+    write_file_atomic(out_dir + "/ferrara2015_sensitivity.csv", grid_csv.str());
+
     // PD gains: the same closed-loop bandwidth and around it
     out << "\nPD gains (kp = w^2, kd = 2 w), held and band-limited noise, " << kSeeds
         << " seeds, ||e||_RMS as mean [95 % CI of the mean] sd:\n";
@@ -392,7 +508,8 @@ int reproduce_ferrara2015(const ReproduceOptions& options, std::ostream& out, st
       gains.row(out, {format_general(w, 3), format_general(w * w, 3), format_general(2 * w, 3),
                       pm(held.at("pd"), &Sample::rms), pm(band.at("pd"), &Sample::rms)});
     }
-    out << "\ntable: " << out_dir << "/ferrara2015_rms.csv; the first seed of each case in "
+    out << "\ntables: " << out_dir << "/ferrara2015_rms.csv, " << out_dir
+        << "/ferrara2015_sensitivity.csv; the first seed of each case in "
         << out_dir << "/table{1,2}_{held,band_limited}_noise/\n";
   } catch (const std::exception& e) {
     err << "robosmc reproduce ferrara2015: " << e.what() << "\n";
