@@ -9,6 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/output/output_folder.hpp"
@@ -77,6 +78,62 @@ Row evaluate(const std::string& name, const RunResult& res) {
   row.steady_chattering = tv_steady / kSteadyWindow;
   row.max_jump = jump;
   return row;
+}
+
+constexpr double kConvergedVelocity = 1e-3;      // rad/s: the differentiator's y1 has converged
+constexpr double kConvergedAcceleration = 1e-1;  // rad/s²: and its y2
+constexpr double kHoldRun = 0.05;                // s: the run that holds v = v′ to find T′
+
+// the first logged time from which both joints' |y1 − q̇| and |y2 − q̈| stay within the
+// kConverged* bounds (the run's last time + one sample if they never do)
+double differentiator_converged_at(const RunResult& res) {
+  const Matrix& d = res.log.data;
+  auto col = [&](const std::string& c) {
+    if (const auto j = res.log.column(c)) return *j;
+    throw std::runtime_error("the T' run logs no column " + c);
+  };
+  const Eigen::Index t = col("t");
+  double converged = NAN;
+  for (Eigen::Index k = 0; k < d.rows(); ++k) {
+    bool within = true;
+    for (int i = 1; i <= 2; ++i) {
+      const std::string j = std::to_string(i);
+      within = within &&
+               std::abs(d(k, col("qdot_hat_" + j)) - d(k, col("qdot_" + j))) <= kConvergedVelocity &&
+               std::abs(d(k, col("qddot_hat_" + j)) - d(k, col("qddot_" + j))) <=
+                   kConvergedAcceleration;
+    }
+    if (!within) converged = NAN;
+    else if (std::isnan(converged)) converged = d(k, t);
+  }
+  if (std::isnan(converged))
+    throw std::runtime_error("the differentiator did not converge within the T' run");
+  return converged;
+}
+
+// the largest joint's |τ_k − τ_{k−1}| over the first sample at or after t_switch, its largest
+// value over the 10 ms after the switch, and its median over the run
+struct TorqueSteps {
+  double at_switch = NAN, after_switch = 0.0, median = NAN;
+};
+TorqueSteps torque_steps(const RunResult& res, double t_switch) {
+  const Matrix& d = res.log.data;
+  const Eigen::Index t = *res.log.column("t"), u1 = *res.log.column("tau_1"),
+                     u2 = *res.log.column("tau_2");
+  std::vector<double> steps;
+  TorqueSteps out;
+  for (Eigen::Index k = 1; k < d.rows(); ++k) {
+    const double j = std::max(std::abs(d(k, u1) - d(k - 1, u1)), std::abs(d(k, u2) - d(k - 1, u2)));
+    steps.push_back(j);
+    if (std::isnan(out.at_switch) && d(k, t) >= t_switch - 1e-12) out.at_switch = j;
+    if (d(k, t) >= t_switch - 1e-12 && d(k, t) < t_switch + 0.01)
+      out.after_switch = std::max(out.after_switch, j);
+  }
+  if (steps.empty()) return out;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  out.median = steps[steps.size() / 2];
+  return out;
 }
 
 /// Runs a scenario file; with `out_dir`, also writes its summary.json and CSVs there (as
@@ -245,7 +302,8 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
   try {
     out << "# Galicki 2015 — finite-time continuous TSM on EDDA\n\n"
         << "EDDA with the STAND-IN θ = (1.1030, 2.9362, 0.3658, 1.1712) (NOTES.md §2; the paper "
-           "prints no θ). The paper's gains; h = 1e-4 s (the paper gives no step); RK4 at h/4; "
+           "prints no θ). The paper's gains; h = 1e-4 s (the paper gives no step); the plant by dopri5 "
+           "at 1e-10; "
            "8 s runs, steady state = the last 2 s. The paper publishes figures only, no numbers.\n\n";
     std::vector<std::vector<Row>> exp(3);
     for (int i = 0; i < 2; ++i) {
@@ -288,6 +346,56 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     }
     exp[2] = noisy[0];
     out << "\n";
+
+    // (26)'s T′ > 0 path: the differentiator started from y2(0) = 0, not the model's guess
+    out << "## T′ > 0: the differentiator from y2(0) = 0 (experiment 1, tsm_implicit_diff)\n\n"
+        << "The paper starts the differentiator from the nominal model's q̈(0) so that T′ ≈ 0 and "
+           "gives no rule for T′ otherwise; here T′ is the time the differentiator has converged "
+           "(|y1 − q̇| ≤ " << format_general(kConvergedVelocity, 3) << " rad/s and |y2 − q̈| ≤ "
+        << format_general(kConvergedAcceleration, 3)
+        << " rad/s² on both joints from then on), measured on a run that holds v = v′ = 0 as (26) "
+           "does before T′. Every sample logged. |Δτ| at T′: the largest joint's change over the "
+           "sample where (17) takes over (T′ = 0: the first sample), beside the largest over the 10 ms "
+           "from then and the median over the run.\n\n";
+    {
+      const std::string key = "controllers.tsm_implicit_diff.";
+      const std::vector<std::string> poor = {key + "initial_acceleration=[0, 0]"};
+      auto run_one = [&](std::vector<std::string> set) {
+        LoadOptions o;
+        o.overrides = std::move(set);
+        o.overrides.push_back("log_rate=full");
+        o.controllers = {"tsm_implicit_diff"};
+        Scenario sc = load_scenario(dir + "experiment1.yaml", registry(), o);
+        return run_controllers(sc, nullptr).runs.at(0).result;
+      };
+      std::vector<std::string> hold = poor;
+      hold.push_back(key + "switch_time=" + format_general(kHoldRun, 6));
+      hold.push_back("duration=" + format_general(kHoldRun, 6));
+      const double t_prime = differentiator_converged_at(run_one(hold));
+      const Table table = Table::markdown({"y2(0)", "T′ [s]", "converged at [s]",
+                                           "steady ‖e‖ max [rad]", "max |τ| [N·m]",
+                                           "|Δτ| at T′ [N·m]", "max |Δτ| in the 10 ms from T′ [N·m]",
+                                           "median |Δτ| per sample [N·m]"});
+      table.header(out);
+      struct Case {
+        const char* guess;
+        std::vector<std::string> set;
+        double t_prime;
+      };
+      std::vector<std::string> poor_late = poor;
+      poor_late.push_back(key + "switch_time=" + format_general(t_prime, 17));
+      for (const Case& k : {Case{"model's q̈(0) (the paper)", {}, 0.0}, Case{"0", poor, 0.0},
+                            Case{"0", poor_late, t_prime}}) {
+        const RunResult r = run_one(k.set);
+        const Row row = evaluate("tsm_implicit_diff", r);
+        const TorqueSteps steps = torque_steps(r, k.t_prime);
+        table.row(out, {k.guess, format_general(k.t_prime, 3),
+                        row.diverged ? "DIVERGED" : fix(row.convergence_time),
+                        sci(row.steady_error), fix(row.max_torque, 1), sci(steps.at_switch),
+                        sci(steps.after_switch), sci(steps.median)});
+      }
+      out << "\n";
+    }
 
     // discretizations of the differentiator at h = 1e-4
     out << "## Differentiator discretization and gains (experiment 1, implicit u_r, h = 1e-4 s)\n\n";
@@ -381,6 +489,22 @@ int reproduce_galicki2015(const ReproduceOptions& options, std::ostream& out, st
     return status;
   out << "\nThe ensemble in " << out_dir << "/ensemble/; its verdicts also in " << out_dir
       << "/experiment3/summary.json\n";
+
+  // θ's influence: the same claims with the plant's θ drawn within ±20 % of the stand-in
+  out << "\n## The claims with θ drawn within ±20 % of the STAND-IN (each element, uniform)\n";
+  EnsembleOptions theta;
+  theta.campaign_file = bundled_path("scenarios/campaigns/galicki2015_edda_model_error.yaml");
+  theta.out_dir = (std::filesystem::path(out_dir) / "ensemble_theta").string();
+  theta.jobs = options.jobs;
+  theta.draws = options.draws;
+  theta.seconds_per_draw = seconds_per_draw;
+  try {
+    if (int status = ensemble_galicki2015(theta, out, err)) return status;
+  } catch (const std::exception& ex) {
+    err << "robosmc reproduce galicki2015: " << ex.what() << '\n';
+    return kExitFailure;
+  }
+  out << "\nThat ensemble in " << theta.out_dir << "/\n";
   return kExitOk;
 }
 
