@@ -279,6 +279,72 @@ controllers:
     spo_method: exact
     spo_feed: quadratic
     memory: window
+  # NOT IN THE PAPER: the same five laws with the torque from the nominal model (the plant's
+  # own, exact here), tau = M(q) eta ubar + h(q, qdot) instead of (14); the SPO then estimates
+  # only what the model leaves out; M_o, C_o unused (issue 17 item 2)
+  - name: FFOTSMCSPO_ff
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    model_feedforward: true
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+  - name: FOTSMCSPO_ff
+    type: ffotsmc_spo
+    preset: FOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    model_feedforward: true
+  - name: TSMCSPO_ff
+    type: ffotsmc_spo
+    preset: TSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    model_feedforward: true
+  - name: FOSMCSPO_ff
+    type: ffotsmc_spo
+    preset: FOSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    model_feedforward: true
+  - name: SMCSPO_ff
+    type: ffotsmc_spo
+    preset: SMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [21, 14, 35.5, 20, 100, 34, 31]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    model_feedforward: true
 figures:   # what is drawn together (docs/reports.md)
   - name: table2
     # the paper's Figure 6 leaves SMCSPO out for readability; here it stays in (legend and bars)
@@ -295,3 +361,6 @@ figures:   # what is drawn together (docs/reports.md)
     title: the five laws with the paper's M_o, C_o instead of the identified ones
     controllers: [FFOTSMCSPO_paper_model, FOTSMCSPO_paper_model, TSMCSPO_paper_model,
                   FOSMCSPO_paper_model, SMCSPO_paper_model]
+  - name: feedforward
+    title: "NOT IN THE PAPER: the five laws with the model's feed-forward tau = M(q) eta ubar + h"
+    controllers: [FFOTSMCSPO_ff, FOTSMCSPO_ff, TSMCSPO_ff, FOSMCSPO_ff, SMCSPO_ff]

@@ -177,9 +177,15 @@ void FfotsmcSpoController::Operators::update(const Vector& samples, Vector& out)
   }
 }
 
-MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
+MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params,
+                                           std::unique_ptr<RobotModel> model) {
   if (auto err = params.validate(params.eta.size())) return err;
   const Eigen::Index n = params.eta.size();
+  if (params.model_feedforward && !model)
+    return Error{"model_feedforward = true needs the controller's nominal model"};
+  if (params.model_feedforward && model->dof() != n)
+    return Error{"model_feedforward: the nominal model has " + std::to_string(model->dof()) +
+                 " joints, the gains " + std::to_string(n)};
   const double h = params.sample_time;
   const bool fast = params.memory == FractionalMemory::fast;
   const GlMemory memory = params.memory == FractionalMemory::window
@@ -220,7 +226,9 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params) {
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
   set_dof(n, std::move(names));
-  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_}) *v = Vector::Zero(n);
+  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_, &accel_, &tau_ff_})
+    *v = Vector::Zero(n);
+  model_ = params.model_feedforward ? std::move(model) : nullptr;
   std::vector<std::string> truth;
   for (Eigen::Index j = 1; j <= n; ++j) truth.push_back("psi_" + std::to_string(j));
   set_truth_signal_names(std::move(truth));
@@ -244,7 +252,11 @@ void FfotsmcSpoController::signals(Eigen::Ref<Vector> out) const noexcept {
 
 void FfotsmcSpoController::truth_signals(const JointState& x, const Vector& qddot,
                                          const Vector& tau, Eigen::Ref<Vector> out) const noexcept {
-  // Wang 2020, eq. (2)/(4): ẍ = M_o⁻¹(τ − C_o ẋ) + Ψ
+  // Wang 2020, eq. (2)/(4): ẍ = M_o⁻¹(τ − C_o ẋ) + Ψ; with the feed-forward, ẍ = η ū + Ψ
+  if (model_) {
+    out = qddot - params_.eta.cwiseProduct(ubar_);
+    return;
+  }
   out = qddot - (tau - params_.c_o.cwiseProduct(x.qdot)).cwiseQuotient(params_.m_o);
 }
 
@@ -279,11 +291,13 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
     reach_in_[j] = -p.k1[j] * s_[j] - p.k2[j] * sig(s_[j], p.r2[j]);
   reaching_.update(reach_in_, reach_);
   composite_.update(f_, composite_out_);
+  first_ = false;
+  if (model_) return feedforward_torque(in, tau);
   Status status = Status::ok;
   for (Eigen::Index j = 0; j < n; ++j) {
     const double s = s_[j];
-    double ubar =
-        (reach_[j] - composite_out_[j] - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) / p.eta[j];
+    double ubar = (reach_[j] - composite_out_[j] - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) /
+                  p.eta[j];
     // eq. (14): τ = M_o η ū + C_o ẋ
     double t = p.m_o[j] * p.eta[j] * ubar + p.c_o[j] * x.qdot[j];
     if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {
@@ -294,7 +308,40 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
     tau[j] = t;
     ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
   }
-  first_ = false;
+  return status;
+}
+
+Status FfotsmcSpoController::feedforward_torque(const ControlInput& in,
+                                               Eigen::Ref<Vector> tau) noexcept {
+  const auto& x = in.measured;
+  const FfotsmcSpoParams& p = params_;
+  const Eigen::Index n = dof();
+  // ū of eq. (27) (the same as with (14)), then τ = M̂(q) η ū + ĥ(q, q̇) (NOT IN THE PAPER)
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double ubar = (reach_[j] - composite_out_[j] - psi_hat_[j] + in.reference.qddot[j] -
+                         p.k3[j] * sgn(s_[j])) /
+                        p.eta[j];
+    accel_[j] = p.eta[j] * ubar;
+  }
+  model_->inverse_dynamics(x.q, x.qdot, accel_, tau_ff_);
+  Status status = Status::ok;
+  if (p.torque_limit.size()) {
+    bool clipped = false;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (std::abs(tau_ff_[j]) > p.torque_limit[j]) {
+        tau_ff_[j] = std::copysign(p.torque_limit[j], tau_ff_[j]);
+        clipped = true;
+      }
+    if (clipped) {  // what the SPO must be told: the acceleration the clipped torque gives
+      model_->forward_dynamics(x.q, x.qdot, tau_ff_, accel_);
+      status = Status::saturated;
+    }
+  }
+  tau = tau_ff_;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double ubar = accel_[j] / p.eta[j];
+    ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
+  }
   return status;
 }
 

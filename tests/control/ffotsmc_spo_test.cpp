@@ -342,3 +342,67 @@ TEST(FfotsmcSpo, TruthSignalIsThePerturbationTheObserverEstimates) {
 
 }  // namespace
 }  // namespace robosmc
+
+namespace robosmc {
+namespace {
+
+// model_feedforward with a model whose inverse dynamics is (14) itself: on the SISO axis,
+// τ = m a + c ẋ, so τ = M̂ η ū + ĥ with M̂ = m, ĥ = c ẋ equals τ = M_o η ū + C_o ẋ with M_o = m,
+// C_o = c up to the association of m η ū; fed the same measurements, both laws command the same
+// torque to rounding at every sample (and the same saturation).
+TEST(FfotsmcSpo, ModelFeedforwardOnADiagonalModelIsEquation14) {
+  SisoAxisParams axis;
+  for (bool limited : {false, true}) {
+    FfotsmcSpoParams p14 = table1("FFOTSMCSPO", 1);
+    p14.m_o[0] = axis.mass;
+    p14.c_o[0] = axis.damping;
+    if (limited) p14.torque_limit = Vector::Constant(1, 60.0);
+    FfotsmcSpoParams pff = p14;
+    pff.model_feedforward = true;
+    FfotsmcSpoController c14, cff;
+    ASSERT_FALSE(c14.configure(p14));
+    ASSERT_FALSE(cff.configure(pff, std::make_unique<SisoAxis>(axis)));
+    JointState x(1);
+    Reference r(1);
+    Vector t14(1), tff(1);
+    c14.reset(x, 0.0);
+    cff.reset(x, 0.0);
+    double worst = 0.0;
+    int saturated = 0, same_status = 0;
+    test::AllocationScope scope;  // the feed-forward's model calls allocate nothing either
+    for (int k = 0; k < 2000; ++k) {
+      const double t = 1e-3 * k;
+      r.q[0] = 0.3 * std::sin(2.0 * t);
+      r.qdot[0] = 0.6 * std::cos(2.0 * t);
+      r.qddot[0] = -1.2 * std::sin(2.0 * t);
+      x.q[0] = r.q[0] + 0.02 * std::cos(7.0 * t);
+      x.qdot[0] = r.qdot[0] - 0.14 * std::sin(7.0 * t);
+      const Status a = c14.update({t, x, r}, t14), b = cff.update({t, x, r}, tff);
+      same_status += a == b;
+      saturated += a == Status::saturated;
+      worst = std::max(worst, std::abs(t14[0] - tff[0]) / std::max(1.0, std::abs(t14[0])));
+    }
+    EXPECT_EQ(scope.count(), 0u);
+    EXPECT_LT(worst, 1e-9) << "limited " << limited;
+    EXPECT_EQ(same_status, 2000);
+    EXPECT_EQ(saturated > 0, limited);
+  }
+}
+
+TEST(FfotsmcSpo, ModelFeedforwardNeedsAModelOfItsSize) {
+  FfotsmcSpoParams p = table1("FFOTSMCSPO", 2);
+  p.model_feedforward = true;
+  FfotsmcSpoController c;
+  auto err = c.configure(p);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->message.find("model_feedforward = true needs the controller's nominal model"),
+            std::string::npos)
+      << err->message;
+  err = c.configure(p, std::make_unique<SisoAxis>(SisoAxisParams{}));
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->message.find("the nominal model has 1 joints, the gains 2"), std::string::npos)
+      << err->message;
+}
+
+}  // namespace
+}  // namespace robosmc

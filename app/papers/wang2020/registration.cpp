@@ -73,6 +73,9 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
       number_key("memory_duration", &P::memory_duration, "s",
                  "> 0, history full/fast are sized for"),
       number_key("fast_tolerance", &P::fast_tolerance, "-", "> 0, relative error of fast"),
+      bool_key("model_feedforward", &P::model_feedforward,
+               "NOT IN THE PAPER: tau = M(q) eta ubar + h(q, qdot) from the nominal model "
+               "instead of (14); M_o, C_o unused"),
   };
   return keys;
 }
@@ -85,7 +88,8 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
   read_keys(node, ffotsmc_spo_keys(), p, n);
   p.sample_time = ctx.sample_time;
   auto c = std::make_unique<FfotsmcSpoController>();
-  if (auto err = c->configure(p)) node.fail(*err);
+  if (auto err = c->configure(p, p.model_feedforward ? ctx.nominal_model() : nullptr))
+    node.fail(*err);
   return c;
 }
 

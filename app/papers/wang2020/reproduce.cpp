@@ -486,6 +486,10 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
   table2_section(arm, "", "    identified diagonal model (section (0)), exact SPO:", out);
   table2_section(arm, "_paper_model", "    the paper's M_o, C_o, exact SPO:", out);
   table2_section(arm, "_euler", "    identified model, literal explicit-Euler SPO:", out);
+  table2_section(arm, "_ff",
+                 "    NOT IN THE PAPER: the same gains with the model's feed-forward, tau = M(q) eta "
+                 "ubar + h(q, qdot) (the plant's own model), exact SPO:",
+                 out);
   out << '\n';
   memory_section(arm, out);
   out << '\n';

@@ -32,6 +32,7 @@
 /// \endcode
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,7 @@
 #include "robosmc/estimation/sliding_perturbation_observer.hpp"
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "robosmc/fractional/soe_bank.hpp"
+#include "robosmc/model/robot_model.hpp"
 
 namespace robosmc {
 
@@ -84,6 +86,11 @@ struct FfotsmcSpoParams {
   std::size_t window_terms = 50;  ///< N of the window [samples]
   double memory_duration = 40.0;  ///< history the full and fast memories are sized for [s]
   double fast_tolerance = 1e-6;   ///< relative error of the fast operator [-]
+  /// NOT IN THE PAPER: the torque from the controller's nominal model, τ = M̂(q) η ū + ĥ(q, q̇)
+  /// (inverse dynamics, ĥ = Ĉ q̇ + ĝ + friction) instead of (14)'s τ = M_o η ū + C_o ẋ, so the
+  /// SPO, whose model ẍ = η ū + Ψ is unchanged, estimates only what the model leaves out
+  /// (M_o and C_o are then unused). Needs the model in configure().
+  bool model_feedforward = false;
 
   /// Writes into `out` Table 1's β, α, r1, r2 for `name` (one of kWangPresets) with the §4.1
   /// gains λ1 = η = 10, k1 = 20, k2 = 0.35, k3 = 0.01, M_o = 1, C_o = 0 on each of `dof` joints
@@ -104,8 +111,10 @@ struct FfotsmcSpoParams {
 
 class FfotsmcSpoController final : public Controller, public TruthSignalSource {
  public:
-  /// Validates, configures the operators and observers, sizes every buffer. Not real-time safe.
-  MaybeError configure(const FfotsmcSpoParams& params);
+  /// Validates, configures the operators and observers, sizes every buffer. `model`: the
+  /// nominal model, required with model_feedforward (its dof must match), else unused. Not
+  /// real-time safe.
+  MaybeError configure(const FfotsmcSpoParams& params, std::unique_ptr<RobotModel> model = nullptr);
   std::string_view type() const noexcept override { return "ffotsmc_spo"; }
   const FfotsmcSpoParams& params() const noexcept { return params_; }
 
@@ -122,6 +131,9 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
+  // the torque of model_feedforward from ū (s_, reach_, composite_out_, psi_hat_ computed)
+  Status feedforward_torque(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept;
+
   /// One fractional operator per joint with the selected memory: a GrunwaldLetnikov each
   /// (window, full) or one SoeBank for all joints (fast).
   struct Operators {
@@ -138,6 +150,8 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
   Operators surface_, reaching_, composite_;  // D^α, D^{2−β−α}, D¹D^{−α}D¹
   Vector s_, psi_hat_, ubar_;
   Vector e_, f_, reach_in_, reach_, composite_out_;  // per-sample scratch, sized by configure()
+  std::unique_ptr<RobotModel> model_;                // model_feedforward's nominal model
+  Vector accel_, tau_ff_;                            // η ū and the feed-forward torque
   bool first_ = true;
 };
 
