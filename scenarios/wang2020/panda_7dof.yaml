@@ -345,6 +345,89 @@ controllers:
     spo_feed: quadratic
     memory: window
     model_feedforward: true
+  # NOT IN THE PAPER: the five laws with a bandwidth-limited SPO (issue 17 item 2): the layer's
+  # three poles at -p, p = Nyquist/4 = pi/(4 h) = 392.7 rad/s, i.e. eta = sqrt(p/3) = 11.441,
+  # g1 = 3 p eps0 = 1.1781, g2 = 3 p^2 eps0 = 462.64 (eps0 = 1e-3, the stand-in): (s + p)^3 is the
+  # layer polynomial s^3 + (g1/eps0) s^2 + (g2/eps0) s + eta^2 g2/eps0. eta cancels from the
+  # torque (tau = M_o eta ubar + C_o qdot with ubar = (...)/eta), so only the observer changes.
+  - name: FFOTSMCSPO_bl
+    type: ffotsmc_spo
+    preset: FFOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [11.441, 11.441, 11.441, 11.441, 11.441, 11.441, 11.441]
+    g1: [1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781]
+    g2: [462.64, 462.64, 462.64, 462.64, 462.64, 462.64, 462.64]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+    beta: [0.9, 0.93, 0.92, 0.93, 0.92, 0.9, 0.9]   # beta_7 = 0.9 is a STAND-IN (the OCR lists six values)
+    r1: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+    r2: [0.9, 0.9, 0.9, 0.89, 0.9, 0.89, 0.9]
+  - name: FOTSMCSPO_bl
+    type: ffotsmc_spo
+    preset: FOTSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [11.441, 11.441, 11.441, 11.441, 11.441, 11.441, 11.441]
+    g1: [1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781]
+    g2: [462.64, 462.64, 462.64, 462.64, 462.64, 462.64, 462.64]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: TSMCSPO_bl
+    type: ffotsmc_spo
+    preset: TSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [11.441, 11.441, 11.441, 11.441, 11.441, 11.441, 11.441]
+    g1: [1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781]
+    g2: [462.64, 462.64, 462.64, 462.64, 462.64, 462.64, 462.64]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: FOSMCSPO_bl
+    type: ffotsmc_spo
+    preset: FOSMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [11.441, 11.441, 11.441, 11.441, 11.441, 11.441, 11.441]
+    g1: [1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781]
+    g2: [462.64, 462.64, 462.64, 462.64, 462.64, 462.64, 462.64]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
+  - name: SMCSPO_bl
+    type: ffotsmc_spo
+    preset: SMCSPO
+    lambda1: [21, 14, 35.5, 20, 100, 34, 31]
+    eta: [11.441, 11.441, 11.441, 11.441, 11.441, 11.441, 11.441]
+    g1: [1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781, 1.1781]
+    g2: [462.64, 462.64, 462.64, 462.64, 462.64, 462.64, 462.64]
+    k1: [10, 7, 8, 7.5, 8, 9.5, 10]
+    k2: [0.14, 0.15, 0.21, 0.165, 0.4, 0.25, 0.31]
+    k3: [0.01, 0.03, 0.01, 0.02, 0.01, 0.02, 0.1]
+    m_o: [1.477, 5.233, 1.217, 1.051, 0.1147, 0.1183, 0.1058]
+    c_o: [1.065, 0.3484, 0.9843, 1.235, 0.9957, 1.005, 0.9934]
+    spo_method: exact
+    spo_feed: quadratic
+    memory: window
 figures:   # what is drawn together (docs/reports.md)
   - name: table2
     # the paper's Figure 6 leaves SMCSPO out for readability; here it stays in (legend and bars)
@@ -364,3 +447,6 @@ figures:   # what is drawn together (docs/reports.md)
   - name: feedforward
     title: "NOT IN THE PAPER: the five laws with the model's feed-forward tau = M(q) eta ubar + h"
     controllers: [FFOTSMCSPO_ff, FOTSMCSPO_ff, TSMCSPO_ff, FOSMCSPO_ff, SMCSPO_ff]
+  - name: bandwidth_limited
+    title: "NOT IN THE PAPER: the five laws with the SPO's layer poles at Nyquist/4"
+    controllers: [FFOTSMCSPO_bl, FOTSMCSPO_bl, TSMCSPO_bl, FOSMCSPO_bl, SMCSPO_bl]

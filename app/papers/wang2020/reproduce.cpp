@@ -490,6 +490,10 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
                  "    NOT IN THE PAPER: the same gains with the model's feed-forward, tau = M(q) eta "
                  "ubar + h(q, qdot) (the plant's own model), exact SPO:",
                  out);
+  table2_section(arm, "_bl",
+                 "    NOT IN THE PAPER: the paper's law (14) with a bandwidth-limited SPO, its layer "
+                 "poles at Nyquist/4 = 393 rad/s (eta = 11.44, g1 = 1.178, g2 = 462.6):",
+                 out);
   out << '\n';
   memory_section(arm, out);
   out << '\n';
