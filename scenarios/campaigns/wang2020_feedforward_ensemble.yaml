@@ -4,16 +4,16 @@
 # per joint; wang2020_table2_ensemble.yaml), to see whether their one-run orderings
 # (docs/wang2020.md, "What works on a 7-DOF arm") survive the Panda's chaos.
 # `robosmc campaign scenarios/campaigns/wang2020_feedforward_ensemble.yaml --jobs 2`
-# Cost: one draw is ten Panda runs of 37.5 s (about 8 s on one core).
+# Cost: one draw is ten Panda runs of 37.5 s (about 6 s on one core; 30 draws: ~90 s with --jobs 2).
 name: wang2020_feedforward_ensemble
 description: >-
   Wang 2020's five presets with the model's feed-forward and with a bandwidth-limited SPO on the
-  Panda, 10 draws of q(0) + N(0, (1e-9 rad)^2) per joint.
+  Panda, 30 draws of q(0) + N(0, (1e-9 rad)^2) per joint.
 scenario: ../wang2020/panda_7dof.yaml
 controllers: [FFOTSMCSPO_ff, FOTSMCSPO_ff, TSMCSPO_ff, FOSMCSPO_ff, SMCSPO_ff,
               FFOTSMCSPO_bl, FOTSMCSPO_bl, TSMCSPO_bl, FOSMCSPO_bl, SMCSPO_bl]
 seed: 1
-draws: 10
+draws: 30
 noise_seed: fixed
 vary:
   - key: initial_state.q
