@@ -2,13 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <pthread.h>
-#include <sched.h>
 
-#include <ctime>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,23 +15,27 @@
 #include <utility>
 #include <vector>
 
+#include "app/bench/fractional_cost.hpp"
 #include "app/bench/sim_loops.hpp"
+#include "app/bench/timing.hpp"
 #include "app/bench/update_cases.hpp"
 #include "app/output/output_folder.hpp"
 #include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
-#include "robosmc/fractional/grunwald_letnikov.hpp"
-#include "robosmc/fractional/soe_bank.hpp"
-#include "robosmc/fractional/soe_operator.hpp"
 
 namespace robosmc::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-using Clock = std::chrono::steady_clock;
+using bench_timing::Clock;
+using bench_timing::median;
+using bench_timing::PinnedThread;
+using bench_timing::quantile;
+using bench_timing::seconds_since;
+using bench_timing::thread_cpu_s;
 
 constexpr double kUpdateTargetUs = 2.0;      // median update() on 7 DOF [µs]
 constexpr double kTailTargetUs = 3.0;        // 99.9th percentile of FFOTSMCSPO on 7 DOF [µs]
@@ -43,55 +43,6 @@ constexpr double kOverheadTarget = 1.2;      // robosmc / bare MuJoCo [-]
 constexpr double kRealTimeTarget = 10000.0;  // simulated s per wall-clock s [-]
 
 using bench_cases::panda_file;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// This thread's CPU time [s]: on a loaded machine, what the loop itself cost.
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// the p-quantile (nearest rank below) of v
-double quantile(std::vector<double> v, double p) {
-  const auto at = v.begin() + static_cast<std::ptrdiff_t>(p * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), at, v.end());
-  return *at;
-}
-
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// this thread pinned to the CPU it runs on while the object lives (no migration mid-measurement);
-// pinned() is false where the affinity cannot be set
-class PinnedThread {
- public:
-  PinnedThread() {
-    if (pthread_getaffinity_np(pthread_self(), sizeof(saved_), &saved_) != 0) return;
-    const int cpu = sched_getcpu();
-    if (cpu < 0) return;
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cpu, &one);
-    pinned_ = pthread_setaffinity_np(pthread_self(), sizeof(one), &one) == 0;
-  }
-  ~PinnedThread() {
-    if (pinned_) (void)pthread_setaffinity_np(pthread_self(), sizeof(saved_), &saved_);
-  }
-  PinnedThread(const PinnedThread&) = delete;
-  PinnedThread& operator=(const PinnedThread&) = delete;
-  bool pinned() const { return pinned_; }
-
- private:
-  cpu_set_t saved_{};
-  bool pinned_ = false;
-};
 
 std::string verdict(bool met) {
   return met ? "met" : "NOT met";
@@ -194,99 +145,7 @@ nlohmann::json measure_machine_tail(int warmup, int calls) {
   return j;
 }
 
-// ---- fractional operators ----------------------------------------------------------------------
-
-/// One update of a 7-DOF controller's fractional operator (D^0.7 of seven channels at 2 ms) after
-/// an 18,750-sample history (Wang 2020's 37.5 s experiment), for each implementation: full-memory
-/// GL, the 50-term window (eq. (35)), seven SoeOperators, and one SoeBank with each SIMD kernel
-/// (fast memory at 1e-6). Median ns per update over batches. Targets: full memory / bank >= 200,
-/// bank / window <= 1.5.
-nlohmann::json measure_fractional(bool quick) {
-  constexpr std::size_t kChannels = 7, kHistory = 18'750, kTable = 4096;
-  constexpr double kOrder = 0.7, kStep = 2e-3, kTolerance = 1e-6;
-  using Sample = std::array<double, kChannels>;
-  std::vector<Sample> table(kTable);  // precomputed inputs: the time is the operators'
-  for (std::size_t k = 0; k < kTable; ++k)
-    for (std::size_t c = 0; c < kChannels; ++c)
-      table[k][c] = std::sin(kStep * static_cast<double>(k) + 0.5 * static_cast<double>(c));
-  const int reps = quick ? 3 : 7;
-  // ns per update of `update_all(in, out)`: the history filled, then `reps` batches timed
-  auto time_updates_of = [&](auto update_all, int batch) {
-    Sample out{};
-    std::size_t k = 0;
-    for (; k < kHistory; ++k) update_all(table[k % kTable], out);
-    std::vector<double> ns;
-    double sink = 0.0;
-    for (int r = 0; r < reps; ++r) {
-      const Clock::time_point start = Clock::now();
-      for (int b = 0; b < batch; ++b, ++k) {
-        update_all(table[k % kTable], out);
-        sink += out[0];
-      }
-      ns.push_back(1e9 * seconds_since(start) / batch);
-    }
-    if (!std::isfinite(sink)) throw std::runtime_error("fractional bench: non-finite output");
-    return median(ns);
-  };
-  auto operators = [&](auto prototype, const auto& params, int batch) {
-    std::vector<decltype(prototype)> ops(kChannels);
-    for (auto& op : ops)
-      if (auto e = op.configure(params)) throw std::runtime_error(e->message);
-    return time_updates_of(
-        [&](const Sample& in, Sample& out) {
-          for (std::size_t c = 0; c < kChannels; ++c) out[c] = ops[c].update(in[c]);
-        },
-        batch);
-  };
-  auto bank_ns = [&](const SoeParams& params, SoeKernel kernel, int batch) {
-    SoeBank bank;
-    if (auto e = bank.configure(std::vector<SoeParams>(kChannels, params), kernel))
-      throw std::runtime_error(e->message);
-    return time_updates_of([&](const Sample& in, Sample& out) { bank.update(in, out); }, batch);
-  };
-  const int fast_batch = quick ? 2000 : 200'000;
-  const int full_batch = quick ? 20 : 500;
-  GlParams gl;
-  gl.order = kOrder;
-  gl.sample_time = kStep;
-  gl.memory = GlMemory::full(static_cast<double>(kHistory + reps * full_batch + 1) * kStep);
-  GlParams window = gl;
-  window.memory = GlMemory::window(50);
-  SoeParams soe;
-  soe.order = kOrder;
-  soe.sample_time = kStep;
-  soe.tolerance = kTolerance;
-  soe.max_history = 1'000'000;
-  SoeOperator one;
-  if (auto e = one.configure(soe)) throw std::runtime_error(e->message);
-
-  const PinnedThread pin;
-  const double full_ns = operators(GrunwaldLetnikov{}, gl, full_batch);
-  const double window_ns = operators(GrunwaldLetnikov{}, window, fast_batch);
-  const double separate_ns = operators(SoeOperator{}, soe, fast_batch);
-  const double portable_ns = bank_ns(soe, SoeKernel::portable, fast_batch);
-  const SoeKernel best = best_soe_kernel();
-  const double bank =
-      best == SoeKernel::avx2 ? bank_ns(soe, SoeKernel::avx2, fast_batch) : portable_ns;
-  nlohmann::json j = {{"operator", "D^0.7, 7 channels, h = 2 ms, after 18,750 samples"},
-                      {"tolerance", kTolerance},
-                      {"exponentials", one.num_exponentials()},
-                      {"pinned", pin.pinned()},
-                      {"full_memory_ns", full_ns},
-                      {"window50_ns", window_ns},
-                      {"soe_operators_ns", separate_ns},
-                      {"soe_bank_portable_ns", portable_ns},
-                      {"kernel", to_string(best)},
-                      {"soe_bank_ns", bank},
-                      {"full_over_bank", full_ns / bank},
-                      {"bank_over_window", bank / window_ns},
-                      {"target_full_over_bank", 200.0},
-                      {"target_bank_over_window", 1.5},
-                      {"target_met", full_ns / bank >= 200.0},
-                      {"target_window_met", bank / window_ns <= 1.5}};
-  if (best == SoeKernel::avx2) j["soe_bank_avx2_ns"] = bank;
-  return j;
-}
+// ---- simulation --------------------------------------------------------------------------------
 
 /// Wall-clock seconds of the bare loop and the closed loop, alternated `reps` times (medians).
 nlohmann::json measure_overhead(bool computed_torque, double duration, int reps) {
@@ -583,7 +442,7 @@ int run_bench(const BenchOptions& options, std::ostream& out, std::ostream& err,
     j["simulation_overhead"] = {measure_overhead(true, sim_s, reps),
                                 measure_overhead(false, sim_s, reps)};
     j["real_time_factor"] = nlohmann::json::array();
-    j["fractional"] = nlohmann::json::array({measure_fractional(options.quick)});
+    j["fractional"] = nlohmann::json::array({measure_fractional_operator(options.quick)});
     const std::string planar = "{type: planar_arm, lengths: [0.5, 0.5, 0.5], masses: [2, 2, 2]}";
     for (const std::string plant :
          {"{type: siso_axis}", "{type: edda}", "{type: comau_smart3}", planar.c_str()})

@@ -244,7 +244,9 @@ int run_instruction_bench(bool quick, const std::string& executable, std::ostrea
     err << "robosmc bench --instructions: needs valgrind on PATH (Debian package valgrind)\n";
     return kExitFailure;
   }
-  std::string tmpl = (fs::temp_directory_path() / "robosmc_instructions_XXXXXX").string();
+  // mkdtemp's template: six X's it replaces
+  std::string tmpl =
+      (fs::temp_directory_path() / ("robosmc_instructions_" + std::string(6, 'X'))).string();
   if (::mkdtemp(tmpl.data()) == nullptr) {
     err << "robosmc bench --instructions: cannot create a folder in "
         << fs::temp_directory_path().string() << '\n';
