@@ -9,6 +9,7 @@
 #include "robosmc/control/computed_torque.hpp"
 #include "robosmc/control/pd.hpp"
 #include "robosmc/control/zero_torque.hpp"
+#include "robosmc/model/coupling_scaled.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 
@@ -136,6 +137,34 @@ std::unique_ptr<RobotModel> mujoco_model(const YamlNode& node, const std::string
   return model;
 }
 
+// `mujoco_rigid_body`: the same model, integrated by AnalyticPlant, with its inertial coupling
+// scaled (model/coupling_scaled.hpp)
+struct RigidBodyKeys {
+  double inertial_coupling = 1.0;
+};
+
+const Key<RigidBodyKeys>& inertial_coupling_key() {
+  static const Key<RigidBodyKeys> key =
+      number_key("inertial_coupling", &RigidBodyKeys::inertial_coupling, "",
+                 "in [0, 1]; scales M(q)'s off-diagonal terms (1: the model's M)");
+  return key;
+}
+
+std::unique_ptr<RobotModel> mujoco_rigid_body(const YamlNode& node, const std::string& base_dir) {
+  RigidBodyKeys k;
+  inertial_coupling_key().read(node, k, 0);
+  if (auto err = CouplingScaledModel::validate_coupling(k.inertial_coupling))
+    node.fail("inertial_coupling", err->message);
+  return std::make_unique<CouplingScaledModel>(mujoco_model(node, base_dir), k.inertial_coupling);
+}
+
+std::vector<KeyDoc> mujoco_rigid_body_docs() {
+  std::vector<KeyDoc> docs = describe_keys(mujoco_keys(), MujocoPlantKeys{});
+  const std::vector<Key<RigidBodyKeys>> own = {inertial_coupling_key()};
+  for (KeyDoc& d : describe_keys(own, RigidBodyKeys{})) docs.push_back(std::move(d));
+  return docs;
+}
+
 // ---- controller builders -----------------------------------------------------------------------
 
 std::unique_ptr<Controller> configured(std::unique_ptr<Controller> c, MaybeError err,
@@ -194,6 +223,11 @@ Registry Registry::builtin() {
   r.add(PlantType{"mujoco", "any MJCF or URDF model, simulated by MuJoCo (file: path)",
                   mujoco_model, true,
                   [] { return describe_keys(mujoco_keys(), MujocoPlantKeys{}); }});
+  r.add(PlantType{"mujoco_rigid_body",
+                  "an MJCF or URDF model's rigid-body dynamics (M(q) with armature, C q_dot + g, "
+                  "damping) integrated by robosmc (dopri5, no contacts or joint-limit "
+                  "constraints), its inertial coupling scalable",
+                  mujoco_rigid_body, false, mujoco_rigid_body_docs});
   r.add(ControllerType{"zero_torque", "tau = 0 (for validating a plant model)", zero_torque,
                        [] { return std::vector<KeyDoc>{}; }});
   r.add(ControllerType{"pd", "joint PD, optional gravity compensation from the nominal model", pd,
