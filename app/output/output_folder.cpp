@@ -183,6 +183,10 @@ void check_summary(const nlohmann::json& s, const SummaryCheck& c) {
   for (const char* key : {"manifest", "log", "campaign", "ensemble", "statistics", "controllers"})
     c.member(s, "", key, T::object, "an object");
   c.member(s, "", "runs", T::array, "a list");
+  c.member(s, "", "further_ensembles", T::array, "a list");
+  for (std::size_t i = 0; s.contains("further_ensembles") && i < s["further_ensembles"].size(); ++i)
+    c.type(s["further_ensembles"][i], "further_ensembles[" + std::to_string(i) + "]", T::object,
+           "an object");
   c.member(s, "", "figures", T::array, "a list");
   for (std::size_t i = 0; s.contains("runs") && i < s["runs"].size(); ++i) {
     const std::string at = "runs[" + std::to_string(i) + "]";

@@ -268,7 +268,11 @@ std::optional<Ensemble> run_ensemble(const EnsembleOptions& o, const std::string
   }
   std::size_t controllers = campaign.controllers.size();
   if (controllers == 0) controllers = YAML::Load(campaign.scenario_text)["controllers"].size();
-  out << indent << "ensemble: " << campaign.runs() << " draws x " << controllers << " controllers ("
+  out << indent << "ensemble: ";
+  if (campaign.grid_points() > 1)  // a study over a grid: its draws at each point
+    out << campaign.grid_points() << " grid points x " << campaign.draws << " draws = ";
+  out << campaign.runs() << (campaign.grid_points() > 1 ? " runs" : " draws") << " x "
+      << controllers << " controllers ("
       << describe_draws(campaign) << "), --jobs " << o.jobs;
   if (std::isfinite(o.seconds_per_draw)) {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -327,34 +331,58 @@ std::optional<Ensemble> run_ensemble(const EnsembleOptions& o, const std::string
   }
 }
 
-void record_ensemble(const std::string& output_folder, const nlohmann::json& ensemble) {
+void record_ensemble(const std::string& output_folder, const nlohmann::json& ensemble,
+                     bool further) {
   const std::string path = (std::filesystem::path(output_folder) / "summary.json").string();
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read the summary to add the ensemble to");
   nlohmann::json summary = nlohmann::json::parse(in);
-  summary["ensemble"] = ensemble;
+  if (further)
+    summary["further_ensembles"].push_back(ensemble);
+  else
+    summary["ensemble"] = ensemble;
   write_file_atomic(path, summary.dump(2) + "\n");
 }
 
-int reproduce_ensemble(const std::string& paper, const std::string& campaign,
-                       const ReproduceOptions& options, double seconds_per_draw,
-                       const std::string& folder, EnsembleSection section, std::ostream& out,
-                       std::ostream& err) {
+namespace {
+
+int reproduce_into(const std::string& paper, const std::string& campaign,
+                   const ReproduceOptions& options, double seconds_per_draw,
+                   const std::string& folder, const std::string& ensemble_dir, bool further,
+                   EnsembleSection section, std::ostream& out, std::ostream& err) {
   EnsembleOptions e;
   e.campaign_file = bundled_path(campaign);
-  e.out_dir = (std::filesystem::path(options.out_dir) / "ensemble").string();
+  e.out_dir = (std::filesystem::path(options.out_dir) / ensemble_dir).string();
   e.jobs = options.jobs;
   e.draws = options.draws;
   e.seconds_per_draw = seconds_per_draw;
   try {  // the records are read back from the database: a disk error ends up here
     nlohmann::json verdicts;
     if (int status = section(e, out, err, &verdicts)) return status;
-    record_ensemble((std::filesystem::path(options.out_dir) / folder).string(), verdicts);
+    record_ensemble((std::filesystem::path(options.out_dir) / folder).string(), verdicts, further);
   } catch (const std::exception& ex) {
     err << "robosmc reproduce " << paper << ": " << ex.what() << '\n';
     return kExitFailure;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int reproduce_ensemble(const std::string& paper, const std::string& campaign,
+                       const ReproduceOptions& options, double seconds_per_draw,
+                       const std::string& folder, EnsembleSection section, std::ostream& out,
+                       std::ostream& err) {
+  return reproduce_into(paper, campaign, options, seconds_per_draw, folder, "ensemble", false,
+                        section, out, err);
+}
+
+int reproduce_further_ensemble(const std::string& paper, const std::string& campaign,
+                               const ReproduceOptions& options, double seconds_per_draw,
+                               const std::string& folder, const std::string& ensemble_dir,
+                               EnsembleSection section, std::ostream& out, std::ostream& err) {
+  return reproduce_into(paper, campaign, options, seconds_per_draw, folder, ensemble_dir, true,
+                        section, out, err);
 }
 
 }  // namespace robosmc::app

@@ -128,8 +128,11 @@ std::optional<Ensemble> run_ensemble(const EnsembleOptions& options, const std::
                                      std::ostream& out, std::ostream& err, int& status);
 
 /// Adds `ensemble` as the "ensemble" key of `output_folder`/summary.json (the reproduction's
-/// single-run folder of the same scenario), so `robosmc report` lists the verdicts beside it.
-void record_ensemble(const std::string& output_folder, const nlohmann::json& ensemble);
+/// single-run folder of the same scenario), so `robosmc report` lists the verdicts beside it; a
+/// `further` ensemble (one the paper does not run: a variant, a study) is appended to its
+/// "further_ensembles" list instead.
+void record_ensemble(const std::string& output_folder, const nlohmann::json& ensemble,
+                     bool further = false);
 
 /// A paper's ensemble section (ensemble_wang2020 and the like): prints and returns the verdicts.
 using EnsembleSection = int (*)(const EnsembleOptions&, std::ostream&, std::ostream&,
@@ -143,5 +146,12 @@ int reproduce_ensemble(const std::string& paper, const std::string& campaign,
                        const ReproduceOptions& options, double seconds_per_draw,
                        const std::string& folder, EnsembleSection section, std::ostream& out,
                        std::ostream& err);
+
+/// The same for a further ensemble: into options.out_dir/`ensemble_dir`, its verdicts appended to
+/// `folder`/summary.json's "further_ensembles".
+int reproduce_further_ensemble(const std::string& paper, const std::string& campaign,
+                               const ReproduceOptions& options, double seconds_per_draw,
+                               const std::string& folder, const std::string& ensemble_dir,
+                               EnsembleSection section, std::ostream& out, std::ostream& err);
 
 }  // namespace robosmc::app

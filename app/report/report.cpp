@@ -134,9 +134,8 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
 
 // `robosmc reproduce`'s verdicts over its ensemble (summary.json "ensemble",
 // app/papers/ensemble.hpp)
-void ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
-  const nlohmann::json& e = s["ensemble"];
-  os << "<h3>Claims over the ensemble</h3>\n<p>" << escape(text(e.value("draws", nlohmann::json())))
+void ensemble_verdicts(const nlohmann::json& e, const std::string& title, std::ostream& os) {
+  os << "<h3>" << escape(title) << "</h3>\n<p>" << escape(text(e.value("draws", nlohmann::json())))
      << " draws of <code>" << escape(e.value("campaign", std::string())) << "</code> ("
      << escape(e.value("varied", std::string())) << "; records in <code>"
      << escape(e.value("folder", std::string()))
@@ -146,6 +145,14 @@ void ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
     os << "<li>" << escape(c.value("claim", std::string())) << ": "
        << escape(c.value("text", std::string())) << "</li>\n";
   os << "</ul>\n";
+}
+
+// the reproduction's ensemble, then the further ones it runs (variants, studies)
+void all_ensemble_verdicts(const nlohmann::json& s, std::ostream& os) {
+  if (s.contains("ensemble") && s["ensemble"].is_object())
+    ensemble_verdicts(s["ensemble"], "Claims over the ensemble", os);
+  for (const auto& e : s.value("further_ensembles", nlohmann::json::array()))
+    if (e.is_object()) ensemble_verdicts(e, "Claims beyond the paper, over an ensemble", os);
 }
 
 // DIR/compare.json read back, checked like a scenario: the keys compare_matrix reads, of their
@@ -391,7 +398,7 @@ FolderPages write_folder_pages(const fs::path& folder, const std::string& more) 
   } else {
     os << "<h2>Summary</h2>\n";
     summary_table(s, os);
-    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
+    all_ensemble_verdicts(s, os);
     os << "<h2>Scenario and software</h2>\n";
     manifest_table(s, os);
   }
@@ -451,7 +458,7 @@ void index_section(const fs::path& dir, const fs::path& folder, const FolderPage
     campaign_tables(s, os);
   } else {
     summary_table(s, os);
-    if (s.contains("ensemble") && s["ensemble"].is_object()) ensemble_verdicts(s, os);
+    all_ensemble_verdicts(s, os);
   }
   os << "</section>\n";
 }

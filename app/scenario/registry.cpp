@@ -261,6 +261,7 @@ const std::vector<TrajectoryType>& trajectory_types() {
       {"cubic", "rest-to-rest cubic from q0 (default: the initial state) to q1"},
       {"quintic", "rest-to-rest quintic (zero velocity and acceleration at both ends)"},
       {"sinusoid", "offset + amplitude sin(omega t + phase) per joint"},
+      {"multisine", "offset + a sum of sines per joint (amplitude, omega, phase: a row per sine)"},
       {"via_points", "septic segments through points at times, continuous up to jerk"},
   };
   return types;
@@ -294,6 +295,25 @@ std::unique_ptr<Trajectory> make_trajectory(const YamlNode& node, const Vector& 
       p.phase = node.vector("phase", n, Vector::Zero(n));
       if (auto err = p.validate()) node.fail(*err);
       return std::make_unique<SinusoidTrajectory>(p);
+    }
+    if (type == "multisine") {
+      // each of amplitude, omega, phase a list of rows, one row (a value per joint) per sine
+      auto sines = [&node, n](const char* key, const Matrix* fallback) {
+        if (fallback && !node.has(key)) return *fallback;
+        const auto rows = node.rows(key, n);
+        Matrix m(n, static_cast<Eigen::Index>(rows.size()));
+        for (std::size_t k = 0; k < rows.size(); ++k) m.col(Eigen::Index(k)) = rows[k];
+        return m;
+      };
+      MultisineParams p;
+      p.offset = node.vector("offset", n, Vector::Zero(n));
+      p.amplitude = sines("amplitude", nullptr);
+      p.omega = sines("omega", nullptr);
+      const Matrix zero = Matrix::Zero(n, p.amplitude.cols());
+      p.phase = sines("phase", &zero);
+      node.accept("phase");
+      if (auto err = p.validate()) node.fail(*err);
+      return std::make_unique<MultisineTrajectory>(p);
     }
     // via points
     ViaPointParams p;

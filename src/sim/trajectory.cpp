@@ -164,6 +164,55 @@ void SinusoidTrajectory::evaluate(double t, Reference& ref) const noexcept {
   }
 }
 
+// ---- multisine --------------------------------------------------------------------------------
+
+MaybeError MultisineParams::validate() const {
+  const Eigen::Index n = offset.size();
+  auto shape = [n, this](const char* name, const Matrix& m) -> MaybeError {
+    if (m.rows() != n || m.cols() != amplitude.cols())
+      return Error{std::string(name) + " is " + std::to_string(m.rows()) + "x" +
+                   std::to_string(m.cols()) + ", expected " + std::to_string(n) + "x" +
+                   std::to_string(amplitude.cols()) + " (a row per joint, a column per sine)"};
+    if (!m.allFinite()) return Error{std::string(name) + " must be finite"};
+    return std::nullopt;
+  };
+  if (auto err = first_error(validate_nonempty("offset", offset), require_finite("offset", offset)))
+    return err;
+  if (amplitude.cols() < 1)
+    return Error{"amplitude has no sine, expected at least one column"};
+  return first_error(shape("amplitude", amplitude), shape("omega", omega),
+                     shape("phase", phase));
+}
+
+MultisineTrajectory::MultisineTrajectory(const MultisineParams& params) : p_(params) {
+  throw_if(params.validate());
+}
+
+double MultisineTrajectory::duration() const noexcept {
+  return (p_.amplitude.array() * p_.omega.array() != 0.0).any()
+             ? std::numeric_limits<double>::infinity()
+             : 0.0;
+}
+
+void MultisineTrajectory::evaluate(double t, Reference& ref) const noexcept {
+  size_reference(ref, p_.offset.size());
+  for (Eigen::Index i = 0; i < p_.offset.size(); ++i) {
+    double q = p_.offset[i], v = 0.0, a = 0.0, j = 0.0;
+    for (Eigen::Index k = 0; k < p_.amplitude.cols(); ++k) {
+      const double A = p_.amplitude(i, k), w = p_.omega(i, k);
+      const double sn = std::sin(w * t + p_.phase(i, k)), cs = std::cos(w * t + p_.phase(i, k));
+      q += A * sn;
+      v += A * w * cs;
+      a -= A * w * w * sn;
+      j -= A * w * w * w * cs;
+    }
+    ref.q[i] = q;
+    ref.qdot[i] = v;
+    ref.qddot[i] = a;
+    ref.qdddot[i] = j;
+  }
+}
+
 // ---- via points --------------------------------------------------------------------------------
 
 MaybeError ViaPointParams::validate() const {

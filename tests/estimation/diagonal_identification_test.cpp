@@ -128,3 +128,86 @@ TEST(DiagonalIdentification, RejectsBadInput) {
 }
 
 }  // namespace
+
+namespace {
+
+// q_j(t) of diagonal_system's excitation (its positions: the integral of its q̇)
+Matrix positions_of(Eigen::Index N, Eigen::Index n) {
+  const double a[3] = {0.3, 0.15, 0.08}, w[3] = {1.3, 4.1, 9.7};
+  Matrix q(N, n);
+  for (Eigen::Index k = 0; k < N; ++k)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double t = 2e-3 * static_cast<double>(k);
+      q(k, j) = 0.5;  // an offset, as a pose about which the arm moves
+      for (int i = 0; i < 3; ++i) q(k, j) += a[i] * std::sin(w[i] * t + 0.7 * double(i * (j + 1)));
+    }
+  return q;
+}
+
+TEST(DiagonalIdentification, AStiffnessIsSeparatedFromTheInertiaByASeveralSineExcitation) {
+  // τ = M q̈ + C q̇ + K q + b (K < 0: gravity's destabilising slope about a pose): the fit with
+  // the stiffness column recovers all four; without it, K q leaks into M_o and b
+  const Eigen::Index N = 5000;
+  Samples s = diagonal_system(kM, kC, kB, N);
+  const Matrix q = positions_of(N, 3);
+  const Vector K = (Vector(3) << -37.0, 2.0, -5.0).finished();
+  for (Eigen::Index j = 0; j < 3; ++j) s.tau.col(j) += K[j] * q.col(j);
+  DiagonalModel with, without;
+  robosmc::DiagonalFit fit;
+  fit.q = &q;
+  ASSERT_FALSE(identify_diagonal_model(s.qdot, s.qddot, s.tau, with, fit));
+  ASSERT_FALSE(identify_diagonal_model(s.qdot, s.qddot, s.tau, without));
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    EXPECT_TRUE(near(with.m_o[j], kM[j], {1e-10, 1e-9})) << j;
+    EXPECT_TRUE(near(with.c_o[j], kC[j], {1e-10, 1e-9})) << j;
+    EXPECT_TRUE(near(with.k[j], K[j], {1e-9, 1e-9})) << j;
+    EXPECT_TRUE(near(with.b[j], kB[j], {1e-8, 1e-9})) << j;
+    EXPECT_GT(std::abs(without.m_o[j] - kM[j]), 1e-3) << j;  // the leak the column removes
+    EXPECT_EQ(without.k[j], 0.0);
+  }
+}
+
+TEST(DiagonalIdentification, OneSinePerJointCannotSeparateAStiffness) {
+  // q = o + A sin ωt gives q̈ = −ω² (q − o): [q̈, q̇, q, 1] has rank 3
+  const Eigen::Index N = 2000;
+  Matrix q(N, 1), qd(N, 1), qdd(N, 1), tau(N, 1);
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const double t = 2e-3 * static_cast<double>(k);
+    q(k, 0) = 0.2 + 0.3 * std::sin(3.7 * t);
+    qd(k, 0) = 0.3 * 3.7 * std::cos(3.7 * t);
+    qdd(k, 0) = -0.3 * 3.7 * 3.7 * std::sin(3.7 * t);
+    tau(k, 0) = 2.5 * qdd(k, 0) + qd(k, 0) - 37.0 * q(k, 0);
+  }
+  DiagonalModel model;
+  robosmc::DiagonalFit fit;
+  fit.q = &q;
+  const auto err = identify_diagonal_model(qd, qdd, tau, model, fit);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->message.find("[qddot, qdot, q, 1] has rank 3, must be 4"), std::string::npos)
+      << err->message;
+  // without the column the fit succeeds and reports M_o = M + K/ω² (the spring as inertia)
+  ASSERT_FALSE(identify_diagonal_model(qd, qdd, tau, model));
+  EXPECT_TRUE(near(model.m_o[0], 2.5 + 37.0 / (3.7 * 3.7), {1e-9, 1e-9})) << model.m_o[0];
+}
+
+TEST(DiagonalIdentification, AKnownTorqueIsSubtractedBeforeTheFit) {
+  const Eigen::Index N = 3000;
+  Samples s = diagonal_system(kM, kC, kB, N);
+  Matrix g(N, 3);
+  for (Eigen::Index k = 0; k < N; ++k)
+    for (Eigen::Index j = 0; j < 3; ++j) g(k, j) = 9.81 * std::cos(0.001 * double(k * (j + 1)));
+  s.tau += g;
+  DiagonalModel model;
+  robosmc::DiagonalFit fit;
+  fit.known_torque = &g;
+  ASSERT_FALSE(identify_diagonal_model(s.qdot, s.qddot, s.tau, model, fit));
+  for (Eigen::Index j = 0; j < 3; ++j) EXPECT_TRUE(near(model.m_o[j], kM[j], {1e-10, 1e-9})) << j;
+  const Matrix wrong(N - 1, 3);
+  fit.known_torque = &wrong;
+  const auto err = identify_diagonal_model(s.qdot, s.qddot, s.tau, model, fit);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->message.find("known_torque is 2999x3, tau 3000x3"), std::string::npos)
+      << err->message;
+}
+
+}  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "robosmc/model/coupling_scaled.hpp"
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/sim/plant.hpp"
 
@@ -73,6 +74,37 @@ TEST(MujocoPlant, AnImplicitIntegratorStepsByMjStepAndLeavesTheEndEffectorToTheC
   model->mj_model()->opt.integrator = mjINT_IMPLICIT;  // no public mj_implicit in MuJoCo 2.2.2
   const MujocoPlant plant(std::move(model));
   EXPECT_FALSE(plant.end_effector_from_step());
+}
+
+// The plant type mujoco_rigid_body at inertial_coupling 1: the same model's rigid-body dynamics
+// integrated by AnalyticPlant's dopri5 follows MuJoCo's RK4 at 0.1 ms (its own error ~ h^4) to
+// 1e-7 rad over 0.4 s of a moving arm away from its joint limits (MuJoCo's limit constraints are
+// the one force the rigid-body plant leaves out)
+TEST(MujocoPlant, TheRigidBodyPlantAtFullCouplingFollowsMujoco) {
+  auto model = MujocoModel::load(kPanda);
+  MujocoPlant mujoco(MujocoModel::load(kPanda));
+  AnalyticPlant rigid(std::make_unique<CouplingScaledModel>(std::move(model), 1.0));
+  AnalyticIntegrator dopri5;
+  dopri5.type = AnalyticIntegrator::Type::dopri5;
+  ASSERT_FALSE(rigid.set_integrator(dopri5));
+  ASSERT_FALSE(mujoco.set_timing(1e-3, 10));
+  ASSERT_FALSE(rigid.set_timing(1e-3, 1));
+  JointState x0(7);
+  x0.q << 0.1, -0.3, 0.2, -1.6, 0.1, 1.5, -0.7;
+  mujoco.reset(x0);
+  rigid.reset(x0);
+  const NoInput none;
+  Vector tau(7);
+  double moved = 0.0, apart = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    for (int i = 0; i < 7; ++i) tau[i] = 8.0 * std::sin(0.01 * k * (i + 1));
+    mujoco.advance(1e-3 * k, tau, none);
+    rigid.advance(1e-3 * k, tau, none);
+    apart = std::max(apart, (mujoco.state().q - rigid.state().q).cwiseAbs().maxCoeff());
+    moved = std::max(moved, (rigid.state().q - x0.q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(apart, 1e-7);
+  EXPECT_GT(moved, 0.01);
 }
 
 }  // namespace

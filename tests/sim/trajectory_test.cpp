@@ -142,6 +142,72 @@ TEST(SinusoidTrajectory, MatchesClosedForm) {
   EXPECT_EQ(SinusoidTrajectory(still).duration(), 0.0);
 }
 
+// two sines per joint: the first as sinusoid()'s, a second at other frequencies
+MultisineParams multisine() {
+  const SinusoidParams one = sinusoid();
+  MultisineParams p;
+  p.offset = one.offset;
+  p.amplitude.resize(2, 2);
+  p.omega.resize(2, 2);
+  p.phase.resize(2, 2);
+  p.amplitude << one.amplitude[0], 0.2, one.amplitude[1], 0.05;
+  p.omega << one.omega[0], 5.3, one.omega[1], 1.9;
+  p.phase << one.phase[0], 0.0, one.phase[1], 2.0;
+  return p;
+}
+
+TEST(MultisineTrajectory, IsTheSumOfItsSines) {
+  // each sine as a SinusoidTrajectory of zero offset, added to the offset
+  const MultisineParams p = multisine();
+  MultisineTrajectory traj(p);
+  EXPECT_TRUE(std::isinf(traj.duration()));
+  for (double t : {0.0, 0.4, 3.3, -2.0}) {
+    SCOPED_TRACE(t);
+    Reference sum(2);
+    sum.q = p.offset;
+    sum.qdot.setZero();
+    sum.qddot.setZero();
+    sum.qdddot.setZero();
+    for (Eigen::Index k = 0; k < 2; ++k) {
+      SinusoidParams one;
+      one.offset = Vector::Zero(2);
+      one.amplitude = p.amplitude.col(k);
+      one.omega = p.omega.col(k);
+      one.phase = p.phase.col(k);
+      const Reference r = at(SinusoidTrajectory(one), t);
+      sum.q += r.q;
+      sum.qdot += r.qdot;
+      sum.qddot += r.qddot;
+      sum.qdddot += r.qdddot;
+    }
+    const Reference ref = at(traj, t);
+    EXPECT_TRUE(near(ref.q, sum.q, Tolerance{1e-15, 1e-15}));
+    EXPECT_TRUE(near(ref.qdot, sum.qdot, Tolerance{1e-15, 1e-15}));
+    EXPECT_TRUE(near(ref.qddot, sum.qddot, Tolerance{1e-14, 1e-15}));
+    EXPECT_TRUE(near(ref.qdddot, sum.qdddot, Tolerance{1e-13, 1e-15}));
+  }
+  MultisineParams still = p;
+  still.amplitude.setZero();
+  EXPECT_EQ(MultisineTrajectory(still).duration(), 0.0);
+}
+
+TEST(MultisineTrajectory, ShapesAreNamed) {
+  MultisineParams p = multisine();
+  p.omega.resize(2, 3);
+  p.omega.setOnes();
+  ASSERT_TRUE(p.validate());
+  EXPECT_EQ(p.validate()->message,
+            "omega is 2x3, expected 2x2 (a row per joint, a column per sine)");
+  p = multisine();
+  p.amplitude.resize(2, 0);
+  ASSERT_TRUE(p.validate());
+  EXPECT_NE(p.validate()->message.find("amplitude has no sine"), std::string::npos);
+  p = multisine();
+  p.phase(1, 1) = std::nan("");
+  ASSERT_TRUE(p.validate());
+  EXPECT_EQ(p.validate()->message, "phase must be finite");
+}
+
 // ---- finite differences ------------------------------------------------------------------------
 
 TEST(Trajectory, DerivativesMatchCentralFiniteDifferences) {
@@ -160,6 +226,8 @@ TEST(Trajectory, DerivativesMatchCentralFiniteDifferences) {
                    {0.0, 0.7, 1.3, 2.2, 3.0}});
   cases.push_back(
       {"sinusoid", std::make_unique<SinusoidTrajectory>(sinusoid()), {-1.0, 0.0, 0.9, 2.5}});
+  cases.push_back(
+      {"multisine", std::make_unique<MultisineTrajectory>(multisine()), {-1.0, 0.0, 0.9, 2.5}});
   cases.push_back({"via_points",
                    std::make_unique<ViaPointTrajectory>(via_points()),
                    {-0.5, 0.2, 0.5, 1.1, 1.7, 1.9, 2.4, 3.0, 4.0}});

@@ -1,5 +1,7 @@
 // `robosmc reproduce wang2020`, section (0): the diagonal model M_o, C_o identified on the Panda
-// plant from an excitation run, beside the paper's values and the read-off stand-in it replaces.
+// plant from an excitation run, beside the paper's values and the read-off stand-in it replaces;
+// then gravity told from inertia: the model's g(q) subtracted, and a two-sine excitation with a
+// stiffness column (NOT IN THE PAPER).
 #include <cmath>
 #include <filesystem>
 #include <ostream>
@@ -68,18 +70,16 @@ Eigen::Index column(const RunLog& log, const std::string& name) {
   throw std::runtime_error("no column " + name);
 }
 
-struct Identification {
-  DiagonalModel difference;  // q̈ by central difference of the measured q̇: what we use
-  DiagonalModel truth;       // q̈ = the plant's true acceleration: the check
-  Vector read_off_m;         // diag M(q_home)
-  Vector qddot_error_rms;    // rms(central difference − true q̈) per joint [rad/s²]
-  Vector qddot_rms;          // rms(true q̈) per joint [rad/s²]
+// an excitation run's samples after the first kSkip s, as an experimenter logs them, and the
+// simulator's truth beside them
+struct Excitation {
+  Matrix q, qdot, qdd_diff, qdd_true, tau, gravity;  // N × n; gravity: the model's g(q_k)
+  Vector diag_home;  // diag M(q_home)
   Eigen::Index samples = 0;
-  std::string status;
 };
 
-int identify(const std::string& scenario, const std::string& out_dir,
-             const std::vector<std::string>& overrides, std::ostream& err, Identification& id) {
+int excite(const std::string& scenario, const std::string& out_dir,
+           const std::vector<std::string>& overrides, std::ostream& err, Excitation& x) {
   Scenario sc;
   try {
     sc = load_scenario(scenario, registry(), {overrides, {}});
@@ -90,9 +90,9 @@ int identify(const std::string& scenario, const std::string& out_dir,
   Controller& pd = *sc.controllers.at(0).controller;
   ExcitationProbe probe(pd);
   const RunResult r = sc.simulator.run(probe);
-  id.status = std::string(to_string(r.status));
   if (r.status != RunStatus::ok) {
-    err << "identification run " << id.status << ": " << r.message << '\n';
+    err << scenario << ": identification run " << to_string(r.status) << ": " << r.message
+        << '\n';
     return kExitFailure;
   }
   std::filesystem::create_directories(out_dir);
@@ -103,36 +103,83 @@ int identify(const std::string& scenario, const std::string& out_dir,
   const double h = sc.simulator.params().sample_time;
   const auto k0 = static_cast<Eigen::Index>(std::lround(kSkip / h));
   const Eigen::Index N = r.log.data.rows() - 1 - k0;  // k0 … rows − 2 (central difference)
-  Matrix qdot(N, n), qdd_diff(N, n), qdd_true(N, n), tau(N, n);
+  x.q.resize(N, n);
+  x.qdot.resize(N, n);
+  x.qdd_diff.resize(N, n);
+  x.qdd_true.resize(N, n);
+  x.tau.resize(N, n);
+  x.gravity.resize(N, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const std::string s = std::to_string(j + 1);
-    const Eigen::Index v = column(r.log, "qdot_" + s), a = column(r.log, "qddot_true_" + s),
-                       t = column(r.log, "tau_" + s);
+    const Eigen::Index p = column(r.log, "q_" + s), v = column(r.log, "qdot_" + s),
+                       a = column(r.log, "qddot_true_" + s), t = column(r.log, "tau_" + s);
     for (Eigen::Index i = 0; i < N; ++i) {
       const Eigen::Index k = k0 + i;
-      qdot(i, j) = r.log.data(k, v);
-      qdd_diff(i, j) = (r.log.data(k + 1, v) - r.log.data(k - 1, v)) / (2.0 * h);
-      qdd_true(i, j) = r.log.data(k, a);
-      tau(i, j) = r.log.data(k, t);
+      x.q(i, j) = r.log.data(k, p);
+      x.qdot(i, j) = r.log.data(k, v);
+      x.qdd_diff(i, j) = (r.log.data(k + 1, v) - r.log.data(k - 1, v)) / (2.0 * h);
+      x.qdd_true(i, j) = r.log.data(k, a);
+      x.tau(i, j) = r.log.data(k, t);
     }
   }
-  id.samples = N;
-  id.qddot_error_rms =
-      ((qdd_diff - qdd_true).array().square().colwise().mean()).sqrt().transpose();
-  id.qddot_rms = (qdd_true.array().square().colwise().mean()).sqrt().transpose();
-  for (auto* pair : {&id.difference, &id.truth}) {
-    const Matrix& qdd = pair == &id.difference ? qdd_diff : qdd_true;
-    if (auto e = identify_diagonal_model(qdot, qdd, tau, *pair)) {
-      err << "identification: " << e->message << '\n';
-      return kExitFailure;
-    }
+  RobotModel& model = sc.simulator.plant().model();
+  Vector q(n), g(n);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    q = x.q.row(i).transpose();
+    model.gravity(q, g);
+    x.gravity.row(i) = g.transpose();
   }
+  x.samples = N;
   Vector q_home(n);  // the run starts at home
   for (Eigen::Index j = 0; j < n; ++j)
     q_home[j] = r.log.data(0, column(r.log, "q_" + std::to_string(j + 1)));
   Matrix M(n, n);
-  sc.simulator.plant().model().mass_matrix(q_home, M);
-  id.read_off_m = M.diagonal();
+  model.mass_matrix(q_home, M);
+  x.diag_home = M.diagonal();
+  return kExitOk;
+}
+
+struct Identification {
+  DiagonalModel difference;  // q̈ by central difference of the measured q̇: what we use
+  DiagonalModel truth;       // q̈ = the plant's true acceleration: the check
+  Vector read_off_m;         // diag M(q_home)
+  Vector qddot_error_rms;    // rms(central difference − true q̈) per joint [rad/s²]
+  Vector qddot_rms;          // rms(true q̈) per joint [rad/s²]
+  Eigen::Index samples = 0;
+  // gravity told from inertia (NOT IN THE PAPER): the one-sine run with the model's g(q)
+  // subtracted; the two-sine run with a stiffness column, and with g(q) subtracted
+  DiagonalModel one_sine_minus_g, multisine_stiffness, multisine_minus_g;
+};
+
+int identify(const std::string& scenario, const std::string& multisine, const std::string& out_dir,
+             const std::vector<std::string>& overrides, std::ostream& err, Identification& id) {
+  Excitation one, two;
+  if (int st = excite(scenario, out_dir, overrides, err, one)) return st;
+  if (int st = excite(multisine, out_dir + "/multisine", overrides, err, two)) return st;
+  id.samples = one.samples;
+  id.qddot_error_rms =
+      ((one.qdd_diff - one.qdd_true).array().square().colwise().mean()).sqrt().transpose();
+  id.qddot_rms = (one.qdd_true.array().square().colwise().mean()).sqrt().transpose();
+  id.read_off_m = one.diag_home;
+  DiagonalFit minus_g_one, stiffness, minus_g_two;
+  minus_g_one.known_torque = &one.gravity;
+  stiffness.q = &two.q;
+  minus_g_two.known_torque = &two.gravity;
+  const struct {
+    const Excitation& x;
+    const Matrix& qdd;
+    DiagonalFit fit;
+    DiagonalModel& model;
+  } fits[] = {{one, one.qdd_diff, {}, id.difference},
+              {one, one.qdd_true, {}, id.truth},
+              {one, one.qdd_diff, minus_g_one, id.one_sine_minus_g},
+              {two, two.qdd_diff, stiffness, id.multisine_stiffness},
+              {two, two.qdd_diff, minus_g_two, id.multisine_minus_g}};
+  for (const auto& f : fits)
+    if (auto e = identify_diagonal_model(f.x.qdot, f.qdd, f.x.tau, f.model, f.fit)) {
+      err << "identification: " << e->message << '\n';
+      return kExitFailure;
+    }
   return kExitOk;
 }
 
@@ -173,15 +220,39 @@ void identification_section(const Identification& id, std::ostream& out) {
     out << ' ' << format_general(id.qddot_error_rms[j] / id.qddot_rms[j], 2);
   out << "\n      (read-off stand-in it replaces: M_o = diag M(home), C_o = " << kReadOffCo
       << " N m s/rad, the MJCF joint damping)\n";
+  out << "    NOT IN THE PAPER: gravity told from inertia. The fit above reads gravity's slope about "
+         "home as\n"
+         "    inertia (one sine: q - q_home = -q̈/omega^2); the same fit on tau - g(q) (the model's "
+         "gravity, what the\n"
+         "    PD's compensation applied), and on two sines per joint "
+         "(panda_identification_multisine.yaml) with a\n"
+         "    stiffness column K_j q_j, or on tau - g(q); q̈ by central difference in each:\n";
+  const Table g({{"      joint", 13},
+                 {"M_o (above)", 13},
+                 {"one sine, tau - g", 19},
+                 {"two sines: M_o", 16},
+                 {"K [N m/rad]", 13},
+                 {"R²", 8},
+                 {"two sines, tau - g", 20},
+                 {"diag M(home)"}});
+  g.header(out);
+  for (Eigen::Index j = 0; j < id.difference.m_o.size(); ++j)
+    g.row(out, {"      " + std::to_string(j + 1), format_fixed(id.difference.m_o[j], 4),
+                format_fixed(id.one_sine_minus_g.m_o[j], 4),
+                format_fixed(id.multisine_stiffness.m_o[j], 4),
+                format_general(id.multisine_stiffness.k[j], 3),
+                format_fixed(id.multisine_stiffness.r_squared[j], 4),
+                format_fixed(id.multisine_minus_g.m_o[j], 4), format_fixed(id.read_off_m[j], 4)});
 }
 
 }  // namespace
 
-int reproduce_wang2020_identification(const std::string& scenario, const std::string& out_dir,
+int reproduce_wang2020_identification(const std::string& scenario, const std::string& multisine,
+                                      const std::string& out_dir,
                                       const std::vector<std::string>& overrides, std::ostream& out,
                                       std::ostream& err) {
   Identification id;
-  if (int st = identify(scenario, out_dir, overrides, err, id)) return st;
+  if (int st = identify(scenario, multisine, out_dir, overrides, err, id)) return st;
   identification_section(id, out);
   return kExitOk;
 }

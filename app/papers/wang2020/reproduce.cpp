@@ -1,6 +1,7 @@
 // `robosmc reproduce wang2020`: the SISO comparison of §4.1 and Table 2 of §4.2, with the paper's
 // numbers beside ours, verdicts, the memory comparison and the chattering / saturation table;
-// the sensitivity of Table 2 to q(0), and Table 2 over an ensemble of q(0) draws (section (f)).
+// the sensitivity of Table 2 to q(0), and Table 2 over an ensemble of q(0) draws (section (f));
+// then the ensembles beyond the paper, sections (g) and (h) (beyond_the_paper.cpp).
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -21,6 +22,7 @@
 #include "app/output/run_scenario.hpp"
 #include "app/output/table.hpp"
 #include "app/papers/catalog.hpp"
+#include "app/papers/wang2020/table2.hpp"
 #include "app/papers/wang2020/wang2020.hpp"
 #include "app/scenario/bundled_data.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -31,18 +33,12 @@
 namespace robosmc::app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-const std::vector<std::string> kOrder = {"FFOTSMCSPO", "FOTSMCSPO", "TSMCSPO", "FOSMCSPO",
-                                         "SMCSPO"};
-
-// Wang 2020, Table 2: MAE, joints in degrees, X/Y/Z in mm, columns in kOrder
-const double kTable2[10][5] = {
-    {0.02211, 0.02430, 0.02697, 0.04297, 0.04837}, {0.01668, 0.02025, 0.02178, 0.04141, 0.04412},
-    {0.02347, 0.02650, 0.02838, 0.05033, 0.05427}, {0.03689, 0.04238, 0.04600, 0.08465, 0.09360},
-    {0.06975, 0.07661, 0.08230, 0.11177, 0.12822}, {0.04323, 0.04652, 0.04934, 0.08188, 0.08902},
-    {0.03573, 0.03634, 0.04380, 0.05619, 0.06348}, {0.14354, 0.16122, 0.17215, 0.26177, 0.29921},
-    {0.31273, 0.36022, 0.39767, 0.77066, 0.86858}, {0.26544, 0.31577, 0.34160, 0.60392, 0.66034}};
-const char* kRowNames[10] = {"1", "2", "3", "4", "5", "6", "7", "X-axis", "Y-axis", "Z-axis"};
+using wang2020::kOrder;
+using wang2020::kPi;
+using wang2020::kRowNames;
+using wang2020::kShort;
+using wang2020::kTable2;
+using wang2020::row_values;
 
 // NaN for a value summary.json holds as null (not finite)
 double finite_or_nan(double v) { return std::isfinite(v) ? v : std::nan(""); }
@@ -327,17 +323,6 @@ int sensitivity(const std::string& scenario, const ScenarioRuns& arm, const std:
 
 // ---- (f) Table 2 over an ensemble: the claims draw by draw -------------------------------------
 
-const char* kShort[5] = {"FFOT", "FOT", "TSMC", "FOSMC", "SMC"};
-
-// per row, per controller (kOrder): the row's value in each draw (deg / mm)
-std::vector<std::vector<double>> row_values(const Ensemble& e, int row) {
-  std::vector<std::vector<double>> v;
-  for (const auto& c : kOrder)
-    v.push_back(row < 7 ? e.values(c, "mae", row + 1, 180.0 / kPi)
-                        : e.values(c, "mae_task", row - 6, 1e3));
-  return v;
-}
-
 }  // namespace
 
 int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
@@ -466,6 +451,7 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
   const std::string dir = bundled_path("scenarios/wang2020");
   ScenarioRuns siso, arm;
   if (int st = reproduce_wang2020_identification(dir + "/panda_identification.yaml",
+                                                 dir + "/panda_identification_multisine.yaml",
                                                  out_dir + "/panda_identification",
                                                  options.overrides, out, err))
     return st;
@@ -511,8 +497,20 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
                                       "scenarios/campaigns/wang2020_table2_ensemble.yaml", options,
                                       seconds_per_draw, "panda_7dof", ensemble_wang2020, out, err))
     return status;
+  out << '\n';
+  if (int status = reproduce_further_ensemble(
+          "wang2020", "scenarios/campaigns/wang2020_coupling.yaml", options, seconds_per_draw,
+          "panda_7dof", "ensemble_coupling", coupling_wang2020, out, err))
+    return status;
+  out << '\n';
+  if (int status = reproduce_further_ensemble(
+          "wang2020", "scenarios/campaigns/wang2020_feedforward_ensemble.yaml", options,
+          2.0 * seconds_per_draw, "panda_7dof", "ensemble_feedforward", feedforward_wang2020, out,
+          err))
+    return status;
   out << "outputs in " << out_dir
-      << "/ (the ensemble's verdicts also in panda_7dof/summary.json)\n";
+      << "/ (the ensembles' verdicts also in panda_7dof/summary.json: \"ensemble\" for (f), "
+         "\"further_ensembles\" for (g) and (h))\n";
   return kExitOk;
 }
 

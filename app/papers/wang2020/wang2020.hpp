@@ -27,10 +27,26 @@ int reproduce_wang2020(const ReproduceOptions& options, std::ostream& out, std::
 int ensemble_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
                       nlohmann::json* record = nullptr);
 
-/// Its section (0), the identified diagonal model (identification.cpp): runs `scenario`, writes
-/// the excitation log to `out_dir` (with `overrides`, e.g. --log's), prints the section; returns an
-/// exit status.
-int reproduce_wang2020_identification(const std::string& scenario, const std::string& out_dir,
+/// Section (g), NOT IN THE PAPER (beyond_the_paper.cpp): the coupling study, a campaign whose one
+/// grid dimension scales the Panda's inertial coupling (scenarios/campaigns/wang2020_coupling.yaml):
+/// per coupling, ||e||_RMS and the saturation of joints 1 and 3 as mean [CI], and the claims (the
+/// Table 2 ordering on all rows, FFOTSMCSPO lowest, the integer presets calm) as shares of draws.
+int coupling_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
+                      nlohmann::json* record = nullptr);
+
+/// Section (h), NOT IN THE PAPER (beyond_the_paper.cpp): the *_ff and *_bl presets over the
+/// Table 2 draws (scenarios/campaigns/wang2020_feedforward_ensemble.yaml): their ||e||_RMS,
+/// saturation and lost-arm shares, and the claims (the *_ff ordering, every *_ff below every
+/// *_bl, the paper's ordering on all rows for each family) as shares of draws.
+int feedforward_wang2020(const EnsembleOptions& options, std::ostream& out, std::ostream& err,
+                         nlohmann::json* record = nullptr);
+
+/// Its section (0), the identified diagonal model (identification.cpp): runs `scenario` (one sine
+/// per joint, the model the presets use) and `multisine` (two sines per joint, gravity told from
+/// inertia), writes the excitation logs to `out_dir` and `out_dir`/multisine (with `overrides`,
+/// e.g. --log's), prints the section; returns an exit status.
+int reproduce_wang2020_identification(const std::string& scenario, const std::string& multisine,
+                                      const std::string& out_dir,
                                       const std::vector<std::string>& overrides, std::ostream& out,
                                       std::ostream& err);
 

@@ -159,6 +159,35 @@ class SinusoidTrajectory final : public Trajectory {
   SinusoidParams p_;
 };
 
+/// A sum of K sines per joint: row i of each matrix is joint i, column k sine k.
+struct MultisineParams {
+  Vector offset;     ///< [rad], one per joint
+  Matrix amplitude;  ///< dof × K [rad]
+  Matrix omega;      ///< dof × K angular frequencies [rad/s]
+  Matrix phase;      ///< dof × K [rad]
+
+  MaybeError validate() const;
+};
+
+/// \f[ q_d = o + \sum_k A_k\sin(\omega_k t + \varphi_k) \f] per joint, and its derivatives
+/// term by term. What an identification excitation needs when one sine per joint is not enough
+/// (with one sine, q − o and q̈ are collinear: a position-dependent torque cannot be told from
+/// inertia; estimation/diagonal_identification.hpp). duration() as SinusoidTrajectory's.
+class MultisineTrajectory final : public Trajectory {
+ public:
+  using Params = MultisineParams;
+  /// Throws std::invalid_argument with params.validate()'s message.
+  explicit MultisineTrajectory(const MultisineParams& params);
+
+  Eigen::Index dof() const noexcept override { return p_.offset.size(); }
+  double duration() const noexcept override;
+  void evaluate(double t, Reference& ref) const noexcept override;
+  const MultisineParams& params() const noexcept { return p_; }
+
+ private:
+  MultisineParams p_;
+};
+
 // ---- via points --------------------------------------------------------------------------------
 
 /// Knots (t_k, p_k), k = 0..K−1, K >= 2, with strictly increasing finite times.

@@ -13,10 +13,12 @@
 // standard errors of the full ensemble's mean at D draws: |m_D − m_N| <= 4 σ √(N/D) with
 // σ = (CI half-width at N) / 1.96. That is a range from the ensemble's spread, not one run's
 // digits: a change that moves a number past it moved it by more than the draws explain.
-// D: Wang 8 (each draw is 5 Panda runs of 37.5 s), Ferrara 40, Galicki 10.
+// D: Wang 8 (each draw is 5 Panda runs of 37.5 s), Ferrara 40, Galicki 10; Wang's coupling study
+// (c = 0 and 1 only) and its feed-forward / bandwidth-limited presets 4 each.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -30,6 +32,8 @@
 #include "app/papers/wang2020/wang2020.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "support/scratch_dir.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 namespace robosmc::app {
 namespace {
@@ -189,6 +193,107 @@ TEST(PaperVerdicts, Wang2020Table2) {
       got[row.at("row").get<std::string>() + "/" + name] = number(c.at("mean"));
   ASSERT_EQ(got.size(), table2.size());
   for (const auto& h : table2) expect_within_spread(h, got.at(h.what), 30, kDraws);
+}
+
+// The coupling study (section (g), NOT IN THE PAPER) at its two ends, c = 0 and c = 1, on D = 4
+// draws each (a copy of the bundled campaign with the other grid points left out; 4 of 4 is the
+// fewest draws whose Wilson interval clears one half). The full ensemble: 10 draws per c.
+TEST(PaperVerdicts, Wang2020CouplingStudyAtItsEnds) {
+  const std::string chain = "FFOTSMCSPO < FOTSMCSPO < TSMCSPO < FOSMCSPO < SMCSPO";
+  const std::string calm =
+      "TSMCSPO, FOSMCSPO and SMCSPO at the torque limit on under 1 % of joints 1 and 3's samples";
+  const std::vector<Pinned> pinned = {
+      {"c = 0: " + chain + " on all 10 Table 2 rows (MAE)", false},
+      {"c = 0: FFOTSMCSPO has the lowest ||e||_RMS", false},
+      {"c = 0: " + calm, true},
+      {"c = 1: " + chain + " on all 10 Table 2 rows (MAE)", false},
+      {"c = 1: FFOTSMCSPO has the lowest ||e||_RMS", true},
+      {"c = 1: " + calm, false},
+  };
+  // ||e||_RMS [rad] per coupling and controller, the full ensemble (10 draws)
+  const std::vector<Headline> rms = {
+      {"0/FFOTSMCSPO", 2.922e-04, 2.909e-04, 2.935e-04},
+      {"0/FOTSMCSPO", 2.7563e-04, 2.7507e-04, 2.7620e-04},
+      {"0/TSMCSPO", 6.4659e-05, 6.4620e-05, 6.4698e-05},
+      {"0/FOSMCSPO", 7.9912e-05, 7.9866e-05, 7.9959e-05},
+      {"0/SMCSPO", 1.23380e-04, 1.23311e-04, 1.23449e-04},
+      {"1/FFOTSMCSPO", 0.001934, 0.001917, 0.001950},
+      {"1/FOTSMCSPO", 0.002077, 0.002045, 0.002113},
+      {"1/TSMCSPO", 0.005833, 0.005802, 0.005859},
+      {"1/FOSMCSPO", 0.003572, 0.003532, 0.003611},
+      {"1/SMCSPO", 0.008529, 0.008463, 0.008589},
+  };
+  const test::ScratchDir dir("paper_verdicts_wang_coupling");
+  YAML::Node campaign = YAML::LoadFile(std::string(ROBOSMC_SOURCE_DIR) +
+                                       "/scenarios/campaigns/wang2020_coupling.yaml");
+  campaign["scenario"] = std::string(ROBOSMC_SOURCE_DIR) + "/scenarios/wang2020/panda_7dof.yaml";
+  YAML::Node grid = campaign["vary"][0];
+  ASSERT_EQ(grid["key"].as<std::string>(), "plant");
+  for (const char* key : {"set", "labels"}) {
+    YAML::Node ends;
+    ends.push_back(grid[key][0]);
+    ends.push_back(grid[key][grid[key].size() - 1]);
+    grid[key] = ends;
+  }
+  ASSERT_EQ(grid["labels"][0].as<std::string>(), "0");
+  ASSERT_EQ(grid["labels"][1].as<std::string>(), "1");
+  const std::string copy = (dir / "wang2020_coupling_ends.yaml").string();
+  std::ofstream(copy) << YAML::Dump(campaign) << '\n';
+  EnsembleOptions o = options("wang2020_coupling.yaml", dir, 4);
+  o.campaign_file = copy;
+  std::ostringstream out, err;
+  nlohmann::json record;
+  ASSERT_EQ(coupling_wang2020(o, out, err, &record), kExitOk) << err.str();
+  expect_verdicts(record, pinned);
+  std::map<std::string, double> got;
+  for (const auto& point : record.at("coupling"))
+    for (const auto& [name, c] : point.at("controllers").items())
+      got[point.at("coupling").get<std::string>() + "/" + name] = number(c.at("rms_norm"));
+  ASSERT_EQ(got.size(), rms.size());
+  for (const auto& h : rms) expect_within_spread(h, got.at(h.what), 10, 4);
+}
+
+// The feed-forward and bandwidth-limited presets over 4 of the 30 draws (section (h), NOT IN THE
+// PAPER).
+TEST(PaperVerdicts, Wang2020FeedForwardAndBandwidthLimited) {
+  const std::vector<Pinned> pinned = {
+      {"FOSMCSPO_ff < TSMCSPO_ff < SMCSPO_ff < FOTSMCSPO_ff < FFOTSMCSPO_ff (||e||_RMS)", true},
+      {"every *_ff preset has a lower ||e||_RMS than every *_bl preset", true},
+      {"the paper's FFOTSMCSPO_ff < FOTSMCSPO_ff < TSMCSPO_ff < FOSMCSPO_ff < SMCSPO_ff on all 10 "
+       "Table 2 rows (MAE)",
+       false},
+      {"the paper's FFOTSMCSPO_bl < FOTSMCSPO_bl < TSMCSPO_bl < FOSMCSPO_bl < SMCSPO_bl on all 10 "
+       "Table 2 rows (MAE)",
+       false},
+  };
+  // ||e||_RMS [rad] per controller, the full ensemble (30 draws)
+  const std::vector<Headline> rms = {
+      {"FFOTSMCSPO_ff", 3.759e-04, 3.745e-04, 3.774e-04},
+      {"FOTSMCSPO_ff", 3.471e-04, 3.460e-04, 3.482e-04},
+      {"TSMCSPO_ff", 3.98572e-07, 3.98490e-07, 3.98655e-07},
+      {"FOSMCSPO_ff", 3.2547e-07, 3.2511e-07, 3.2579e-07},
+      {"SMCSPO_ff", 1.3745e-06, 1.3707e-06, 1.3784e-06},
+      {"FFOTSMCSPO_bl", 0.007452, 0.007420, 0.007482},
+      {"FOTSMCSPO_bl", 0.007931, 0.007887, 0.007971},
+      {"TSMCSPO_bl", 0.66, 0.17, 1.33},  // 5 of 30 draws lose the arm (up to 5.4 rad)
+      {"FOSMCSPO_bl", 0.008244, 0.008186, 0.008295},
+      {"SMCSPO_bl", 5.303, 5.253, 5.344},
+  };
+  const test::ScratchDir dir("paper_verdicts_wang_ff");
+  std::ostringstream out, err;
+  nlohmann::json record;
+  constexpr std::size_t kDraws = 4;
+  ASSERT_EQ(feedforward_wang2020(options("wang2020_feedforward_ensemble.yaml", dir, kDraws), out,
+                                 err, &record),
+            kExitOk)
+      << err.str();
+  EXPECT_EQ(record.at("draws").get<std::size_t>(), kDraws);
+  expect_verdicts(record, pinned);
+  std::map<std::string, double> got;
+  for (const auto& c : record.at("controllers"))
+    got[c.at("controller").get<std::string>()] = number(c.at("rms_norm"));
+  ASSERT_EQ(got.size(), rms.size());
+  for (const auto& h : rms) expect_within_spread(h, got.at(h.what), 30, kDraws);
 }
 
 TEST(PaperVerdicts, Ferrara2015Table3) {

@@ -198,7 +198,10 @@ TEST(Keys, EveryDocumentedPlantDefaultIsTheDefault) {
   const std::map<std::string, std::string> base = {
       {"planar_arm", "{type: planar_arm, lengths: [1, 1], masses: [1, 1]}"},
       {"mujoco",
-       "{type: mujoco, file: " + std::string(ROBOSMC_SOURCE_DIR) + "/robots/planar2.xml}"}};
+       "{type: mujoco, file: " + std::string(ROBOSMC_SOURCE_DIR) + "/robots/planar2.xml}"},
+      {"mujoco_rigid_body",
+       "{type: mujoco_rigid_body, file: " + std::string(ROBOSMC_SOURCE_DIR) +
+           "/robots/planar2.xml}"}};
   auto base_node = [&base](const std::string& type) {
     return YAML::Load(base.count(type) ? base.at(type) : "{type: " + type + "}");
   };
@@ -217,7 +220,7 @@ TEST(Keys, EveryDocumentedPlantDefaultIsTheDefault) {
       ++compared;
     }
   }
-  EXPECT_GE(compared, 20);  // of the 31 plant keys, those whose default is a value
+  EXPECT_GE(compared, 20);  // of the 39 plant keys, those whose default is a value
 }
 
 }  // namespace

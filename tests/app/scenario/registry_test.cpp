@@ -53,7 +53,7 @@ TEST(Registry, LoaderUsesTheRegistryItIsGiven) {
     (void)load_scenario(wang, Registry::builtin());
     FAIL() << "a paper's plant loaded through the builtin registry";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown plant 'siso_axis' (known: planar_arm, mujoco)"),
+    EXPECT_NE(std::string(e.what()).find("unknown plant 'siso_axis' (known: planar_arm, mujoco, mujoco_rigid_body)"),
               std::string::npos)
         << e.what();
   }
