@@ -61,6 +61,12 @@ if(ROBOSMC_MPI)
                               ROBOSMC_WITH_MPI=1)
 endif()
 
+# robosmc tune: NLopt's derivative-free optimizers (Debian libnlopt-cxx-dev)
+find_package(NLopt REQUIRED)
+robosmc_app_room(tune)
+target_link_libraries(robosmc_app_tune PUBLIC robosmc_app_campaign robosmc_app_output
+                      PRIVATE NLopt::nlopt SQLite::SQLite3 Threads::Threads)
+
 robosmc_app_room(report)
 target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)
 
@@ -71,7 +77,8 @@ target_link_libraries(robosmc_app_registry PUBLIC robosmc_app_scenario nlohmann_
 
 robosmc_app_room(papers)
 target_link_libraries(robosmc_app_papers PUBLIC robosmc_app_registry robosmc_app_report
-                      robosmc_app_campaign robosmc_app_output robosmc_app_scenario)
+                      robosmc_app_tune robosmc_app_campaign robosmc_app_output
+                      robosmc_app_scenario)
 
 robosmc_app_room(bench)
 target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco SQLite::SQLite3)

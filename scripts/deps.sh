@@ -11,6 +11,7 @@ ROBOSMC_PACKAGES=(
   libssl-dev           # SHA-256 of scenario files in the manifest
   libsqlite3-dev       # campaign records (robosmc campaign)
   libzstd-dev          # the time series, written as .csv.zst
+  libnlopt-cxx-dev     # robosmc tune: NLopt's derivative-free optimizers (CRS2, BOBYQA)
   libopenmpi-dev openmpi-bin  # campaigns across machines: mpirun robosmc campaign (ROBOSMC_MPI)
   libgtest-dev         # tests
   clang-14 libclang-rt-14-dev  # the sanitizer passes and the libFuzzer targets (scripts/test.sh, fuzz.sh)

@@ -34,7 +34,7 @@ set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
 # robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
 # nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
 # without the reports, reproductions and command line.
-set(core_rooms scenario registry output campaign)
+set(core_rooms scenario registry output campaign tune)
 add_custom_target(robosmc_core_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)

@@ -231,11 +231,13 @@ Registry Registry::builtin() {
   r.add(ControllerType{"zero_torque", "tau = 0 (for validating a plant model)", zero_torque,
                        [] { return std::vector<KeyDoc>{}; }});
   r.add(ControllerType{"pd", "joint PD, optional gravity compensation from the nominal model", pd,
-                       [] { return describe_keys(pd_keys(), PdParams::defaults(1)); }});
+                       [] { return describe_keys(pd_keys(), PdParams::defaults(1)); },
+                       {{"kp"}, {"kd"}}});
   r.add(ControllerType{
       "computed_torque", "inverse dynamics of the nominal model with PD on the acceleration",
       computed_torque,
-      [] { return describe_keys(computed_torque_keys(), ComputedTorqueParams::defaults(1)); }});
+      [] { return describe_keys(computed_torque_keys(), ComputedTorqueParams::defaults(1)); },
+      {{"kp"}, {"kd"}}});
   register_smc_baselines(r);
   return r;
 }

@@ -52,6 +52,15 @@ struct ControllerContext {
   std::function<std::unique_ptr<RobotModel>()> nominal_model;
 };
 
+/// A gain `robosmc tune` may change (app/tune/tuner.hpp), and its search range: `low`..`high`
+/// times the scenario's value of the key (relative), or absolute.
+struct TunableGain {
+  std::string key;
+  double low = 0.1, high = 10.0;
+  bool relative = true;
+  bool log = true;  ///< searched in log(x); needs low > 0
+};
+
 struct ControllerType {
   std::string type;
   std::string description;
@@ -59,6 +68,8 @@ struct ControllerType {
   std::function<std::unique_ptr<Controller>(const YamlNode& node, const ControllerContext&)> make;
   /// Its keys (besides name, type and model) with defaults, units and rules, as for PlantType.
   std::function<std::vector<KeyDoc>()> keys;
+  /// The gains `robosmc tune` searches over (none: the type cannot be tuned).
+  std::vector<TunableGain> tunable = {};
 };
 
 // ---- the registry ------------------------------------------------------------------------------

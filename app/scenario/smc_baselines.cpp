@@ -118,7 +118,8 @@ void register_smc_baselines(Registry& r) {
       "super-twisting (Levant 1993) on s = e' + Lambda e over the inner loop, gains from L "
       "checked against Moreno & Osorio 2012; explicit or implicit (Brogliato et al. 2020)",
       super_twisting,
-      [] { return describe_keys(super_twisting_keys(), SuperTwistingParams::defaults(1)); }});
+      [] { return describe_keys(super_twisting_keys(), SuperTwistingParams::defaults(1)); },
+      {{"Lambda"}, {"L"}}});
   r.add(ControllerType{
       "adaptive_super_twisting",
       "adaptive-gain super-twisting (Shtessel, Taleb & Plestan 2012): gains adapted from the "

@@ -125,6 +125,12 @@ std::vector<KeyDoc> suboptimal_docs() {
   return describe_keys(suboptimal_keys(), SuboptimalParams::uniform(1));
 }
 
+// what `robosmc tune` searches for the suboptimal laws: the surface gain m and U_max over two
+// decades around the scenario's, alpha* in [0.5, 1] (its rule: (0, 1] and < 3 g1/g2)
+std::vector<TunableGain> suboptimal_tunable() {
+  return {{"m"}, {"u_max"}, {"alpha_star", 0.5, 1.0, false, false}};
+}
+
 }  // namespace
 
 void register_ferrara2015(Registry& registry) {
@@ -135,19 +141,20 @@ void register_ferrara2015(Registry& registry) {
   registry.add(ControllerType{
       "inner_loop_pd", "PD on the inverse-dynamics inner loop tau = B u + n_hat (Ferrara 2015)",
       inner_loop_pd,
-      [] { return describe_keys(inner_loop_pd_keys(), InnerLoopPdParams::defaults(1)); }});
+      [] { return describe_keys(inner_loop_pd_keys(), InnerLoopPdParams::defaults(1)); },
+      {{"kp"}, {"kd"}}});
   registry.add(ControllerType{
       "ssosm", "Suboptimal 2-sliding mode on the inner loop, u = int w (Ferrara 2015, Sec. II-B)",
       [](const YamlNode& node, const ControllerContext& ctx) {
         return suboptimal(node, ctx, SuboptimalVariant::plain);
       },
-      suboptimal_docs});
+      suboptimal_docs, suboptimal_tunable()});
   registry.add(ControllerType{"issosm",
                               "Integral Suboptimal 2-SM, Sigma = s - phi (Ferrara 2015, Sec. III)",
                               [](const YamlNode& node, const ControllerContext& ctx) {
                                 return suboptimal(node, ctx, SuboptimalVariant::integral);
                               },
-                              suboptimal_docs});
+                              suboptimal_docs, suboptimal_tunable()});
 }
 
 }  // namespace robosmc::app

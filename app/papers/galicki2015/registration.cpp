@@ -132,7 +132,8 @@ void register_galicki2015(Registry& registry) {
       "first_order_smc",
       "textbook discontinuous SMC: s = e' + Lambda e, tau = M(qdd_d - Lambda e') + h - K sign(s)",
       first_order_smc,
-      [] { return describe_keys(first_order_smc_keys(), FirstOrderSmcParams{}); }});
+      [] { return describe_keys(first_order_smc_keys(), FirstOrderSmcParams{}); },
+      {{"Lambda"}, {"K"}}});
 }
 
 }  // namespace robosmc::app

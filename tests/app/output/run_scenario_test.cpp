@@ -311,12 +311,13 @@ TEST_F(RunCommand, ADivergingControllerDoesNotStopTheOthers) {
 
 TEST(BundledScenarios, AllLoad) {
   // every scenario shipped with robosmc parses and builds (running them is scripts/run.sh's job);
-  // scenarios/campaigns/ holds campaign files, not scenarios
+  // scenarios/campaigns/ holds campaign files and scenarios/tuning/ objective files, not scenarios
   // (tests/app/papers/reproduce_ensemble_test.cpp)
   int count = 0;
   for (const auto& e : fs::recursive_directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     if (e.path().parent_path().filename() == "campaigns") continue;  // campaign_file_test's
+    if (e.path().parent_path().filename() == "tuning") continue;     // objective files: tuner_test's
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(load_scenario(e.path().string(), registry()));
     ++count;

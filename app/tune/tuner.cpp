@@ -1,0 +1,714 @@
+#include "app/tune/tuner.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <nlopt.hpp>
+
+#include "app/campaign/run_campaign.hpp"
+#include "app/output/output_folder.hpp"
+#include "app/output/staged_folder.hpp"
+#include "app/output/table.hpp"
+#include "app/scenario/exit_status.hpp"
+#include "app/scenario/limits.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/scenario/yaml_node.hpp"
+
+namespace robosmc::app {
+namespace {
+
+// ---- the objective file ------------------------------------------------------------------------
+
+double weight(const YamlNode& w, const std::string& key, double fallback) {
+  const double v = w.number(key, fallback);
+  if (!std::isfinite(v) || v < 0.0)
+    w.fail(key, "weight " + format_number(v) + ": must be finite and >= 0");
+  return v;
+}
+
+std::uint64_t draws_of(const YamlNode& node, std::uint64_t fallback) {
+  const std::uint64_t d = node.unsigned_integer("draws", fallback);
+  if (d < 1 || d > 100'000) node.fail("draws", std::to_string(d) + ": must be in [1, 100000]");
+  return d;
+}
+
+// ---- the search space --------------------------------------------------------------------------
+
+YAML::Node controller_node(YAML::Node& tree, const std::string& name) {
+  for (YAML::Node c : tree["controllers"])
+    if (c["name"] && c["name"].as<std::string>() == name) return c;
+  throw ScenarioError("no controller named '" + name + "' in the scenario");
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// the gains `x` (in dims' order) written into the scenario tree's controller node
+void apply_gains(YAML::Node& tree, const std::string& controller,
+                 const std::vector<TuneDimension>& dims, const std::vector<double>& x) {
+  YAML::Node c = controller_node(tree, controller);
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    if (dims[i].element < 0)
+      c[dims[i].key] = x[i];
+    else
+      c[dims[i].key][static_cast<std::size_t>(dims[i].element)] = x[i];
+  }
+}
+
+std::string emit(const YAML::Node& tree) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << tree;
+  return e.c_str();
+}
+
+std::vector<TuneDimension> search_space(const Registry& registry, const TuneOptions& o,
+                                        const TuneObjective& objective, YAML::Node tree) {
+  YAML::Node node = controller_node(tree, o.controller);
+  const std::string type = node["type"] ? node["type"].as<std::string>() : "";
+  const ControllerType* ct = nullptr;
+  for (const auto& t : registry.controllers())
+    if (t.type == type) ct = &t;
+  if (!ct) throw ScenarioError("controller '" + o.controller + "': unknown type '" + type + "'");
+  if (ct->tunable.empty())
+    throw ScenarioError("controller '" + o.controller + "' (" + type +
+                        ") declares no tunable gains: robosmc tune cannot search it");
+  const std::vector<KeyDoc> docs = ct->keys ? ct->keys() : std::vector<KeyDoc>{};
+  for (const auto& r : objective.ranges)
+    if (std::none_of(ct->tunable.begin(), ct->tunable.end(),
+                     [&r](const TunableGain& g) { return g.key == r.key; }))
+      throw ScenarioError("objective: ranges." + r.key + ": " + type +
+                          " has no tunable gain of that name");
+  std::vector<TuneDimension> dims;
+  const std::string at = "controllers." + o.controller + ".";
+  for (const TunableGain& g : ct->tunable) {
+    YAML::Node value = node[g.key];
+    if (!value) {  // the type's default, when it is a number
+      for (const auto& d : docs)
+        if (d.name == g.key) {
+          try {
+            value = YAML::Load(d.value);
+          } catch (const YAML::Exception&) {
+          }
+        }
+      if (!value || !number_of(value))
+        throw ScenarioError(at + g.key + ": no number to start from in the scenario (its " +
+                            "default is not one); give one");
+    }
+    std::vector<std::pair<int, double>> starts;
+    if (value.IsSequence()) {
+      for (std::size_t k = 0; k < value.size(); ++k) {
+        const auto v = number_of(value[k]);
+        if (!v) throw ScenarioError(at + g.key + "[" + std::to_string(k) + "]: not a number");
+        starts.push_back({static_cast<int>(k), *v});
+      }
+    } else {
+      const auto v = number_of(value);
+      if (!v) throw ScenarioError(at + g.key + ": not a number");
+      starts.push_back({-1, *v});
+    }
+    const TuneObjective::Range* range = nullptr;
+    for (const auto& r : objective.ranges)
+      if (r.key == g.key) range = &r;
+    for (const auto& [element, start] : starts) {
+      TuneDimension d{g.key, element, start, 0.0, 0.0, g.log};
+      if (range) {
+        d.low = range->low;
+        d.high = range->high;
+        d.log = range->log;
+      } else if (g.relative) {
+        d.low = start * g.low;
+        d.high = start * g.high;
+      } else {
+        d.low = g.low;
+        d.high = g.high;
+      }
+      const std::string name = at + d.label();
+      if (!(d.low < d.high) || !std::isfinite(d.low) || !std::isfinite(d.high))
+        throw ScenarioError(name + ": range [" + format_number(d.low) + ", " +
+                            format_number(d.high) + "]: expected finite low < high" +
+                            (range ? "" : " (the start value times the declared factors)"));
+      if (d.log && !(d.low > 0.0))
+        throw ScenarioError(name + ": range [" + format_number(d.low) + ", " +
+                            format_number(d.high) + "] is searched on a log scale: low must be > 0");
+      if (!(start >= d.low && start <= d.high))
+        throw ScenarioError(name + ": the scenario's " + format_number(start) +
+                            " is outside the range [" + format_number(d.low) + ", " +
+                            format_number(d.high) + "]");
+      dims.push_back(d);
+    }
+  }
+  return dims;
+}
+
+// u in [0, 1] ↔ the gain
+double to_gain(const TuneDimension& d, double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return d.log ? d.low * std::pow(d.high / d.low, u) : d.low + (d.high - d.low) * u;
+}
+double to_unit(const TuneDimension& d, double x) {
+  return d.log ? std::log(x / d.low) / std::log(d.high / d.low) : (x - d.low) / (d.high - d.low);
+}
+
+// ---- the records: DIR/tune.sqlite --------------------------------------------------------------
+
+class TuneRecords {
+ public:
+  TuneRecords(const std::string& path, const std::string& fingerprint, bool resume) {
+    if (!resume) std::filesystem::remove(path);
+    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
+      throw std::runtime_error(path + ": cannot open: " + sqlite3_errmsg(db_));
+    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);"
+         "CREATE TABLE IF NOT EXISTS evaluations(evaluation INTEGER PRIMARY KEY, stage TEXT, "
+         "gains TEXT, score REAL, failed INTEGER, runs INTEGER);");
+    std::string stored;
+    query("SELECT value FROM meta WHERE key = 'fingerprint'",
+          [&stored](sqlite3_stmt* s) { stored = text(s, 0); });
+    if (stored.empty()) {
+      exec("INSERT INTO meta VALUES('fingerprint', " + quote(fingerprint) + ")");
+    } else if (stored != fingerprint) {
+      throw ScenarioError(path + ": --resume: this database is of another search (scenario, "
+                                 "controller, budget, objective or seed differ)");
+    }
+    query("SELECT gains, score, failed FROM evaluations ORDER BY evaluation",
+          [this](sqlite3_stmt* s) {
+            done_[text(s, 0)] = {sqlite3_column_double(s, 1), sqlite3_column_int(s, 2)};
+          });
+  }
+  ~TuneRecords() { sqlite3_close(db_); }
+  TuneRecords(const TuneRecords&) = delete;
+  TuneRecords& operator=(const TuneRecords&) = delete;
+
+  // an evaluation already done (by gains text): its score and failed runs
+  const std::pair<double, int>* find(const std::string& gains) const {
+    const auto it = done_.find(gains);
+    return it == done_.end() ? nullptr : &it->second;
+  }
+  void add(std::uint64_t evaluation, const std::string& stage, const std::string& gains,
+           double score, int failed, std::uint64_t runs) {
+    exec("INSERT OR REPLACE INTO evaluations VALUES(" + std::to_string(evaluation) + ", " +
+         quote(stage) + ", " + quote(gains) + ", " + number_text(score) + ", " +
+         std::to_string(failed) + ", " + std::to_string(runs) + ")");
+    done_[gains] = {score, failed};
+  }
+  std::size_t size() const { return done_.size(); }
+
+ private:
+  static std::string text(sqlite3_stmt* s, int i) {
+    const unsigned char* t = sqlite3_column_text(s, i);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+  static std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+    return q + "'";
+  }
+  void exec(const std::string& sql) {
+    char* msg = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &msg) != SQLITE_OK) {
+      const std::string m = msg ? msg : "?";
+      sqlite3_free(msg);
+      throw std::runtime_error("tune.sqlite: " + m);
+    }
+  }
+  template <typename F>
+  void query(const std::string& sql, F&& row) {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("tune.sqlite: ") + sqlite3_errmsg(db_));
+    while (sqlite3_step(s) == SQLITE_ROW) row(s);
+    sqlite3_finalize(s);
+  }
+  sqlite3* db_ = nullptr;
+  std::map<std::string, std::pair<double, int>> done_;
+};
+
+// ---- evaluating gains --------------------------------------------------------------------------
+
+// one run's metrics the objective reads; ok = the run ended `ok`
+struct RunScore {
+  bool ok = false;
+  double rms = 0.0, chattering = 0.0, energy = 0.0, saturation = 0.0;
+};
+
+double metric(const ControllerRecord& r, const std::string& name) {
+  for (const auto& m : r.metrics)
+    if (m.metric == name && m.joint == 0) return m.value;
+  return std::nan("");
+}
+
+class Evaluator {
+ public:
+  Evaluator(const Registry& registry, const Campaign& set, const TuneOptions& o,
+            std::vector<TuneDimension> dims)
+      : registry_(registry), set_(set), o_(o), dims_(std::move(dims)) {}
+
+  // every draw of the set at gains x, on jobs threads
+  std::vector<RunScore> runs(const std::vector<double>& x) const {
+    const std::uint64_t n = set_.runs();
+    std::vector<RunScore> out(n);
+    std::atomic<std::uint64_t> next{0};
+    std::mutex error_mutex;
+    std::string error;
+    auto work = [&] {
+      const RunPlanner planner(set_);
+      for (std::uint64_t i = next++; i < n; i = next++) {
+        try {
+          RunPlan plan = planner.plan(i);
+          YAML::Node tree = YAML::Load(plan.scenario);
+          apply_gains(tree, o_.controller, dims_, x);
+          plan.scenario = emit(tree);
+          const RunRecord r = run_one(set_, registry_, plan);
+          if (r.status != "ok" || r.controllers.empty()) continue;  // not ok: counted as failed
+          const ControllerRecord& c = r.controllers.front();
+          out[i] = {c.status == "ok", metric(c, "rms_norm"), metric(c, "chattering"),
+                    metric(c, "control_energy"), metric(c, "saturation")};
+        } catch (const std::exception& e) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          error = e.what();
+        }
+      }
+    };
+    const int threads = static_cast<int>(std::min<std::uint64_t>(
+        static_cast<std::uint64_t>(std::max(1, o_.jobs)), n));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    if (!error.empty()) throw std::runtime_error(error);
+    return out;
+  }
+
+ private:
+  const Registry& registry_;
+  const Campaign& set_;
+  const TuneOptions& o_;
+  std::vector<TuneDimension> dims_;
+};
+
+// the means of the starting gains' ok runs: what each term is divided by
+struct Reference {
+  double rms = 1.0, chattering = 1.0, energy = 1.0;
+};
+
+TuneMetrics means_of(const std::vector<RunScore>& runs) {
+  TuneMetrics m;
+  m.runs = static_cast<int>(runs.size());
+  int ok = 0;
+  for (const auto& s : runs) {
+    const bool failed = !s.ok || !std::isfinite(s.rms);
+    m.rms_per_draw.push_back(failed ? std::nan("") : s.rms);
+    if (failed) {
+      ++m.failed;
+      continue;
+    }
+    m.rms += s.rms;
+    m.chattering += s.chattering;
+    m.energy += s.energy;
+    m.saturation += s.saturation;
+    ++ok;
+  }
+  const double n = ok > 0 ? ok : std::nan("");
+  m.rms /= n;
+  m.chattering /= n;
+  m.energy /= n;
+  m.saturation /= n;
+  return m;
+}
+
+// the objective's scales, the start's means where it gives none
+Reference reference_of(const std::vector<RunScore>& runs, const TuneObjective& o) {
+  const TuneMetrics m = means_of(runs);
+  if (m.failed == m.runs)
+    throw ScenarioError("the starting gains fail in every training draw: give a start that runs");
+  return {std::isnan(o.scale_rms) ? m.rms : o.scale_rms,
+          std::isnan(o.scale_chattering) ? m.chattering : o.scale_chattering,
+          std::isnan(o.scale_energy) ? m.energy : o.scale_energy};
+}
+
+nlohmann::json metrics_json(const TuneMetrics& m) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json per_draw = nlohmann::json::array();
+  for (double v : m.rms_per_draw) per_draw.push_back(num(v));
+  return {{"rms_norm", num(m.rms)},     {"chattering", num(m.chattering)},
+          {"control_energy", num(m.energy)}, {"saturation", num(m.saturation)},
+          {"failed", m.failed},           {"runs", m.runs},
+          {"rms_norm_per_draw", per_draw}};
+}
+
+// a term divided by its reference; a zero reference (no chattering at the start, say) leaves the
+// term as it is
+double relative(double value, double ref) { return ref > 0.0 ? value / ref : value; }
+
+double score_of(const std::vector<RunScore>& runs, const Reference& ref, const TuneObjective& w,
+                int& failed) {
+  double sum = 0.0;
+  failed = 0;
+  for (const auto& s : runs) {
+    const bool finite = std::isfinite(s.rms) && std::isfinite(s.chattering) &&
+                        std::isfinite(s.energy) && std::isfinite(s.saturation);
+    if (!s.ok || !finite) {
+      sum += w.w_failure;
+      ++failed;
+      continue;
+    }
+    sum += w.w_rms * relative(s.rms, ref.rms) + w.w_chattering * relative(s.chattering,
+                                                                          ref.chattering) +
+           w.w_energy * relative(s.energy, ref.energy) + w.w_saturation * s.saturation;
+  }
+  return runs.empty() ? std::nan("") : sum / static_cast<double>(runs.size());
+}
+
+// the campaign of a set of draws: the scenario, the controller alone, the objective's vary
+Campaign draw_set(const Registry& registry, const TuneOptions& o, const TuneObjective& objective,
+                  std::uint64_t draws, std::uint64_t seed) {
+  YAML::Node c;
+  c["name"] = "tune_draws";
+  c["scenario"] = std::filesystem::absolute(o.scenario).string();
+  c["controllers"].push_back(o.controller);
+  c["seed"] = seed;
+  c["draws"] = draws;
+  if (objective.error_bound > 0.0) c["error_bound"] = objective.error_bound;
+  if (objective.vary && objective.vary.IsSequence() && objective.vary.size() > 0)
+    c["vary"] = objective.vary;
+  return load_campaign_text(emit(c), o.objective.empty() ? o.scenario : o.objective, registry);
+}
+
+std::string gains_text(const std::vector<double>& x) {
+  std::string t = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) t += (i ? ", " : "") + number_text(x[i]);
+  return t + "]";
+}
+
+// NLopt's callback data
+struct Search {
+  const std::vector<TuneDimension>* dims;
+  std::function<double(const std::vector<double>&)> evaluate;  // gains → score
+  std::uint64_t left = 0;                                      // evaluations still allowed
+};
+
+double nlopt_objective(const std::vector<double>& u, std::vector<double>&, void* data) {
+  auto* s = static_cast<Search*>(data);
+  if (s->left == 0) throw nlopt::forced_stop();
+  --s->left;
+  std::vector<double> x(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) x[i] = to_gain((*s->dims)[i], u[i]);
+  return s->evaluate(x);
+}
+
+}  // namespace
+
+std::string TuneDimension::label() const {
+  return element < 0 ? key : key + "[" + std::to_string(element) + "]";
+}
+
+TuneObjective load_tune_objective(const std::string& path) {
+  TuneObjective obj;
+  const std::string text = read_input_file(path, "objective file");
+  YAML::Node tree;
+  try {
+    tree = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
+  }
+  if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of objective keys at the top");
+  const YamlNode root(tree, "", path);
+  obj.error_bound = root.number("error_bound", 0.0);
+  if (!std::isfinite(obj.error_bound) || obj.error_bound < 0.0)
+    root.fail("error_bound", format_number(obj.error_bound) + " rad: must be finite and >= 0");
+  if (root.has("scales")) {
+    const YamlNode sc = root.child("scales");
+    auto scale = [&sc](const char* key) {
+      const double v = sc.number(key, std::numeric_limits<double>::quiet_NaN());
+      if (sc.has(key) && !(std::isfinite(v) && v > 0.0))
+        sc.fail(key, "scale " + format_number(v) + ": must be finite and > 0");
+      return v;
+    };
+    obj.scale_rms = scale("rms");
+    obj.scale_chattering = scale("chattering");
+    obj.scale_energy = scale("energy");
+    sc.reject_unknown_keys();
+  }
+  if (root.has("weights")) {
+    const YamlNode w = root.child("weights");
+    obj.w_rms = weight(w, "rms", obj.w_rms);
+    obj.w_chattering = weight(w, "chattering", obj.w_chattering);
+    obj.w_energy = weight(w, "energy", obj.w_energy);
+    obj.w_saturation = weight(w, "saturation", obj.w_saturation);
+    obj.w_failure = weight(w, "failure", obj.w_failure);
+    w.reject_unknown_keys();
+    if (obj.w_rms + obj.w_chattering + obj.w_energy + obj.w_saturation == 0.0)
+      w.fail("rms", "every weight of a run's metrics is 0: nothing to minimise");
+  }
+  for (const char* set : {"training", "held_out"}) {
+    if (!root.has(set)) continue;
+    const YamlNode s = root.child(set);
+    const bool training = std::string(set) == "training";
+    (training ? obj.training_draws : obj.held_out_draws) =
+        draws_of(s, training ? obj.training_draws : obj.held_out_draws);
+    (training ? obj.training_seed : obj.held_out_seed) =
+        s.unsigned_integer("seed", training ? obj.training_seed : obj.held_out_seed);
+    s.reject_unknown_keys();
+  }
+  if (obj.training_seed == obj.held_out_seed)
+    root.fail("held_out", "seed " + std::to_string(obj.held_out_seed) +
+                              " is the training seed: held-out draws must differ");
+  if (root.has("vary")) {
+    obj.vary = root.raw()["vary"];
+    if (!obj.vary.IsSequence()) root.fail("vary", "expected a list of campaign dimensions");
+  }
+  root.accept("vary");
+  if (root.has("ranges")) {
+    const YamlNode r = root.child("ranges");
+    for (const auto& kv : r.raw()) {
+      const std::string key = kv.first.as<std::string>();
+      const YamlNode one = r.child(key);
+      TuneObjective::Range range{key, one.number("low"), one.number("high"),
+                                 one.boolean("log", true)};
+      one.reject_unknown_keys();
+      if (!(range.low < range.high) || !std::isfinite(range.low) || !std::isfinite(range.high))
+        one.fail("low", "[" + format_number(range.low) + ", " + format_number(range.high) +
+                            "]: expected finite low < high");
+      if (range.log && !(range.low > 0.0))
+        one.fail("low", format_number(range.low) + ": a log-scale range needs low > 0");
+      obj.ranges.push_back(range);
+    }
+  }
+  root.accept("ranges");
+  root.reject_unknown_keys();
+  return obj;
+}
+
+TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& err) {
+  if (o.budget < 1 || o.budget > kMaxTuneBudget)
+    throw ScenarioError("--budget " + std::to_string(o.budget) + ": must be in [1, " +
+                        std::to_string(kMaxTuneBudget) + "] closed-loop runs");
+  if (o.jobs < 1) throw ScenarioError("--jobs " + std::to_string(o.jobs) + ": expected at least 1");
+  const TuneObjective objective =
+      o.objective.empty() ? TuneObjective{} : load_tune_objective(o.objective);
+  const std::string scenario_text = read_input_file(o.scenario, "scenario file");
+  // the scenario must load as it is, with that controller
+  (void)load_scenario_text(scenario_text, o.scenario, registry, {{}, {o.controller}});
+  const YAML::Node base = YAML::Load(scenario_text);
+  TuneResult result;
+  result.dimensions = search_space(registry, o, objective, YAML::Clone(base));
+  const auto& dims = result.dimensions;
+  const std::uint64_t evaluations = o.budget / objective.training_draws;
+  if (evaluations < 2)
+    throw ScenarioError("--budget " + std::to_string(o.budget) + ": " +
+                        std::to_string(objective.training_draws) +
+                        " training draws per evaluation leave " + std::to_string(evaluations) +
+                        " evaluations; at least 2 (the start and one other)");
+  // every range's ends must be gains the controller accepts, the others at their start
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    for (double end : {dims[i].low, dims[i].high}) {
+      std::vector<double> x;
+      for (const auto& d : dims) x.push_back(d.start);
+      x[i] = end;
+      YAML::Node tree = YAML::Clone(base);
+      apply_gains(tree, o.controller, dims, x);
+      try {
+        (void)load_scenario_text(emit(tree), o.scenario, registry, {{}, {o.controller}});
+      } catch (const ScenarioError& e) {
+        throw ScenarioError("controllers." + o.controller + "." + dims[i].label() + ": range [" +
+                            format_number(dims[i].low) + ", " + format_number(dims[i].high) +
+                            "]: at " + format_number(end) + " the controller is rejected: " +
+                            e.what());
+      }
+    }
+  }
+  const Campaign training =
+      draw_set(registry, o, objective, objective.training_draws, objective.training_seed);
+  const Campaign held_out =
+      draw_set(registry, o, objective, objective.held_out_draws, objective.held_out_seed);
+
+  check_output_target(o.out_dir);
+  std::filesystem::create_directories(o.out_dir);
+  write_file_atomic(o.out_dir + "/" + kOutputMarker, "robosmc tune\n");
+  nlohmann::json fingerprint = {{"scenario", sha256_hex(scenario_text)},
+                                {"controller", o.controller},
+                                {"budget", o.budget},
+                                {"seed", o.seed},
+                                {"objective", o.objective.empty()
+                                                  ? std::string("defaults")
+                                                  : sha256_hex(read_input_file(o.objective,
+                                                                               "objective file"))}};
+  TuneRecords records(o.out_dir + "/tune.sqlite", fingerprint.dump(), o.resume);
+
+  const Evaluator train(registry, training, o, dims);
+  std::vector<double> start;
+  for (const auto& d : dims) start.push_back(d.start);
+  // the start's runs set the reference; its evaluation is recorded from them
+  const std::vector<RunScore> start_runs = train.runs(start);
+  const Reference ref = reference_of(start_runs, objective);
+  if (!records.find(gains_text(start))) {
+    int failed = 0;
+    const double score = score_of(start_runs, ref, objective, failed);
+    records.add(0, "start", gains_text(start), score, failed, training.runs());
+  }
+  std::uint64_t done = 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x = start;
+  std::string stage = "start";
+  auto evaluate = [&](const std::vector<double>& x) {
+    const std::string key = gains_text(x);
+    double score;
+    int failed;
+    if (const auto* cached = records.find(key)) {
+      score = cached->first;
+      failed = cached->second;
+    } else {
+      score = score_of(train.runs(x), ref, objective, failed);
+      records.add(done, stage, key, score, failed, training.runs());
+    }
+    ++done;
+    if (score < best) {
+      best = score;
+      best_x = x;
+    }
+    result.best_so_far.push_back(best);
+    if (!o.quiet)
+      err << "tune: evaluation " << done << "/" << evaluations << " (" << stage << ") score "
+          << format_general(score, 4) << (failed ? " (" + std::to_string(failed) + " failed)" : "")
+          << ", best " << format_general(best, 4) << '\n'
+          << std::flush;
+    return std::isfinite(score) ? score : objective.w_failure;
+  };
+  result.start = start;
+  result.start_training = evaluate(start);
+
+  // the global stage, then the local one from its best point
+  const auto n = static_cast<unsigned>(dims.size());
+  std::vector<double> lo(n, 0.0), hi(n, 1.0), u(n);
+  nlopt::srand(o.seed);
+  Search search{&dims, evaluate, 0};
+  const std::uint64_t rest = evaluations - 1;
+  const std::uint64_t global = rest * 6 / 10;
+  auto run_stage = [&](nlopt::algorithm algorithm, std::uint64_t budget, const char* name) {
+    if (budget == 0) return;
+    stage = name;
+    nlopt::opt opt(algorithm, n);
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    opt.set_min_objective(nlopt_objective, &search);
+    opt.set_maxeval(static_cast<int>(budget));
+    search.left = budget;
+    for (unsigned i = 0; i < n; ++i) u[i] = std::clamp(to_unit(dims[i], best_x[i]), 0.0, 1.0);
+    double f = 0.0;
+    try {
+      opt.optimize(u, f);
+    } catch (const nlopt::forced_stop&) {
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("NLopt (") + name + "): " + e.what());
+    }
+  };
+  run_stage(nlopt::GN_CRS2_LM, global, "global: CRS2-LM");
+  run_stage(nlopt::LN_BOBYQA, rest - global, "local: BOBYQA");
+  // BOBYQA can stop early (converged): the budget it leaves is unused, and said so
+  result.evaluations = done;
+  result.runs = done * training.runs();
+  result.tuned = best_x;
+  result.tuned_training = best;
+
+  const Evaluator judge(registry, held_out, o, dims);
+  int failed_start = 0, failed_tuned = 0;
+  const std::vector<RunScore> held_start = judge.runs(start), held_tuned = judge.runs(best_x);
+  result.start_held_out = score_of(held_start, ref, objective, failed_start);
+  result.tuned_held_out = score_of(held_tuned, ref, objective, failed_tuned);
+  result.start_held_out_metrics = means_of(held_start);
+  result.tuned_held_out_metrics = means_of(held_tuned);
+
+  nlohmann::json dims_json = nlohmann::json::array();
+  for (std::size_t i = 0; i < dims.size(); ++i)
+    dims_json.push_back({{"gain", dims[i].label()},
+                         {"low", dims[i].low},
+                         {"high", dims[i].high},
+                         {"log", dims[i].log},
+                         {"start", start[i]},
+                         {"tuned", best_x[i]}});
+  result.json = {
+      {"scenario", o.scenario},
+      {"controller", o.controller},
+      {"budget", {{"runs", o.budget}, {"used_runs", result.runs}, {"evaluations", done},
+                  {"evaluations_allowed", evaluations}}},
+      {"algorithm", "NLopt CRS2-LM on 60 % of the evaluations, then BOBYQA from its best"},
+      {"seed", o.seed},
+      {"objective",
+       {{"file", o.objective.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.objective)},
+        {"weights", {{"rms", objective.w_rms}, {"chattering", objective.w_chattering},
+                     {"energy", objective.w_energy}, {"saturation", objective.w_saturation},
+                     {"failure", objective.w_failure}}},
+        {"scales", {{"rms_norm", ref.rms}, {"chattering", ref.chattering},
+                    {"control_energy", ref.energy}}},
+        {"scales_from", std::isnan(objective.scale_rms) ? "the start's training means"
+                                                        : "the objective file"},
+        {"error_bound", objective.error_bound},
+        {"training", {{"draws", objective.training_draws}, {"seed", objective.training_seed}}},
+        {"held_out", {{"draws", objective.held_out_draws}, {"seed", objective.held_out_seed}}}}},
+      {"gains", dims_json},
+      {"start", {{"training", result.start_training}, {"held_out", result.start_held_out},
+                 {"held_out_metrics", metrics_json(result.start_held_out_metrics)}}},
+      {"tuned", {{"training", result.tuned_training}, {"held_out", result.tuned_held_out},
+                 {"held_out_metrics", metrics_json(result.tuned_held_out_metrics)}}},
+      {"convergence", result.best_so_far}};
+  return result;
+}
+
+int run_tune(const Registry& registry, const TuneOptions& o, std::ostream& out,
+             std::ostream& err) {
+  TuneResult r;
+  try {
+    if (o.out_dir.empty()) throw ScenarioError("--out: expected a folder");
+    r = tune(registry, o, err);
+  } catch (const ScenarioError& e) {
+    err << "robosmc tune: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "robosmc tune: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  write_file_atomic(o.out_dir + "/tune.json", r.json.dump(2) + "\n");
+  out << "tuned " << o.controller << " of " << o.scenario << ": " << r.evaluations
+      << " evaluations, " << r.runs << " closed-loop runs (budget " << o.budget << ")\n";
+  const Table t({{"gain", 14}, {"start", 14}, {"tuned", 14}, {"range", 0}}, "  ");
+  t.header(out);
+  for (std::size_t i = 0; i < r.dimensions.size(); ++i) {
+    const auto& d = r.dimensions[i];
+    t.row(out, {d.label(), format_general(r.start[i], 6), format_general(r.tuned[i], 6),
+                "[" + format_general(d.low, 4) + ", " + format_general(d.high, 4) + "]" +
+                    (d.log ? " log" : "")});
+  }
+  out << "  score: training " << format_general(r.start_training, 4) << " -> "
+      << format_general(r.tuned_training, 4) << ", held-out "
+      << format_general(r.start_held_out, 4) << " -> " << format_general(r.tuned_held_out, 4)
+      << '\n';
+  const TuneMetrics& a = r.start_held_out_metrics;
+  const TuneMetrics& b = r.tuned_held_out_metrics;
+  out << "  held-out means (" << b.runs << " draws): ||e||_RMS " << format_general(a.rms, 4)
+      << " -> " << format_general(b.rms, 4) << " rad, chattering "
+      << format_general(a.chattering, 4) << " -> " << format_general(b.chattering, 4)
+      << " N m/s, failed " << a.failed << " -> " << b.failed << '\n'
+      << "  in " << o.out_dir << "/tune.json (every evaluation in tune.sqlite)\n";
+  return kExitOk;
+}
+
+}  // namespace robosmc::app
