@@ -8,6 +8,7 @@ option(ROBOSMC_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSani
 option(ROBOSMC_TSAN "Build with ThreadSanitizer" OFF)
 option(ROBOSMC_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" ON)
 option(ROBOSMC_MPI "Build robosmc campaign's MPI backend (mpirun -np K robosmc campaign ...)" OFF)
+option(ROBOSMC_PYTHON "Build the robosmc Python package (pybind11; python/, docs/python.md)" OFF)
 option(ROBOSMC_FUZZ "Build the libFuzzer targets (fuzz/; Clang; implies ROBOSMC_SANITIZERS)" OFF)
 # Unity build: the library's and the app's files compiled 8 to a batch (CMake's UNITY_BUILD),
 # each header parsed once per batch: a build from scratch takes 70 % of the time. A file's helpers
@@ -103,6 +104,20 @@ endforeach()
 # --- the command-line tool ---------------------------------------------------------------------
 if(ROBOSMC_BUILD_APP)
   add_subdirectory(app)
+endif()
+
+# --- the Python package -------------------------------------------------------------------------
+if(ROBOSMC_PYTHON)
+  if(NOT ROBOSMC_BUILD_APP)
+    message(FATAL_ERROR "ROBOSMC_PYTHON binds the app's scenario and campaign code: ROBOSMC_BUILD_APP must be ON")
+  endif()
+  if(ROBOSMC_SANITIZERS OR ROBOSMC_TSAN)
+    message(FATAL_ERROR "ROBOSMC_PYTHON: an instrumented module cannot load into an uninstrumented interpreter")
+  endif()
+  if(ROBOSMC_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(python)
 endif()
 
 # --- tests and benchmarks ----------------------------------------------------------------------
