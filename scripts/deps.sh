@@ -20,6 +20,11 @@ ROBOSMC_PACKAGES=(
   gnuplot-nox          # figures (robosmc plot, robosmc report)
   chromium             # the report's browser test (headless)
   valgrind             # robosmc bench --instructions (callgrind and its client-request header)
+  pybind11-dev         # the Python package's bindings (ROBOSMC_PYTHON, python/)
+  python3-dev          # Python.h and the interpreter's CMake config, for the extension module
+  python3-numpy        # the package's arrays (time series, matrices, inputs)
+  python3-pytest       # the Python test suite (tests/python/, ctest -L python)
+  python3-matplotlib   # examples/python/galicki_plot.py (Agg backend, a PNG)
 )
 
 robosmc_missing_packages() {

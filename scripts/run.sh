@@ -16,7 +16,8 @@ stage_done() {  # stage_done NAME: records how long the stage since the last one
 }
 
 build=build/release
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=OFF >/dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=OFF -DROBOSMC_PYTHON=ON \
+  >/dev/null  # the Python package too: PYTHONPATH=build/release/python (docs/python.md)
 cmake --build "$build" -j"$(nproc)"
 stage_done build
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs missing packages, then three passes, each in its own build folder (Ninja):
-#   1. build/test: GCC Release, every test and benchmark (so they keep compiling), the whole ctest;
+#   1. build/test: GCC Release, every test and benchmark (so they keep compiling) and the Python
+#      package (ROBOSMC_PYTHON), the whole ctest (its pytest suite: label python);
 #   2. build/asan: Clang, AddressSanitizer + UndefinedBehaviorSanitizer + libFuzzer's coverage
 #      (ROBOSMC_FUZZ): the core tests (the library's and the app's on the scenario, registry,
 #      output and campaign rooms; any report fails the test), then each fuzz target of fuzz/ for
@@ -41,7 +42,7 @@ release_pass() {
   local build=build/test
   fresh_unless "$build" '(/usr/bin/)?(c\+\+|g\+\+)'
   cmake -G Ninja -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DROBOSMC_BUILD_TESTS=ON \
-    -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON
+    -DROBOSMC_BUILD_BENCHMARKS=ON -DROBOSMC_MPI=ON -DROBOSMC_PYTHON=ON
   cmake --build "$build" -j"$jobs"
   ctest --test-dir "$build" --output-on-failure -j"$jobs"
 }

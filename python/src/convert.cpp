@@ -123,7 +123,7 @@ YAML::Node to_yaml(py::handle obj, const std::string& where) {
   py::module_ np = py::module_::import("numpy");
   if (py::isinstance(obj, np.attr("bool_"))) return YAML::Node(obj.cast<bool>() ? "true" : "false");
   if (py::isinstance(obj, np.attr("integer"))) return YAML::Node(std::string(py::str(obj)));
-  if (py::isinstance(obj, np.attr("floating"))) return to_yaml(py::float_(obj), where);
+  if (py::isinstance(obj, np.attr("floating"))) return to_yaml(py::float_(py::reinterpret_borrow<py::object>(obj)), where);
   if (py::hasattr(obj, "__fspath__")) return YAML::Node(to_path(obj));
   throw py::type_error(where + ": cannot be written as YAML (a " +
                        std::string(py::str(py::type::of(obj).attr("__name__"))) +

@@ -6,6 +6,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>  // std::vector and std::string arguments and results, in every file
 #include <yaml-cpp/yaml.h>
 
 #include <stdexcept>

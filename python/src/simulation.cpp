@@ -56,7 +56,10 @@ py::array log_view(py::object self, Eigen::Index first, Eigen::Index count, Eige
   const auto d = static_cast<py::ssize_t>(sizeof(double));
   py::array a;
   if (base == nullptr) {  // no samples: an empty array (numpy would allocate for a null pointer)
-    a = flat ? py::array_t<double>(0) : py::array_t<double>({py::ssize_t{0}, py::ssize_t(count)});
+    if (flat)
+      a = py::array_t<double>(py::ssize_t{0});
+    else
+      a = py::array_t<double>(std::vector<py::ssize_t>{0, py::ssize_t(count)});
   } else if (flat) {
     a = py::array(py::dtype::of<double>(), {N}, {d}, base, self);
   } else {
@@ -100,8 +103,9 @@ std::unique_ptr<PyScenario> load(py::object source, const std::vector<std::strin
   if (py::isinstance<py::dict>(source)) {
     YAML::Emitter out;
     out << to_yaml(source, "scenario");
-    const std::string dir = base_dir.is_none() ? "." : to_path(base_dir);
-    const std::string file = dir + "/<scenario dict>";
+    // the name in messages, and (its folder) what relative model files are read against
+    const std::string file =
+        base_dir.is_none() ? "<scenario dict>" : to_path(base_dir) + "/<scenario dict>";
     try {
       s->sc = app::load_scenario_text(out.c_str(), file, app::registry(), options);
     } catch (const app::ScenarioError& e) {
@@ -262,7 +266,7 @@ void bind_simulation(py::module_& m) {
             out[py::str(r.controller)] =
                 py::cast(make_result(r.controller, s, std::move(r.result)));
           }
-          return std::move(out);
+          return out;
         }
         if (!controller->configured())
           throw py::value_error("controller: not configured");
@@ -277,7 +281,7 @@ void bind_simulation(py::module_& m) {
         raise_pending(*controller);
         return py::cast(make_result(std::string(controller->type()), s, std::move(r)));
       },
-      py::arg("scenario"), py::arg("controller") = nullptr,
+      py::arg("scenario"), py::arg("controller") = py::none(),
       "run(scenario, controller=None) -> dict[str, Result] | Result\n\nWithout a controller: "
       "every controller of the scenario, in order, as `robosmc run` runs them (the same bits), "
       "as {name: Result}. With one (a built controller or a Python robosmc.Controller "
