@@ -49,6 +49,7 @@ from ._core import (  # noqa: E402
     make_controller,
     plant_types,
     run,
+    time_update,
     trajectory_types,
 )
 
@@ -99,5 +100,5 @@ __all__ = [
     "Scenario", "ScenarioError", "SlidingPerturbationObserver", "SoeOperator", "Status",
     "Trajectory", "ValidationError", "bundled_path", "campaign", "compute_metrics",
     "controller_types", "gl_weights", "key_table", "load_scenario", "make_controller",
-    "plant_types", "run", "trajectory_types", "class_name", "CONTROLLER_CLASSES",
+    "plant_types", "run", "time_update", "trajectory_types", "class_name", "CONTROLLER_CLASSES",
 ] + [c.__name__ for c in CONTROLLER_CLASSES.values()]

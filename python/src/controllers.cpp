@@ -2,6 +2,7 @@
 // robosmc.Reference, make_controller (the registry's factories: the CLI's validation and
 // messages) and the key tables of `robosmc list TYPE`.
 
+#include <chrono>
 #include <limits>
 #include <sstream>
 
@@ -258,10 +259,20 @@ void bind_controllers(py::module_& m) {
             JointState y(n);
             y.q = to_vector(q, "q", n);
             y.qdot = to_vector(qdot, "qdot", n);
-            const Reference r = to_reference(ref, n);
+            // a robosmc.Reference is used in place (checked), anything else converted
+            Reference converted;
+            const Reference* r = &converted;
+            if (py::isinstance<Reference>(ref)) {
+              r = &ref.cast<const Reference&>();
+              if (r->q.size() != n || r->qdot.size() != n || r->qddot.size() != n ||
+                  r->qdddot.size() != n)
+                converted = to_reference(ref, n);  // throws naming the part of the wrong size
+            } else {
+              converted = to_reference(ref, n);
+            }
             py::array_t<double> tau(n);
             Eigen::Map<Vector> out(tau.mutable_data(), n);
-            const Status st = c.update({t, y, r}, out);
+            const Status st = c.update({t, y, *r}, out);
             raise_pending(c);
             return py::make_tuple(tau, st);
           },
@@ -316,6 +327,37 @@ void bind_controllers(py::module_& m) {
       "and messages (robosmc.ScenarioError, a ValueError, naming the key, index and rule). "
       "`model` is the nominal model: a robosmc.Model (copied) or a plant dict; `sample_time` "
       "[s] the controller's period; `base_dir` anchors relative model files.");
+
+  m.def(
+      "time_update",
+      [](Controller& c, double t, py::object q, py::object qdot, py::object ref, long calls) {
+        if (!c.configured()) throw py::value_error("time_update: the controller is not configured");
+        if (calls < 1) throw py::value_error("calls = " + std::to_string(calls) + " must be >= 1");
+        const Eigen::Index n = c.dof();
+        JointState y(n);
+        y.q = to_vector(q, "q", n);
+        y.qdot = to_vector(qdot, "qdot", n);
+        const Reference r = to_reference(ref, n);
+        Vector tau(n);
+        Status worst_status = Status::ok;
+        std::chrono::steady_clock::duration elapsed{};
+        {
+          py::gil_scoped_release release;  // a Python controller takes it back in compute()
+          const auto start = std::chrono::steady_clock::now();
+          for (long k = 0; k < calls; ++k)
+            worst_status = worst(worst_status, c.update({t, y, r}, tau));
+          elapsed = std::chrono::steady_clock::now() - start;
+        }
+        raise_pending(c);
+        const double ns = static_cast<double>(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count());
+        return py::make_tuple(ns / static_cast<double>(calls), worst_status);
+      },
+      py::arg("controller"), py::arg("t"), py::arg("q"), py::arg("qdot"), py::arg("ref"),
+      py::arg("calls") = 100000,
+      "time_update(controller, t, q, qdot, ref, calls=100000) -> (ns per call, worst status): "
+      "`calls` updates with the same inputs, timed in C++ (steady_clock) around the loop: the "
+      "cost of the C++ call itself, without Python (examples/python/update_overhead.py)");
 
   m.def(
       "controller_types",

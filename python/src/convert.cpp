@@ -16,6 +16,8 @@ std::string shape_text(const py::array& a) {
 
 // `obj` as a float64 array, or a ValueError naming the dtype
 py::array_t<double> as_float64(py::handle obj, const char* name) {
+  // a float64 ndarray as it is (the common case: no call into numpy)
+  if (py::isinstance<py::array_t<double>>(obj)) return py::reinterpret_borrow<py::array_t<double>>(obj);
   py::module_ np = py::module_::import("numpy");
   py::array a;
   try {

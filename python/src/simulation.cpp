@@ -327,6 +327,8 @@ void bind_simulation(py::module_& m) {
         }
         std::string message = err.str();
         while (!message.empty() && message.back() == '\n') message.pop_back();
+        // the CLI's message without its "robosmc: " (as the loader's, which has none)
+        if (message.rfind("robosmc: ", 0) == 0) message.erase(0, 9);
         if (status == 2) throw app::ScenarioError(message);
         if (status != 0) throw std::runtime_error(message.empty() ? "campaign failed" : message);
         return o.out_dir + "/summary.json";

@@ -379,3 +379,47 @@ def test_run_releases_the_gil():
         done.wait(0.001)
     th.join()
     assert ticks > 20  # the main thread ran while the C++ loop did
+
+
+# ---- campaigns and the install ------------------------------------------------------------
+
+def test_campaign_writes_the_clis_statistics(cli, tmp_path):
+    file = tmp_path / "c.yaml"
+    file.write_text(f"""name: py_campaign
+scenario: {BASICS / 'planar2_pd_vs_computed_torque.yaml'}
+seed: 1
+draws: 3
+vary:
+  - key: controllers.pd.kp
+    set: {{uniform: [300.0, 500.0]}}
+""")
+    subprocess.run([cli, "campaign", str(file), "--out", str(tmp_path / "cli"), "--quiet"],
+                   check=True)
+    path = robosmc.campaign(file, tmp_path / "py", jobs=2)
+    import json
+    ours = json.loads(open(path).read())
+    theirs = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    assert ours == theirs  # statistics, comparisons, per dimension: every number
+    with pytest.raises(robosmc.ScenarioError, match=r"campaign.sqlite: exists already"):
+        robosmc.campaign(file, tmp_path / "py")
+
+
+def test_cmake_install_puts_an_importable_package_under_the_prefix(tmp_path):
+    import os
+    import sys
+    build = os.environ.get("ROBOSMC_BUILD_DIR")
+    if not build:
+        pytest.skip("ROBOSMC_BUILD_DIR not set (ctest sets it)")
+    prefix = tmp_path / "prefix"
+    subprocess.run(["cmake", "--install", build, "--prefix", str(prefix), "--component",
+                    "Unspecified"], check=True, stdout=subprocess.DEVNULL)
+    site = list(prefix.glob("lib/python3*/*-packages"))
+    assert len(site) == 1 and (site[0] / "robosmc" / "__init__.py").is_file()
+    code = ("import robosmc, sys; sc = robosmc.Scenario(robosmc.bundled_path("
+            "'scenarios/basics/planar2_super_twisting.yaml')); r = robosmc.run(sc);"
+            "print(robosmc.__file__); print(sorted(r))")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["PYTHONPATH"] = str(site[0])
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                         text=True, env=env, cwd=tmp_path).stdout
+    assert out.splitlines()[0].startswith(str(site[0]))

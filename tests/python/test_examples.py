@@ -53,3 +53,11 @@ def test_galicki_plot(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     assert re.search(rf"^tsm_implicit_exact: rms\|e\| = {NUMBER} rad", out, re.M)
     assert re.search(rf"^first_order_smc: rms\|e\| = {NUMBER} rad", out, re.M)
+
+
+def test_update_overhead_quick():
+    out = run_example("update_overhead.py", "--quick")
+    for label in (r"\(c\) C\+\+ update\(\) in a C\+\+ loop:", r"\(b\) C\+\+ update\(\) called from Python:",
+                  r"\(a\) Python update\(\) called from the C\+\+ loop:",
+                  r"simulator, C\+\+ pd:", r"simulator, Python pd:"):
+        assert re.search(rf"{label} +[0-9.]+ ns per", out), label
