@@ -141,6 +141,10 @@ Status PyController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noe
     if (py::isinstance<py::tuple>(r) && py::len(r) == 2) {
       py::tuple pair = r;
       t = pair[0];
+      if (!py::isinstance<Status>(pair[1]))
+        throw py::type_error("compute(): the second value of (tau, status) must be a "
+                             "robosmc.Status, got " +
+                             std::string(py::str(py::type::of(pair[1]).attr("__name__"))));
       status = pair[1].cast<Status>();
     }
     tau = to_vector(t, "compute()'s tau", dof());

@@ -26,7 +26,7 @@ py::array_t<double> as_float64(py::handle obj, const char* name) {
     throw py::value_error(std::string(name) + ": not an array of numbers (" + e.what() + ")");
   }
   const char kind = a.dtype().kind();
-  // f: float, i/u: integers, b: bool; complex, object, str and the rest are refused
+  // f: float, i/u: integers; bool, complex, object, str and the rest are refused
   if (kind != 'f' && kind != 'i' && kind != 'u')
     throw py::value_error(std::string(name) + ": expected an array of float64, got dtype " +
                           std::string(py::str(a.dtype())));

@@ -77,7 +77,7 @@ void bind_estimators(py::module_& m) {
       "scenario's plant: key (robosmc list TYPE gives the keys); Model.load(path) reads an MJCF "
       "or URDF file through MuJoCo. Arguments are arrays of shape (dof,) [rad, rad/s, N m].")
       .def(py::init([](py::dict plant, py::object base_dir) {
-             const app::YamlNode node(to_yaml(plant, "plant"), "plant", "plant");
+             const app::YamlNode node(to_yaml(plant, "plant"), "", "<plant dict>");
              const std::string dir = base_dir.is_none() ? "" : to_path(base_dir);
              auto model = app::registry().plant_type(node).model(node, dir);
              node.reject_unknown_keys();
@@ -420,7 +420,7 @@ void bind_estimators(py::module_& m) {
       .def(py::init([](py::dict node, py::object q0) {
              const Vector start = to_vector(q0, "q0");
              if (start.size() < 1) throw py::value_error("q0: expected at least one joint");
-             const app::YamlNode n(to_yaml(node, "trajectory"), "trajectory", "trajectory");
+             const app::YamlNode n(to_yaml(node, "trajectory"), "", "<trajectory dict>");
              auto t = app::make_trajectory(n, start);
              n.reject_unknown_keys();
              return t;
