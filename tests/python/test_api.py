@@ -423,3 +423,14 @@ def test_cmake_install_puts_an_importable_package_under_the_prefix(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
                          text=True, env=env, cwd=tmp_path).stdout
     assert out.splitlines()[0].startswith(str(site[0]))
+
+
+def test_the_type_stubs_name_every_controller_class():
+    import ast
+    stub = SOURCE_DIR / "python" / "robosmc" / "__init__.pyi"
+    classes = {n.name for n in ast.parse(stub.read_text()).body if isinstance(n, ast.ClassDef)}
+    assert classes == {c.__name__ for c in robosmc.CONTROLLER_CLASSES.values()}
+    core = ast.parse((SOURCE_DIR / "python" / "robosmc" / "_core.pyi").read_text())
+    names = {n.name for n in core.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    public = {n for n in dir(robosmc._core) if not n.startswith("_")}
+    assert public <= names | {"ArrayLike"}, public - names
