@@ -7,7 +7,7 @@
                      and its update() alone from the C++ loop (robosmc.time_update)
 
 on the two-link planar arm with a PD law (kp = [400, 200], kd = [40, 20]), the C++ one being
-`type: pd`. Each figure is the median of `repeats` measurements. Usage: python3
+`type: pd`; (c) and (b) also for FFOTSMCSPO with its defaults. Each figure is the median of `repeats` measurements. Usage: python3
 update_overhead.py [--quick]"""
 import statistics
 import sys
@@ -81,6 +81,12 @@ def run_ns(ctrl):
 
 
 cpp_sample_ns = median(lambda: run_ns(c_run))
+
+# the same two C++ figures for a heavier law: FFOTSMCSPO (fractional operators, the SPO)
+spo = robosmc.FfotsmcSpo(model)
+spo.reset(q)
+spo_c_ns = median(lambda: robosmc.time_update(spo, 0.0, q, qd, ref, CALLS // 10)[0])
+spo_b_ns = median(lambda: from_python(spo, CALLS // 10))
 py_sample_ns = median(lambda: run_ns(py))
 
 print(f"robosmc {robosmc.__version__}, PD on planar_arm(2), medians of {REPEATS}"
@@ -90,6 +96,8 @@ print(f"(b) C++ update() called from Python:            {b_ns:10.1f} ns per call
       f"(+{b_ns - c_ns:.1f} ns)")
 print(f"(a) Python update() called from the C++ loop:   {py_in_cpp_loop_ns:10.1f} ns per call "
       f"(+{py_in_cpp_loop_ns - c_ns:.1f} ns)")
+print(f"    ffotsmc_spo: C++ loop {spo_c_ns:8.1f} ns, from Python {spo_b_ns:8.1f} ns per call "
+      f"(+{spo_b_ns - spo_c_ns:.1f} ns)")
 print(f"    simulator, C++ pd:        {cpp_sample_ns:10.1f} ns per sample ({samples} samples, rk4)")
 print(f"    simulator, Python pd:     {py_sample_ns:10.1f} ns per sample "
       f"(+{py_sample_ns - cpp_sample_ns:.1f} ns per update)")
