@@ -35,7 +35,7 @@ pybind11_add_module(robosmc_python MODULE NO_EXTRAS
 set_target_properties(robosmc_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(robosmc_python PRIVATE robosmc::robosmc robosmc_app_registry
-                      robosmc_app_campaign robosmc_app_scenario mujoco::mujoco robosmc_warnings)
+                      robosmc_app_tune robosmc_app_campaign robosmc_app_scenario mujoco::mujoco robosmc_warnings)
 target_include_directories(robosmc_python PRIVATE ${PROJECT_SOURCE_DIR})
 
 # the pure-Python files, copied next to the module at build time

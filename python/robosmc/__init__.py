@@ -51,6 +51,7 @@ from ._core import (  # noqa: E402
     run,
     time_update,
     trajectory_types,
+    tune,
 )
 
 load_scenario = Scenario  # robosmc.load_scenario(path_or_dict, ...) reads as the CLI's loader
@@ -100,5 +101,6 @@ __all__ = [
     "Scenario", "ScenarioError", "SlidingPerturbationObserver", "SoeOperator", "Status",
     "Trajectory", "ValidationError", "bundled_path", "campaign", "compute_metrics",
     "controller_types", "gl_weights", "key_table", "load_scenario", "make_controller",
-    "plant_types", "run", "time_update", "trajectory_types", "class_name", "CONTROLLER_CLASSES",
+    "plant_types", "run", "time_update", "trajectory_types", "tune", "class_name",
+    "CONTROLLER_CLASSES",
 ] + [c.__name__ for c in CONTROLLER_CLASSES.values()]

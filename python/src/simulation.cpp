@@ -1,12 +1,13 @@
 // robosmc.Scenario (the app's scenario loader: file or dict, the CLI's validation), robosmc.run
 // (the app's run_controllers, or one controller on a scenario's simulator), robosmc.Result (the
 // time series as numpy views over the run's log, kept alive by the result), the metrics, and
-// robosmc.campaign (the app's run_campaign).
+// robosmc.campaign (the app's run_campaign), robosmc.tune (the app's run_tune).
 
 #include <mutex>
 #include <sstream>
 
 #include "app/campaign/run_campaign.hpp"
+#include "app/tune/tuner.hpp"
 #include "app/output/run_scenario.hpp"
 #include "app/papers/registry.hpp"
 #include "app/scenario/bundled_data.hpp"
@@ -338,6 +339,40 @@ void bind_simulation(py::module_& m) {
       "campaign(file, out_dir, *, jobs=1, draws=0, resume=False) -> str: `robosmc campaign "
       "FILE --out OUT_DIR` (docs/campaigns.md); returns the path of its summary.json. The GIL "
       "is released while it runs.");
+
+  m.def(
+      "tune",
+      [](py::object scenario, const std::string& controller, std::uint64_t budget,
+         py::object out_dir, py::object objective, int jobs, std::uint64_t seed, bool resume) {
+        app::TuneOptions o;
+        o.scenario = to_path(scenario);
+        o.controller = controller;
+        o.budget = budget;
+        o.out_dir = to_path(out_dir);
+        o.objective = objective.is_none() ? std::string() : to_path(objective);
+        o.jobs = jobs;
+        o.seed = seed;
+        o.resume = resume;
+        o.quiet = true;
+        std::ostringstream out, err;
+        int status = 0;
+        {
+          py::gil_scoped_release release;
+          status = app::run_tune(app::registry(), o, out, err);
+        }
+        std::string message = err.str();
+        while (!message.empty() && message.back() == '\n') message.pop_back();
+        if (message.rfind("robosmc tune: ", 0) == 0) message.erase(0, 14);
+        if (status == 2) throw app::ScenarioError(message);
+        if (status != 0) throw std::runtime_error(message.empty() ? "tune failed" : message);
+        return o.out_dir + "/tune.json";
+      },
+      py::arg("scenario"), py::arg("controller"), py::arg("budget"), py::arg("out_dir"),
+      py::kw_only(), py::arg("objective") = py::none(), py::arg("jobs") = 1,
+      py::arg("seed") = 1, py::arg("resume") = false,
+      "tune(scenario, controller, budget, out_dir, *, objective=None, jobs=1, seed=1, "
+      "resume=False) -> str: `robosmc tune SCENARIO --controller NAME --budget N --out OUT_DIR` "
+      "(docs/tuning.md); returns the path of its tune.json. The GIL is released while it runs.");
 
   m.def(
       "bundled_path", [](const std::string& relative) { return app::bundled_path(relative); },

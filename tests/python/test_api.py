@@ -404,6 +404,21 @@ vary:
         robosmc.campaign(file, tmp_path / "py")
 
 
+def test_tune_writes_the_clis_result(cli, tmp_path):
+    import json
+    scenario = BASICS / "planar2_pd_vs_computed_torque.yaml"
+    args = ["tune", str(scenario), "--controller", "pd", "--budget", "16", "--quiet"]
+    subprocess.run([cli, *args, "--out", str(tmp_path / "cli")], check=True,
+                   stdout=subprocess.DEVNULL)
+    path = robosmc.tune(scenario, "pd", 16, tmp_path / "py", jobs=2)
+    ours = json.loads(open(path).read())
+    theirs = json.loads((tmp_path / "cli" / "tune.json").read_text())
+    for key in ("gains", "start", "tuned", "convergence", "budget"):
+        assert ours[key] == theirs[key]  # the same search, bit for bit (threads do not matter)
+    with pytest.raises(robosmc.ScenarioError, match=r"--budget 0: must be in \[1, 1000000\]"):
+        robosmc.tune(scenario, "pd", 0, tmp_path / "bad")
+
+
 def test_cmake_install_puts_an_importable_package_under_the_prefix(tmp_path):
     import os
     import sys
