@@ -173,8 +173,11 @@ class TuneRecords {
  public:
   TuneRecords(const std::string& path, const std::string& fingerprint, bool resume) {
     if (!resume) std::filesystem::remove(path);
-    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
-      throw std::runtime_error(path + ": cannot open: " + sqlite3_errmsg(db_));
+    sqlite3* db = nullptr;
+    const int opened = sqlite3_open(path.c_str(), &db);
+    db_.reset(db);  // closed by its deleter on every path, a throw below included
+    if (opened != SQLITE_OK)
+      throw std::runtime_error(path + ": cannot open: " + sqlite3_errmsg(db));
     exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);"
          "CREATE TABLE IF NOT EXISTS evaluations(evaluation INTEGER PRIMARY KEY, stage TEXT, "
          "gains TEXT, score REAL, failed INTEGER, runs INTEGER);");
@@ -192,7 +195,6 @@ class TuneRecords {
             done_[text(s, 0)] = {sqlite3_column_double(s, 1), sqlite3_column_int(s, 2)};
           });
   }
-  ~TuneRecords() { sqlite3_close(db_); }
   TuneRecords(const TuneRecords&) = delete;
   TuneRecords& operator=(const TuneRecords&) = delete;
 
@@ -222,7 +224,7 @@ class TuneRecords {
   }
   void exec(const std::string& sql) {
     char* msg = nullptr;
-    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &msg) != SQLITE_OK) {
+    if (sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, &msg) != SQLITE_OK) {
       const std::string m = msg ? msg : "?";
       sqlite3_free(msg);
       throw std::runtime_error("tune.sqlite: " + m);
@@ -231,12 +233,15 @@ class TuneRecords {
   template <typename F>
   void query(const std::string& sql, F&& row) {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
-      throw std::runtime_error(std::string("tune.sqlite: ") + sqlite3_errmsg(db_));
+    if (sqlite3_prepare_v2(db_.get(), sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
+      throw std::runtime_error(std::string("tune.sqlite: ") + sqlite3_errmsg(db_.get()));
     while (sqlite3_step(s) == SQLITE_ROW) row(s);
     sqlite3_finalize(s);
   }
-  sqlite3* db_ = nullptr;
+  struct Close {
+    void operator()(sqlite3* db) const { sqlite3_close(db); }
+  };
+  std::unique_ptr<sqlite3, Close> db_;
   std::map<std::string, std::pair<double, int>> done_;
 };
 

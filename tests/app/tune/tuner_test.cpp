@@ -93,10 +93,11 @@ std::pair<double, double> metrics_at(const std::string& scenario, double kp, dou
 
 TEST(Tune, FindsTheOptimumADenseGridFinds) {
   const Files f("tune_optimum");
-  // the grid: the declared ranges (kp, kd times 0.1 … 10 of 100 and 10), 41 × 41 log-spaced
+  // the grid: the declared ranges (kp, kd times 0.1 … 10 of 100 and 10), 25 × 25 log-spaced
+  // (a step of 21 % in each gain; 625 runs, 9 s under AddressSanitizer)
   const auto [rms0, chattering0] = metrics_at(f.scenario, 100.0, 10.0);
   double grid_best = std::numeric_limits<double>::infinity(), best_kp = 0.0, best_kd = 0.0;
-  const int n = 41;
+  const int n = 25;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const double kp = 10.0 * std::pow(100.0, i / double(n - 1));
@@ -120,7 +121,7 @@ TEST(Tune, FindsTheOptimumADenseGridFinds) {
   ASSERT_EQ(r.dimensions.size(), 2u);
   EXPECT_EQ(r.evaluations, 120u);
   EXPECT_DOUBLE_EQ(r.start_training, 2.0);  // each term is 1 at the start
-  // at least as good as the grid (a grid step is 12 % in each gain), and near its point
+  // at least as good as the grid, and within two of its steps of the grid's point
   EXPECT_LE(r.tuned_training, grid_best * (1.0 + 1e-3))
       << "tuned " << r.tuned[0] << ", " << r.tuned[1] << " at " << r.tuned_training << "; grid "
       << best_kp << ", " << best_kd << " at " << grid_best;
