@@ -354,14 +354,7 @@ Campaign load_campaign_text(const std::string& text, const std::string& path,
   // the grid's labels and values go into the records' JSON: UTF-8 only
   if (auto err = check_utf8(text, true)) throw ScenarioError(path + ": " + err->message);
   c.sha256 = sha256_hex(c.text);
-  YAML::Node tree;
-  try {
-    tree = YAML::Load(c.text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
-                        ": not valid YAML: " + e.msg);
-  }
-  if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of campaign keys at the top");
+  YAML::Node tree = parse_yaml_map(c.text, path, "campaign");
   const YamlNode root(tree, "", path);
   c.name = root.string("name");
   c.description = root.string("description", "");

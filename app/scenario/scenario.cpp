@@ -292,14 +292,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
     if (auto err = check_utf8(options.overrides[k], true))
       throw ScenarioError(path + ": --set argument " + std::to_string(k + 1) + ": " + err->message);
 
-  YAML::Node tree;
-  try {
-    tree = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
-                        ": not valid YAML: " + e.msg);
-  }
-  if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of scenario keys at the top");
+  YAML::Node tree = parse_yaml_map(text, path, "scenario");
   auto overrides = std::make_shared<std::vector<OverrideValue>>();
   for (const auto& o : options.overrides) overrides->push_back(apply_override(tree, o, path));
   const YamlNode root(tree, "", path, overrides);

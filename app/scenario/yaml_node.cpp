@@ -269,6 +269,20 @@ void YamlNode::reject_unknown_keys() const {
   }
 }
 
+YAML::Node parse_yaml_map(const std::string& text, const std::string& path,
+                          const std::string& what) {
+  YAML::Node tree;
+  try {
+    tree = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
+  }
+  if (!tree.IsMap())
+    throw ScenarioError(path + ": expected a map of " + what + " keys at the top");
+  return tree;
+}
+
 OverrideValue apply_override(YAML::Node& root, const std::string& assignment,
                              const std::string& file) {
   const auto eq = assignment.find('=');

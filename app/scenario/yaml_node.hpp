@@ -115,6 +115,12 @@ class YamlNode {
 /// The number a YAML scalar spells (".inf" and "-.inf" included), or nullopt.
 std::optional<double> number_of(const YAML::Node& node);
 
+/// A file's text parsed as YAML whose top is a map. Throws ScenarioError "PATH: line L: not
+/// valid YAML: …" or "PATH: expected a map of WHAT keys at the top" (WHAT: "scenario", …).
+/// The text's UTF-8 is the caller's to check first (limits.hpp's check_utf8).
+YAML::Node parse_yaml_map(const std::string& text, const std::string& path,
+                          const std::string& what);
+
 /// Applies a `--set key=value` override to a scenario tree. `key` is a dotted path; a segment
 /// that addresses a list is an index or, for a list of maps, the `name` of an element
 /// (`controllers.pd.kp=[50,50]`). `value` is parsed as YAML. Returns the value as placed in the

@@ -427,14 +427,9 @@ std::string TuneDimension::label() const {
 TuneObjective load_tune_objective(const std::string& path) {
   TuneObjective obj;
   const std::string text = read_input_file(path, "objective file");
-  YAML::Node tree;
-  try {
-    tree = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ": line " + std::to_string(e.mark.line + 1) +
-                        ": not valid YAML: " + e.msg);
-  }
-  if (!tree.IsMap()) throw ScenarioError(path + ": expected a map of objective keys at the top");
+  // its ranges' keys and its vary go into messages and the draws' campaign: UTF-8 only
+  if (auto err = check_utf8(text, true)) throw ScenarioError(path + ": " + err->message);
+  YAML::Node tree = parse_yaml_map(text, path, "objective");
   const YamlNode root(tree, "", path);
   obj.error_bound = root.number("error_bound", 0.0);
   if (!std::isfinite(obj.error_bound) || obj.error_bound < 0.0)
