@@ -1,14 +1,11 @@
 #include "app/tune/tuner.hpp"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <ostream>
@@ -26,24 +23,10 @@
 #include "app/scenario/limits.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_node.hpp"
+#include "app/tune/tune_records.hpp"
 
 namespace robosmc::app {
 namespace {
-
-// ---- the objective file ------------------------------------------------------------------------
-
-double weight(const YamlNode& w, const std::string& key, double fallback) {
-  const double v = w.number(key, fallback);
-  if (!std::isfinite(v) || v < 0.0)
-    w.fail(key, "weight " + format_number(v) + ": must be finite and >= 0");
-  return v;
-}
-
-std::uint64_t draws_of(const YamlNode& node, std::uint64_t fallback) {
-  const std::uint64_t d = node.unsigned_integer("draws", fallback);
-  if (d < 1 || d > 100'000) node.fail("draws", std::to_string(d) + ": must be in [1, 100000]");
-  return d;
-}
 
 // ---- the search space --------------------------------------------------------------------------
 
@@ -166,84 +149,6 @@ double to_gain(const TuneDimension& d, double u) {
 double to_unit(const TuneDimension& d, double x) {
   return d.log ? std::log(x / d.low) / std::log(d.high / d.low) : (x - d.low) / (d.high - d.low);
 }
-
-// ---- the records: DIR/tune.sqlite --------------------------------------------------------------
-
-class TuneRecords {
- public:
-  TuneRecords(const std::string& path, const std::string& fingerprint, bool resume) {
-    if (!resume) std::filesystem::remove(path);
-    sqlite3* db = nullptr;
-    const int opened = sqlite3_open(path.c_str(), &db);
-    db_.reset(db);  // closed by its deleter on every path, a throw below included
-    if (opened != SQLITE_OK)
-      throw std::runtime_error(path + ": cannot open: " + sqlite3_errmsg(db));
-    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT);"
-         "CREATE TABLE IF NOT EXISTS evaluations(evaluation INTEGER PRIMARY KEY, stage TEXT, "
-         "gains TEXT, score REAL, failed INTEGER, runs INTEGER);");
-    std::string stored;
-    query("SELECT value FROM meta WHERE key = 'fingerprint'",
-          [&stored](sqlite3_stmt* s) { stored = text(s, 0); });
-    if (stored.empty()) {
-      exec("INSERT INTO meta VALUES('fingerprint', " + quote(fingerprint) + ")");
-    } else if (stored != fingerprint) {
-      throw ScenarioError(path + ": --resume: this database is of another search (scenario, "
-                                 "controller, budget, objective or seed differ)");
-    }
-    query("SELECT gains, score, failed FROM evaluations ORDER BY evaluation",
-          [this](sqlite3_stmt* s) {
-            done_[text(s, 0)] = {sqlite3_column_double(s, 1), sqlite3_column_int(s, 2)};
-          });
-  }
-  TuneRecords(const TuneRecords&) = delete;
-  TuneRecords& operator=(const TuneRecords&) = delete;
-
-  // an evaluation already done (by gains text): its score and failed runs
-  const std::pair<double, int>* find(const std::string& gains) const {
-    const auto it = done_.find(gains);
-    return it == done_.end() ? nullptr : &it->second;
-  }
-  void add(std::uint64_t evaluation, const std::string& stage, const std::string& gains,
-           double score, int failed, std::uint64_t runs) {
-    exec("INSERT OR REPLACE INTO evaluations VALUES(" + std::to_string(evaluation) + ", " +
-         quote(stage) + ", " + quote(gains) + ", " + number_text(score) + ", " +
-         std::to_string(failed) + ", " + std::to_string(runs) + ")");
-    done_[gains] = {score, failed};
-  }
-  std::size_t size() const { return done_.size(); }
-
- private:
-  static std::string text(sqlite3_stmt* s, int i) {
-    const unsigned char* t = sqlite3_column_text(s, i);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  static std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
-    return q + "'";
-  }
-  void exec(const std::string& sql) {
-    char* msg = nullptr;
-    if (sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, &msg) != SQLITE_OK) {
-      const std::string m = msg ? msg : "?";
-      sqlite3_free(msg);
-      throw std::runtime_error("tune.sqlite: " + m);
-    }
-  }
-  template <typename F>
-  void query(const std::string& sql, F&& row) {
-    sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db_.get(), sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
-      throw std::runtime_error(std::string("tune.sqlite: ") + sqlite3_errmsg(db_.get()));
-    while (sqlite3_step(s) == SQLITE_ROW) row(s);
-    sqlite3_finalize(s);
-  }
-  struct Close {
-    void operator()(sqlite3* db) const { sqlite3_close(db); }
-  };
-  std::unique_ptr<sqlite3, Close> db_;
-  std::map<std::string, std::pair<double, int>> done_;
-};
 
 // ---- evaluating gains --------------------------------------------------------------------------
 
@@ -422,79 +327,6 @@ double nlopt_objective(const std::vector<double>& u, std::vector<double>&, void*
 
 std::string TuneDimension::label() const {
   return element < 0 ? key : key + "[" + std::to_string(element) + "]";
-}
-
-TuneObjective load_tune_objective(const std::string& path) {
-  TuneObjective obj;
-  const std::string text = read_input_file(path, "objective file");
-  // its ranges' keys and its vary go into messages and the draws' campaign: UTF-8 only
-  if (auto err = check_utf8(text, true)) throw ScenarioError(path + ": " + err->message);
-  YAML::Node tree = parse_yaml_map(text, path, "objective");
-  const YamlNode root(tree, "", path);
-  obj.error_bound = root.number("error_bound", 0.0);
-  if (!std::isfinite(obj.error_bound) || obj.error_bound < 0.0)
-    root.fail("error_bound", format_number(obj.error_bound) + " rad: must be finite and >= 0");
-  if (root.has("scales")) {
-    const YamlNode sc = root.child("scales");
-    auto scale = [&sc](const char* key) {
-      const double v = sc.number(key, std::numeric_limits<double>::quiet_NaN());
-      if (sc.has(key) && !(std::isfinite(v) && v > 0.0))
-        sc.fail(key, "scale " + format_number(v) + ": must be finite and > 0");
-      return v;
-    };
-    obj.scale_rms = scale("rms");
-    obj.scale_chattering = scale("chattering");
-    obj.scale_energy = scale("energy");
-    sc.reject_unknown_keys();
-  }
-  if (root.has("weights")) {
-    const YamlNode w = root.child("weights");
-    obj.w_rms = weight(w, "rms", obj.w_rms);
-    obj.w_chattering = weight(w, "chattering", obj.w_chattering);
-    obj.w_energy = weight(w, "energy", obj.w_energy);
-    obj.w_saturation = weight(w, "saturation", obj.w_saturation);
-    obj.w_failure = weight(w, "failure", obj.w_failure);
-    w.reject_unknown_keys();
-    if (obj.w_rms + obj.w_chattering + obj.w_energy + obj.w_saturation == 0.0)
-      w.fail("rms", "every weight of a run's metrics is 0: nothing to minimise");
-  }
-  for (const char* set : {"training", "held_out"}) {
-    if (!root.has(set)) continue;
-    const YamlNode s = root.child(set);
-    const bool training = std::string(set) == "training";
-    (training ? obj.training_draws : obj.held_out_draws) =
-        draws_of(s, training ? obj.training_draws : obj.held_out_draws);
-    (training ? obj.training_seed : obj.held_out_seed) =
-        s.unsigned_integer("seed", training ? obj.training_seed : obj.held_out_seed);
-    s.reject_unknown_keys();
-  }
-  if (obj.training_seed == obj.held_out_seed)
-    root.fail("held_out", "seed " + std::to_string(obj.held_out_seed) +
-                              " is the training seed: held-out draws must differ");
-  if (root.has("vary")) {
-    obj.vary = root.raw()["vary"];
-    if (!obj.vary.IsSequence()) root.fail("vary", "expected a list of campaign dimensions");
-  }
-  root.accept("vary");
-  if (root.has("ranges")) {
-    const YamlNode r = root.child("ranges");
-    for (const auto& kv : r.raw()) {
-      const std::string key = kv.first.as<std::string>();
-      const YamlNode one = r.child(key);
-      TuneObjective::Range range{key, one.number("low"), one.number("high"),
-                                 one.boolean("log", true)};
-      one.reject_unknown_keys();
-      if (!(range.low < range.high) || !std::isfinite(range.low) || !std::isfinite(range.high))
-        one.fail("low", "[" + format_number(range.low) + ", " + format_number(range.high) +
-                            "]: expected finite low < high");
-      if (range.log && !(range.low > 0.0))
-        one.fail("low", format_number(range.low) + ": a log-scale range needs low > 0");
-      obj.ranges.push_back(range);
-    }
-  }
-  root.accept("ranges");
-  root.reject_unknown_keys();
-  return obj;
 }
 
 TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& err) {
