@@ -96,6 +96,11 @@ TuneObjective load_tune_objective(const std::string& path) {
     }
   }
   root.accept("ranges");
+  const std::string lists = root.string("list_gains", "per_element");
+  if (lists == "one_factor")
+    obj.list_gains = TuneObjective::ListGains::one_factor;
+  else if (lists != "per_element")
+    root.fail("list_gains", "'" + lists + "': expected per_element or one_factor");
   root.reject_unknown_keys();
   return obj;
 }

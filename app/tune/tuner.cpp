@@ -43,16 +43,28 @@ std::string number_text(double v) {
   return s.str();
 }
 
+}  // namespace
+
+void set_gains(YAML::Node c, const std::vector<TuneDimension>& dims,
+               const std::vector<double>& x) {
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    const TuneDimension& d = dims[i];
+    if (d.element == TuneDimension::kScalar) {
+      c[d.key] = x[i];
+    } else if (d.element == TuneDimension::kWholeList) {
+      for (std::size_t k = 0; k < d.list.size(); ++k) c[d.key][k] = d.list[k] * x[i];
+    } else {
+      c[d.key][static_cast<std::size_t>(d.element)] = x[i];
+    }
+  }
+}
+
+namespace {
+
 // the gains `x` (in dims' order) written into the scenario tree's controller node
 void apply_gains(YAML::Node& tree, const std::string& controller,
                  const std::vector<TuneDimension>& dims, const std::vector<double>& x) {
-  YAML::Node c = controller_node(tree, controller);
-  for (std::size_t i = 0; i < dims.size(); ++i) {
-    if (dims[i].element < 0)
-      c[dims[i].key] = x[i];
-    else
-      c[dims[i].key][static_cast<std::size_t>(dims[i].element)] = x[i];
-  }
+  set_gains(controller_node(tree, controller), dims, x);
 }
 
 std::string emit(const YAML::Node& tree) {
@@ -96,22 +108,36 @@ std::vector<TuneDimension> search_space(const Registry& registry, const TuneOpti
                             "default is not one); give one");
     }
     std::vector<std::pair<int, double>> starts;
+    std::vector<double> list;
     if (value.IsSequence()) {
       for (std::size_t k = 0; k < value.size(); ++k) {
         const auto v = number_of(value[k]);
         if (!v) throw ScenarioError(at + g.key + "[" + std::to_string(k) + "]: not a number");
         starts.push_back({static_cast<int>(k), *v});
+        list.push_back(*v);
       }
     } else {
       const auto v = number_of(value);
       if (!v) throw ScenarioError(at + g.key + ": not a number");
-      starts.push_back({-1, *v});
+      starts.push_back({TuneDimension::kScalar, *v});
     }
+    // a list as one factor: only for a range relative to the scenario's value
+    const bool factor = objective.list_gains == TuneObjective::ListGains::one_factor &&
+                        value.IsSequence() && g.relative;
     const TuneObjective::Range* range = nullptr;
     for (const auto& r : objective.ranges)
       if (r.key == g.key) range = &r;
+    if (factor) {
+      if (range)
+        throw ScenarioError("objective: ranges." + g.key + ": " + o.controller + "'s " + g.key +
+                            " is a list searched as one factor (list_gains: one_factor), whose "
+                            "range is the declared factors; remove the absolute range");
+      TuneDimension d{g.key, TuneDimension::kWholeList, 1.0, g.low, g.high, g.log, list};
+      dims.push_back(d);
+      continue;
+    }
     for (const auto& [element, start] : starts) {
-      TuneDimension d{g.key, element, start, 0.0, 0.0, g.log};
+      TuneDimension d{g.key, element, start, 0.0, 0.0, g.log, {}};
       if (range) {
         d.low = range->low;
         d.high = range->high;
@@ -326,7 +352,22 @@ double nlopt_objective(const std::vector<double>& u, std::vector<double>&, void*
 }  // namespace
 
 std::string TuneDimension::label() const {
-  return element < 0 ? key : key + "[" + std::to_string(element) + "]";
+  if (element == kScalar) return key;
+  if (element == kWholeList) return key + " (factor)";
+  return key + "[" + std::to_string(element) + "]";
+}
+
+std::string TuneDimension::value_text(double x) const {
+  if (element != kWholeList) return number_text(x);
+  std::vector<double> values;
+  for (double v : list) values.push_back(v * x);
+  return gains_text(values);
+}
+
+unsigned crs2_population(unsigned n, std::uint64_t evaluations) {
+  const std::uint64_t nlopt_default = 10ull * (n + 1);
+  if (evaluations >= 3 * nlopt_default) return static_cast<unsigned>(nlopt_default);
+  return static_cast<unsigned>(std::max<std::uint64_t>(n + 2, evaluations / 3));
 }
 
 TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& err) {
@@ -442,6 +483,7 @@ TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& er
     opt.set_upper_bounds(hi);
     opt.set_min_objective(nlopt_objective, &search);
     opt.set_maxeval(static_cast<int>(budget));
+    if (algorithm == nlopt::GN_CRS2_LM) opt.set_population(crs2_population(n, budget));
     search.left = budget;
     for (unsigned i = 0; i < n; ++i) u[i] = std::clamp(to_unit(dims[i], best_x[i]), 0.0, 1.0);
     double f = 0.0;
@@ -477,12 +519,19 @@ TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& er
                          {"log", dims[i].log},
                          {"start", start[i]},
                          {"tuned", best_x[i]}});
+  for (std::size_t i = 0; i < dims.size(); ++i)
+    if (dims[i].element == TuneDimension::kWholeList) {
+      nlohmann::json& d = dims_json[i];
+      d["scenario_list"] = dims[i].list;
+      d["tuned_list"] = nlohmann::json::parse(dims[i].value_text(best_x[i]));
+    }
   result.json = {
       {"scenario", o.scenario},
       {"controller", o.controller},
       {"budget", {{"runs", o.budget}, {"used_runs", result.runs}, {"evaluations", done},
                   {"evaluations_allowed", evaluations}}},
       {"algorithm", "NLopt CRS2-LM on 60 % of the evaluations, then BOBYQA from its best"},
+      {"crs2_population", crs2_population(static_cast<unsigned>(dims.size()), global)},
       {"seed", o.seed},
       {"objective",
        {{"file", o.objective.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.objective)},

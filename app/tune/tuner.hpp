@@ -19,8 +19,8 @@
 /// and w_f for a run that did not end `ok`. The score of a set of gains is the mean of J over the
 /// draws.
 ///
-/// The optimizer: NLopt's CRS2 with local mutation (global, bounded) on 60 % of the evaluations,
-/// then BOBYQA (local, bounded) from the best point on the rest; seeded, so the same seed gives
+/// The optimizer: NLopt's CRS2 with local mutation (global, bounded; its population sized to the
+/// stage by crs2_population) on 60 % of the evaluations, then BOBYQA (local, bounded) from the best point on the rest; seeded, so the same seed gives
 /// the same evaluations. An evaluation is one closed-loop run per training draw, its draws on
 /// `jobs` threads. Every evaluation is recorded in DIR/tune.sqlite; --resume replays those
 /// already done (the same seed asks for the same points) and runs the rest.
@@ -59,6 +59,11 @@ struct TuneObjective {
     bool log = true;
   };
   std::vector<Range> ranges;
+  /// How a gain the scenario gives as a list (one value per joint) is searched: one dimension
+  /// per element, or one factor multiplying the whole list (the scenario's ratios between joints
+  /// kept: 5 dimensions instead of 35 for a 7-joint law with five list gains)
+  enum class ListGains { per_element, one_factor };
+  ListGains list_gains = ListGains::per_element;
 };
 
 /// Reads an objective file; throws ScenarioError naming file, key and rule (a weight negative or
@@ -82,12 +87,26 @@ struct TuneOptions {
 
 /// One dimension of the search.
 struct TuneDimension {
+  static constexpr int kScalar = -1;     ///< `element` of a scalar gain
+  static constexpr int kWholeList = -2;  ///< `element` of a factor on the whole list
   std::string key;    ///< the controller's key
-  int element = -1;   ///< its list index, -1 for a scalar
-  double start = 0.0, low = 0.0, high = 0.0;
+  int element = kScalar;  ///< its list index, or kScalar, or kWholeList
+  double start = 0.0, low = 0.0, high = 0.0;  ///< the gain's, or the factor's (start 1)
   bool log = true;
-  std::string label() const;  ///< "kp[1]" or "K"
+  std::vector<double> list;  ///< kWholeList: the scenario's list the factor multiplies
+  std::string label() const;  ///< "kp[1]", "K" or "eta (factor)"
+  /// The gain's value(s) at x as the scenario would give them: "0.3" or "[2.1, 1.4]".
+  std::string value_text(double x) const;
 };
+
+/// Writes the gains `x` (in dims' order) into a scenario's controller node `c`.
+void set_gains(YAML::Node c, const std::vector<TuneDimension>& dims, const std::vector<double>& x);
+
+/// CRS2's population for n dimensions and a global stage of `evaluations`: NLopt's default
+/// 10 (n + 1) when the stage is long enough for it to evolve, else a third of the stage (at least
+/// n + 2, CRS2's minimum n + 1 plus one), so that two thirds of a short stage are CRS2 steps
+/// rather than its random initial population.
+unsigned crs2_population(unsigned n, std::uint64_t evaluations);
 
 /// Means over a set of draws of the metrics the objective reads (the ok runs'), and the failed.
 struct TuneMetrics {

@@ -127,7 +127,11 @@ void register_galicki2015(Registry& registry) {
       "galicki_tsm",
       "Galicki 2015 continuous finite-time TSM, eq. (12)-(17), (25)-(26): literal or implicit "
       "u_r, exact derivatives or the Levant differentiator",
-      galicki_tsm, [] { return describe_keys(galicki_tsm_keys(), GalickiTsmParams{}); }});
+      galicki_tsm, [] { return describe_keys(galicki_tsm_keys(), GalickiTsmParams{}); },
+      // what `robosmc tune` searches: the manifold's lambda0..2 and Lambda over two decades
+      // around the scenario's, kappa > 1 (Theorem 1) absolute on a log scale; the model and
+      // disturbance bounds are facts about the plant, not gains
+      {{"lambda0"}, {"lambda1"}, {"lambda2"}, {"Lambda"}, {"kappa", 1.5, 60.0, false, true}}});
   registry.add(ControllerType{
       "first_order_smc",
       "textbook discontinuous SMC: s = e' + Lambda e, tau = M(qdd_d - Lambda e') + h - K sign(s)",

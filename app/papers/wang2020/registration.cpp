@@ -112,7 +112,11 @@ void register_wang2020(Registry& registry) {
       "ffotsmc_spo",
       "Wang 2020 eq. (27) with the SPO; preset SMCSPO | TSMCSPO | FOSMCSPO | FOTSMCSPO | "
       "FFOTSMCSPO (default)",
-      ffotsmc_spo, ffotsmc_spo_docs});
+      ffotsmc_spo, ffotsmc_spo_docs,
+      // what `robosmc tune` searches: the surface, reaching-law and switching gains over two
+      // decades around the scenario's (eta also sets the SPO's stand-in g1, g2 when not given);
+      // the preset's orders stay, since they are what tells the five laws apart
+      {{"lambda1"}, {"eta"}, {"k1"}, {"k2"}, {"k3"}}});
 }
 
 }  // namespace robosmc::app

@@ -219,11 +219,95 @@ TEST(Tune, BadInputIsRefusedNamingTheRuleAndNothingIsWritten) {
             std::string::npos);
 }
 
+// list_gains: one_factor searches a list gain as one factor on the scenario's list: a 2-joint PD
+// with per-joint kp, kd has 2 dimensions (not 4), each tuned list is the factor times the
+// scenario's, and the reported score is the simulator's at those lists
+TEST(Tune, AListGainAsOneFactorKeepsTheScenariosRatios) {
+  test::ScratchDir dir("tune_factor");
+  const std::string scenario = (dir / "two_link.yaml").string();
+  const std::string objective = (dir / "objective.yaml").string();
+  std::ofstream(scenario) << R"(name: tune_two_link
+plant: {type: planar_arm, lengths: [1.0, 1.0], masses: [1.0, 1.0], gravity: 0.0}
+initial_state: {q: [0.0, 0.0]}
+trajectory: {type: cubic, q1: [1.0, -0.5], duration: 1.0}
+sensors: {position_noise_std: 1.0e-4, velocity: backward_difference}
+sample_time: 0.01
+duration: 2.0
+seed: 1
+controllers:
+  - {name: pd, type: pd, kp: [100.0, 40.0], kd: [10.0, 4.0]}
+)";
+  std::ofstream(objective) << std::string(kObjective) << "list_gains: one_factor\n";
+  TuneOptions o;
+  o.scenario = scenario;
+  o.controller = "pd";
+  o.budget = 12;
+  o.objective = objective;
+  o.out_dir = (dir / "out").string();
+  o.quiet = true;
+  std::ostringstream err;
+  const TuneResult r = tune(registry(), o, err);
+  ASSERT_EQ(r.dimensions.size(), 2u);
+  EXPECT_EQ(r.dimensions[0].label(), "kp (factor)");
+  EXPECT_EQ(r.start, (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(r.dimensions[0].low, 0.1);
+  EXPECT_EQ(r.dimensions[0].high, 10.0);
+  const nlohmann::json& kp = r.json["gains"][0];
+  ASSERT_EQ(kp["tuned_list"].size(), 2u);
+  EXPECT_DOUBLE_EQ(kp["tuned_list"][0].get<double>(), 100.0 * r.tuned[0]);
+  EXPECT_DOUBLE_EQ(kp["tuned_list"][1].get<double>(), 40.0 * r.tuned[0]);
+  // the tuned score is the simulator's at the tuned lists (each term relative to the start's)
+  const Campaign c = load_campaign_text(
+      "name: t\nscenario: " + scenario + "\ncontrollers: [pd]\nseed: 1\ndraws: 1\n", scenario,
+      registry());
+  const std::uint64_t seed = plan_run(c, 0).seed;
+  auto run_at = [&](double fp, double fd) {
+    char set[256];
+    std::snprintf(set, sizeof set, "controllers.pd.kp=[%.17g, %.17g]", 100.0 * fp, 40.0 * fp);
+    const std::string set_kp = set;
+    std::snprintf(set, sizeof set, "controllers.pd.kd=[%.17g, %.17g]", 10.0 * fd, 4.0 * fd);
+    Scenario sc = load_scenario(scenario, registry(),
+                                {{set_kp, set, "seed=" + std::to_string(seed)}, {"pd"}});
+    const RunResult run = sc.simulator.run(*sc.controllers.at(0).controller);
+    return std::pair{run.metrics.rms_norm, run.metrics.chattering.sum()};
+  };
+  const auto [rms0, ch0] = run_at(1.0, 1.0);
+  const auto [rms, ch] = run_at(r.tuned[0], r.tuned[1]);
+  EXPECT_NEAR(rms / rms0 + ch / ch0, r.tuned_training, 1e-9);
+  EXPECT_LT(r.tuned_training, r.start_training);
+  // an absolute range cannot apply to a factor
+  std::ofstream(objective, std::ios::app) << "ranges: {kp: {low: 10, high: 500}}\n";
+  EXPECT_THROW(
+      {
+        try {
+          (void)tune(registry(), o, err);
+        } catch (const ScenarioError& e) {
+          EXPECT_NE(std::string(e.what()).find("searched as one factor"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      ScenarioError);
+}
+
+// CRS2's population: NLopt's 10 (n + 1) for a long stage, a third of a short one, never below
+// n + 2
+TEST(Tune, Crs2PopulationFitsTheStage) {
+  EXPECT_EQ(crs2_population(2, 90), 30u);    // 3 x 30: NLopt's default
+  EXPECT_EQ(crs2_population(5, 1000), 60u);
+  EXPECT_EQ(crs2_population(2, 71), 23u);    // the known-optimum test's stage
+  EXPECT_EQ(crs2_population(5, 59), 19u);    // Ferrara's SSOSM at budget 4000 / 40 draws
+  EXPECT_EQ(crs2_population(5, 10), 7u);     // n + 2
+}
+
 TEST(Tune, EveryBundledObjectiveFileLoads) {
   int count = 0;
   for (const auto& e :
        std::filesystem::directory_iterator(ROBOSMC_SOURCE_DIR "/scenarios/tuning")) {
-    if (e.path().extension() != ".yaml") continue;
+    // the *_fair_gains.yaml files are studies (app/papers/fair_gains.hpp), which name these
+    if (e.path().extension() != ".yaml" ||
+        e.path().filename().string().find("_fair_gains") != std::string::npos)
+      continue;
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(load_tune_objective(e.path().string()));
     ++count;
