@@ -154,6 +154,10 @@ if(TARGET robosmc_cli)
                              "output folder .*tests/data: is not empty and was not written by robosmc"
                              ${CMAKE_CURRENT_SOURCE_DIR}/data/wang2020
                              reproduce wang2020 --out ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  robosmc_cli_bad_input_test(reproduce_budget_without_tuned_exits_2
+                             "--budget is the fair-gains studies' \\(--tuned\\)"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_budget
+                             reproduce ferrara2015 --budget 10 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_budget)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)

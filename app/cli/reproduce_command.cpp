@@ -1,4 +1,4 @@
-// `robosmc reproduce PAPER [--out DIR] [--jobs N] [--draws N]`: PAPER is one of the registered
+// `robosmc reproduce PAPER [--out DIR] [--jobs N] [--draws N] [--tuned [--budget N]]`: PAPER is one of the registered
 // reproductions or `all`.
 #include <filesystem>
 #include <fstream>
@@ -9,6 +9,7 @@
 #include "app/cli/commands.hpp"
 #include "app/output/staged_folder.hpp"
 #include "app/papers/catalog.hpp"
+#include "app/papers/fair_gains.hpp"
 
 namespace robosmc::app {
 
@@ -21,6 +22,15 @@ int reproduce(const std::string& paper, const ReproduceOptions& options, std::os
   const auto& papers = reproductions();
   std::string known;
   for (const auto& p : papers) known += (known.empty() ? "" : ", ") + p.paper;
+  if (options.budget > 0 && !options.tuned) {
+    err << "robosmc reproduce: --budget is the fair-gains studies' (--tuned)\n";
+    return kExitBadInput;
+  }
+  // --tuned: the paper's fair-gains study in place of its reproduction
+  auto run = [&options, &out, &err](const Reproduction& p, const ReproduceOptions& o) {
+    return options.tuned ? reproduce_fair_gains(p.paper, p.fair_gains_study, o, out, err)
+                         : p.run(o, out, err);
+  };
   auto for_paper = [&options](const Reproduction& p) {
     ReproduceOptions o = options;
     o.out_dir = (std::filesystem::path(options.out_dir) / p.paper).string();
@@ -45,7 +55,8 @@ int reproduce(const std::string& paper, const ReproduceOptions& options, std::os
   };
   if (paper != "all") {
     for (const auto& p : papers)
-      if (p.paper == paper) return prepare({&p}) ? p.run(for_paper(p), out, err) : kExitBadInput;
+      if (p.paper == paper)
+        return prepare({&p}) ? run(p, for_paper(p)) : kExitBadInput;
     err << "robosmc reproduce: unknown paper '" << paper
         << "' (known: " << (known.empty() ? "none yet" : known + ", all") << ")\n";
     return kExitBadInput;
@@ -56,7 +67,7 @@ int reproduce(const std::string& paper, const ReproduceOptions& options, std::os
   int status = kExitOk;
   for (const auto& p : papers) {
     out << "==== " << p.paper << ": " << p.description << " ====\n";
-    const int s = p.run(for_paper(p), out, err);
+    const int s = run(p, for_paper(p));
     if (s != kExitOk) status = s;
     out << '\n';
   }
@@ -76,6 +87,11 @@ void add_reproduce_command(CLI::App& cli, int& exit_code) {
   cmd->add_option("--jobs", options->jobs, "Ensemble runs in parallel (threads)")->default_val(1);
   cmd->add_option("--draws", options->draws,
                   "Draws of each ensemble (default: the campaign file's; fewer = a quick look)");
+  cmd->add_flag("--tuned", options->tuned,
+               "Instead: the paper's comparison at fair gains, every controller tuned by robosmc "
+               "tune under one budget (scenarios/tuning/PAPER_fair_gains.yaml, docs/tuning.md)");
+  cmd->add_option("--budget", options->budget,
+                  "With --tuned: closed-loop runs per controller (default: the study's)");
   add_log_option(*cmd, options->overrides);
   cmd->callback([paper, options, &exit_code] {
     exit_code = reproduce(*paper, *options, std::cout, std::cerr);

@@ -22,6 +22,9 @@ struct Reproduction {
   std::string paper;  ///< e.g. "wang2020"
   std::string description;
   std::function<int(const ReproduceOptions& options, std::ostream& out, std::ostream& err)> run;
+  /// the study `reproduce PAPER --tuned` runs (a path under the bundled data,
+  /// app/papers/fair_gains.hpp)
+  std::string fair_gains_study;
 };
 const std::vector<Reproduction>& reproductions();
 

@@ -36,6 +36,9 @@ struct ReproduceOptions {
   /// --log's scenario overrides (log_rate=full, log_format=csv): applied to every scenario whose
   /// runs go to an output folder
   std::vector<std::string> overrides;
+  /// --tuned: the paper's fair-gains study instead of its reproduction (app/papers/fair_gains.hpp)
+  bool tuned = false;
+  std::uint64_t budget = 0;  ///< --budget with --tuned: > 0 replaces the study's
 };
 
 // ---- verdicts: pure functions of per-draw values ---------------------------------------------
