@@ -29,7 +29,7 @@ list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered 
 # One label per test (ctest -L takes a regular expression): `library` for a test of the library
 # alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
 # (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
-set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
+set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test tune_threads_test)
 # An app test links the rooms its #include lines name (app/<room>/…; app/papers/registry.hpp is
 # robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
 # nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
