@@ -21,6 +21,13 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
   cmd->add_flag(
       "--no-report", [options](std::int64_t) { options->report = false; },
       "skip the figures and report.html");
+  cmd->add_flag("--tuned", options->tuned,
+                "then every tunable controller tuned on each plant under one budget, judged on "
+                "held-out noise seeds (DIR/tuned/, docs/tuning.md)");
+  cmd->add_option("--budget", options->budget,
+                  "with --tuned: closed-loop runs per controller and plant (default 100)");
+  cmd->add_option("--jobs", options->jobs, "with --tuned: runs in parallel (threads)")
+      ->default_val(1);
   add_log_option(*cmd, options->overrides);
   cmd->callback([options, &exit_code] { exit_code = run_compare(*options, std::cout, std::cerr); });
 }

@@ -19,6 +19,7 @@
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
 #include "app/scenario/bundled_data.hpp"
+#include "app/tune/tuner.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -135,6 +136,15 @@ std::vector<std::string> compare_scenarios(const std::string& dir) {
 
 int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& err,
                 std::vector<CompareEntry>* result) {
+  if (options.tuned && (options.budget < 1 || options.budget > kMaxTuneBudget)) {
+    err << "robosmc compare: --budget " << options.budget << ": must be in [1, "
+        << kMaxTuneBudget << "] closed-loop runs\n";
+    return 2;
+  }
+  if (options.jobs < 1) {
+    err << "robosmc compare: --jobs " << options.jobs << ": expected at least 1\n";
+    return 2;
+  }
   const auto files = compare_scenarios(options.scenario_dir);
   if (files.empty()) {
     err << "robosmc compare: no scenario files in "
@@ -152,13 +162,13 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
   const fs::path dir = staged->path();
   std::vector<CompareEntry> entries;
   std::vector<nlohmann::json> scenarios;
-  std::size_t selected = 0;
+  std::vector<std::string> selected_files;
   for (const auto& file : files) {
     const std::string stem = fs::path(file).stem().string();
     if (!options.plants.empty() &&
         std::find(options.plants.begin(), options.plants.end(), stem) == options.plants.end())
       continue;
-    ++selected;
+    selected_files.push_back(file);
     RunOptions run;
     run.scenario = file;
     run.out_dir = (dir / stem).string();
@@ -189,7 +199,7 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
       entries.push_back(e);
     }
   }
-  if (selected == 0) {
+  if (selected_files.empty()) {
     err << "robosmc compare: no scenario named";
     for (const auto& p : options.plants) err << " " << p;
     err << " (known:";
@@ -232,8 +242,10 @@ int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& 
   out << "\nwrote " << (fs::path(options.out_dir) / "compare.json").string() << " and "
       << (fs::path(options.out_dir) / "compare.csv").string() << "\n";
   if (report) out << "report: " << (fs::path(options.out_dir) / "report.html").string() << "\n";
+  const int status =
+      options.tuned ? run_compare_tuned(options, entries, selected_files, out, err) : 0;
   if (result) *result = std::move(entries);
-  return 0;
+  return status;
 }
 
 }  // namespace robosmc::app

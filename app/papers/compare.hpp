@@ -13,6 +13,7 @@
 /// disturbance; each scenario file states its gain rule and which controllers use only a
 /// diagonal part of the plant's model (ffotsmc_spo's M_o, C_o).
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -27,6 +28,11 @@ struct CompareOptions {
   std::vector<std::string> plants;   ///< scenario names to run (empty = all)
   bool report = true;                ///< write report.html (needs gnuplot)
   std::vector<std::string> overrides;  ///< applied to every scenario (--log's)
+  /// --tuned: then every controller that declares tunable gains is tuned on each plant under one
+  /// budget and judged on held-out draws (run_compare_tuned)
+  bool tuned = false;
+  std::uint64_t budget = 100;  ///< --budget: closed-loop runs per controller and plant
+  int jobs = 1;                ///< --jobs: threads of the tuning and the held-out campaigns
 };
 
 /// One cell row of the matrix.
@@ -51,5 +57,16 @@ std::vector<std::string> compare_scenarios(const std::string& dir = "");
 /// `entries` receives the matrix when non-null.
 int run_compare(const CompareOptions& options, std::ostream& out, std::ostream& err,
                 std::vector<CompareEntry>* entries = nullptr);
+
+/// `robosmc compare --tuned`, after the matrix at the scenarios' gains (`entries`, of the
+/// scenario files `files`) is written: on each plant, every controller whose type declares
+/// tunable gains is tuned by robosmc tune with options.budget runs on one objective (‖e‖_RMS on
+/// one scale for the plant, the lowest ‖e‖_RMS of the matrix there, plus the saturated share;
+/// 4 training noise seeds), then all of them at the scenario's and at the tuned gains run on 10
+/// held-out seeds (a fair-gains study, app/papers/fair_gains.hpp) into DIR/tuned/<plant>/; prints
+/// per plant the held-out ‖e‖_RMS and the share of draws in which each controller is the lowest,
+/// at both sets of gains, and writes DIR/compare_tuned.json.
+int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEntry>& entries,
+                      const std::vector<std::string>& files, std::ostream& out, std::ostream& err);
 
 }  // namespace robosmc::app

@@ -102,6 +102,12 @@ TuneResult tune_for_study(const TuneOptions& base, std::ostream& err) {
 
 }  // namespace
 
+bool declares_tunable_gains(const Registry& registry, const std::string& type) {
+  for (const auto& t : registry.controllers())
+    if (t.type == type) return !t.tunable.empty();
+  return false;
+}
+
 const std::vector<std::string>& fair_gains_metrics() {
   static const std::vector<std::string> names = {
       "rms_norm", "max_abs", "mae", "final_abs", "settling_time", "chattering",
@@ -174,38 +180,51 @@ FairGainsStudy load_fair_gains_study(const std::string& path, const Registry& re
   const YAML::Node scenario = YAML::Load(scenario_text);
   for (const auto& name : s.controllers) {
     const std::string type = controller_of(scenario, name)["type"].as<std::string>("");
-    for (const auto& t : registry.controllers())
-      if (t.type == type && t.tunable.empty())
-        root.fail("controllers", "'" + name + "' (" + type + ") declares no tunable gains");
+    if (!declares_tunable_gains(registry, type))
+      root.fail("controllers", "'" + name + "' (" + type + ") declares no tunable gains");
   }
   return s;
 }
 
 int reproduce_fair_gains(const std::string& paper, const std::string& study_file,
                          const ReproduceOptions& options, std::ostream& out, std::ostream& err) {
-  const std::string who = "robosmc reproduce " + paper + " --tuned: ";
-  const fs::path dir = fs::path(options.out_dir) / "fair_gains";
   FairGainsStudy study;
-  TuneObjective objective;
   try {
     study = load_fair_gains_study(bundled_path(study_file), registry());
+  } catch (const ScenarioError& e) {
+    err << "robosmc reproduce " << paper << " --tuned: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  return run_fair_gains(study, (fs::path(options.out_dir) / "fair_gains").string(), options,
+                        "robosmc reproduce " + paper + " --tuned", out, err);
+}
+
+int run_fair_gains(const FairGainsStudy& study, const std::string& folder,
+                   const ReproduceOptions& options, const std::string& command, std::ostream& out,
+                   std::ostream& err, nlohmann::json* result) {
+  const std::string who = command + ": ";
+  const fs::path dir(folder);
+  TuneObjective objective;
+  try {
     objective = load_tune_objective(study.objective);
     check_output_target(dir.string());
     fs::create_directories(dir);
-    std::ofstream(dir / kOutputMarker) << "robosmc reproduce --tuned\n";
+    std::ofstream(dir / kOutputMarker) << command << "\n";
   } catch (const ScenarioError& e) {
     err << who << e.what() << '\n';
     return kExitBadInput;
   }
   const std::uint64_t budget = options.budget > 0 ? options.budget : study.budget;
   const std::uint64_t held_out = options.draws > 0 ? options.draws : objective.held_out_draws;
-  out << "Fair gains (" << study.name << ", " << study_file << "): every controller tuned by "
-      << "robosmc tune under one budget, " << budget << " closed-loop runs each"
-      << (options.budget > 0 ? " (--budget; the study's is " + std::to_string(study.budget) + ")"
-                             : "")
+  out << "Fair gains (" << study.name << (study.file.empty() ? "" : ", " + study.file)
+      << "): every controller tuned by robosmc tune under one budget, " << budget
+      << " closed-loop runs each"
+      << (options.budget > 0 && options.budget != study.budget
+              ? " (--budget; the study's is " + std::to_string(study.budget) + ")"
+              : "")
       << ", on one objective (" << fs::path(study.objective).filename().string() << ": "
       << objective.training_draws << " training draws), then judged on " << held_out
-      << " held-out draws at the paper's gains and at the tuned ones.\n";
+      << " held-out draws at the scenario's gains and at the tuned ones.\n";
   if (!study.description.empty()) out << "  " << study.description << '\n';
 
   std::vector<TuneResult> tuned;
@@ -254,8 +273,7 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
   anchor_model_files(scenario, study.scenario);
   YAML::Node campaign;
   campaign["name"] = study.name + "_held_out";
-  campaign["description"] = "the held-out draws of " + study.name + " (robosmc reproduce " +
-                            paper + " --tuned)";
+  campaign["description"] = "the held-out draws of " + study.name + " (" + command + ")";
   campaign["scenario"] = "scenario.yaml";
   campaign["seed"] = objective.held_out_seed;
   campaign["draws"] = held_out;
@@ -265,8 +283,8 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
   std::optional<Ensemble> e;
   try {
     write_file_atomic((dir / "scenario.yaml").string(),
-                      "# written by robosmc reproduce " + paper + " --tuned from " +
-                          study.scenario + "\n" + emit(scenario));
+                      "# written by " + command + " from " + study.scenario + "\n" +
+                          emit(scenario));
     write_file_atomic((dir / "campaign.yaml").string(), emit(campaign));
     EnsembleOptions eo;
     eo.campaign_file = (dir / "campaign.yaml").string();
@@ -289,15 +307,16 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
     out << "  " << c << ": " << gains_change(r) << '\n';
     nlohmann::json metrics = nlohmann::json::object();
     for (const auto& m : study.metrics) {
-      const std::vector<double> paper_values = e->values(c, m, 0), fair = e->values(c + "_tuned", m, 0);
-      out << "    " << m << ": paper gains " << e->estimate(paper_values) << ", tuned "
+      const std::vector<double> paper_values = e->values(c, m, 0);
+      const std::vector<double> fair = e->values(c + "_tuned", m, 0);
+      out << "    " << m << ": scenario's gains " << e->estimate(paper_values) << ", tuned "
           << e->estimate(fair) << '\n';
       metrics[m] = {{"paper_gains", e->estimate(paper_values)}, {"tuned", e->estimate(fair)}};
     }
     const stats::Proportion failed_paper = e->status_share(c, "diverged");
     const stats::Proportion failed_fair = e->status_share(c + "_tuned", "diverged");
     if (failed_paper.successes + failed_fair.successes > 0)
-      out << "    diverged: paper gains " << holds_in(failed_paper) << ", tuned "
+      out << "    diverged: scenario's gains " << holds_in(failed_paper) << ", tuned "
           << holds_in(failed_fair) << '\n';
     controllers_json.push_back({{"controller", c},
                                 {"tune", (dir / "tune" / c / "tune.json").string()},
@@ -308,7 +327,7 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
                                                     {"tuned", r.tuned_held_out}}},
                                 {"held_out_metrics", metrics}});
   }
-  out << "\n  claims, draw by draw, at the paper's gains | at fair gains:\n";
+  out << "\n  claims, draw by draw, at the scenario's gains | at fair gains:\n";
   nlohmann::json claims_json = nlohmann::json::array();
   for (const auto& claim : study.claims) {
     const stats::Proportion at_paper = verdict_share(decide(claim, *e, ""));
@@ -322,7 +341,7 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
                            {"fair_gains", claim_json(claim.text, at_fair)}});
   }
   const nlohmann::json summary = {{"study", study.name},
-                                  {"file", study_file},
+                                  {"file", study.file},
                                   {"scenario", study.scenario},
                                   {"objective", study.objective},
                                   {"budget", budget},
@@ -337,6 +356,7 @@ int reproduce_fair_gains(const std::string& paper, const std::string& study_file
     return kExitFailure;
   }
   out << "  in " << (dir / "fair_gains.json").string() << '\n';
+  if (result) *result = summary;
   return kExitOk;
 }
 

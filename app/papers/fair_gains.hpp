@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/papers/ensemble.hpp"
 #include "app/scenario/registry.hpp"
 
@@ -65,5 +67,14 @@ const std::vector<std::string>& fair_gains_metrics();
 /// own held-out judgement keeps the objective's). Returns an exit status.
 int reproduce_fair_gains(const std::string& paper, const std::string& study_file,
                          const ReproduceOptions& options, std::ostream& out, std::ostream& err);
+
+/// The same for a study already loaded (or built: `robosmc compare --tuned`), into `folder`;
+/// `command` names the caller in messages and files. `result` receives fair_gains.json's content.
+int run_fair_gains(const FairGainsStudy& study, const std::string& folder,
+                   const ReproduceOptions& options, const std::string& command, std::ostream& out,
+                   std::ostream& err, nlohmann::json* result = nullptr);
+
+/// Whether `type` is a controller type of `registry` that declares tunable gains.
+bool declares_tunable_gains(const Registry& registry, const std::string& type);
 
 }  // namespace robosmc::app

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/papers/compare.hpp"
+#include "app/output/table.hpp"
 #include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
@@ -85,6 +87,62 @@ TEST(CompareCommand, MatrixHasAnEntryPerControllerAndFilesAgree) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, entries.size() + 1);
   fs::remove_all(out);
+}
+
+// --tuned: on each plant the tunable controllers tuned under one budget and judged on 10 held-out
+// noise seeds; the untunable ones are named and left out; exactly one controller is the lowest in
+// each draw (the "lowest" shares add up to the draws); the objective's scale is the matrix's
+// lowest ||e||_RMS on the plant
+TEST(CompareCommand, TunedRedoesTheMatrixOnHeldOutDraws) {
+  const test::ScratchDir scratch("compare_tuned");
+  const fs::path scenarios = scratch.path() / "scenarios";
+  fs::create_directories(scenarios);
+  std::ofstream(scenarios / "one_link.yaml") << R"(name: compare_one_link
+plant: {type: planar_arm, lengths: [1.0], masses: [1.0], gravity: 0.0}
+initial_state: {q: [0.0]}
+trajectory: {type: cubic, q1: [1.0], duration: 1.0}
+sensors: {position_noise_std: 1.0e-4, velocity: backward_difference}
+sample_time: 0.01
+duration: 2.0
+seed: 1
+controllers:
+  - {name: soft, type: pd, kp: 30.0, kd: 3.0}
+  - {name: stiff, type: pd, kp: 300.0, kd: 8.0}
+  - {name: relay, type: zero_torque}
+)";
+  CompareOptions options;
+  options.out_dir = (scratch.path() / "out").string();
+  options.scenario_dir = scenarios.string();
+  options.report = false;
+  options.tuned = true;
+  options.budget = 8;
+  options.jobs = 2;
+  std::ostringstream sout, serr;
+  std::vector<CompareEntry> entries;
+  ASSERT_EQ(run_compare(options, sout, serr, &entries), 0) << serr.str();
+  std::ifstream in(scratch.path() / "out" / "compare_tuned.json");
+  const auto json = nlohmann::json::parse(in);
+  ASSERT_EQ(json["plants"].size(), 1u);
+  const auto& plant = json["plants"][0];
+  EXPECT_EQ(plant["not_tunable"], nlohmann::json::array({"relay"}));
+  ASSERT_EQ(plant["controllers"].size(), 2u);
+  ASSERT_EQ(plant["claims"].size(), 2u);
+  for (const char* gains : {"paper_gains", "fair_gains"}) {
+    int lowest = 0;
+    for (const auto& c : plant["claims"]) lowest += c[gains]["holds_in"].get<int>();
+    EXPECT_EQ(lowest, 10) << gains;
+  }
+  const double best = std::min(entries[0].rms_norm, entries[1].rms_norm);
+  std::ifstream objective(scratch.path() / "out" / "tuned" / "one_link" / "objective.yaml");
+  std::stringstream text;
+  text << objective.rdbuf();
+  EXPECT_NE(text.str().find("scales: {rms: " + format_general(best, 17) + "}"), std::string::npos)
+      << text.str();
+  // a budget outside the tuner's limits is refused before anything runs
+  options.budget = 0;
+  options.out_dir = (scratch.path() / "refused").string();
+  EXPECT_EQ(run_compare(options, sout, serr), 2);
+  EXPECT_FALSE(fs::exists(options.out_dir));
 }
 
 TEST(CompareCommand, UnknownPlantIsBadInput) {
