@@ -46,7 +46,7 @@ TEST(FairGains, EveryBundledStudyLoads) {
 TEST(FairGains, WangsStudyScenarioKeepsTheTable2Setup) {
   const YAML::Node paper = YAML::LoadFile(ROBOSMC_SOURCE_DIR "/scenarios/wang2020/panda_7dof.yaml");
   const YAML::Node study =
-      YAML::LoadFile(ROBOSMC_SOURCE_DIR "/scenarios/tuning/wang2020_panda_table2.yaml");
+      YAML::LoadFile(ROBOSMC_SOURCE_DIR "/scenarios/wang2020/panda_7dof_fair_gains.yaml");
   auto text = [](const YAML::Node& n) {
     YAML::Emitter e;
     e << n;

@@ -1,5 +1,5 @@
 # Wang 2020 Table 2 at fair gains (scenarios/tuning/wang2020_fair_gains.yaml, docs/tuning.md):
-# the Table 2 setup of ../wang2020/panda_7dof.yaml (plant, trajectory, timing and the five presets
+# the Table 2 setup of panda_7dof.yaml (plant, trajectory, timing and the five presets
 # with the paper's gains and the identified model, copied; tests/app/papers/fair_gains_test.cpp
 # checks that they stay identical) plus two baselines the paper does not run:
 #  - pd: PD + gravity compensation from the plant's own model, kp = M_ii(q0) w^2,
