@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/campaign/records.hpp"
+#include "app/report/fair_gains_report.hpp"
 #include "app/report/figure_plan.hpp"
 
 namespace robosmc::app {
@@ -106,6 +107,19 @@ std::vector<Figure> write_campaign_figures(const std::string& dir_name,
     body << "unset multiplot\nunset logscale y\nset style data lines\n";
     d.body = body.str();
     drawings.push_back(d);
+  }
+
+  // a fair-gains study's held-out campaign: each controller's search
+  {
+    std::string blocks;
+    const std::string body = fair_gains_convergence_plot(dir.string(), blocks);
+    if (!body.empty()) {
+      data << blocks;
+      drawings.push_back({{"the search's convergence per controller (fair gains)",
+                           "fig_tune_convergence.png", "fig_tune_convergence.svg", ""},
+                          body,
+                          480});
+    }
   }
 
   // per dimension: failure shares per value (labels) or rms against the drawn number

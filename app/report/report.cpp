@@ -17,6 +17,7 @@
 #include "app/report/figures.hpp"
 #include "robosmc/stats/ensemble.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/report/fair_gains_report.hpp"
 #include "app/scenario/limits.hpp"
 #include "app/scenario/yaml_node.hpp"
 #include "robosmc/version.hpp"
@@ -25,20 +26,6 @@ namespace robosmc::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // an SVG file as a data: URI in a double-quoted attribute: percent-encoded only where the URI,
 // the attribute or HTML's character references would read it otherwise (about 3 % longer,
@@ -99,8 +86,8 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
     for (const auto& v : run.value("saturated_samples", nlohmann::json::array()))
       if (v.is_number()) saturated = std::max(saturated, v.get<long>());
     const double samples = std::max(1.0, run.value("samples", 1.0));
-    os << "<tr><td>" << escape(run.value("controller", "")) << "</td><td>"
-       << escape(run.value("status", "")) << "</td><td>" << number(m.value("rms_norm", nlohmann::json()))
+    os << "<tr><td>" << escape_html(run.value("controller", "")) << "</td><td>"
+       << escape_html(run.value("status", "")) << "</td><td>" << number(m.value("rms_norm", nlohmann::json()))
        << "</td><td>" << number(max_of(m.value("mae", nlohmann::json::array()))) << "</td><td>"
        << number(max_of(m.value("max_abs", nlohmann::json::array()))) << "</td><td>"
        << number(max_of(m.value("final_abs", nlohmann::json::array()))) << "</td><td>"
@@ -118,7 +105,7 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
       }
       if (run.contains("paper")) {
         const auto& paper = run["paper"];
-        os << "Paper (" << escape(paper.value("source", std::string())) << "): ";
+        os << "Paper (" << escape_html(paper.value("source", std::string())) << "): ";
         if (paper.contains("rms_norm"))
           os << "‖e‖<sub>RMS</sub> " << number(paper["rms_norm"]) << " rad. ";
         if (paper.contains("mae")) os << "per-joint MAE marked × in the metrics figure.";
@@ -126,7 +113,7 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
       os << "</td></tr>\n";
     }
     if (run.contains("message"))
-      os << "<tr class=\"message\"><td colspan=\"9\">" << escape(text(run["message"]))
+      os << "<tr class=\"message\"><td colspan=\"9\">" << escape_html(text(run["message"]))
          << "</td></tr>\n";
   }
   os << "</tbody></table>\n";
@@ -135,15 +122,15 @@ void summary_table(const nlohmann::json& s, std::ostream& os) {
 // `robosmc reproduce`'s verdicts over its ensemble (summary.json "ensemble",
 // app/papers/ensemble.hpp)
 void ensemble_verdicts(const nlohmann::json& e, const std::string& title, std::ostream& os) {
-  os << "<h3>" << escape(title) << "</h3>\n<p>" << escape(text(e.value("draws", nlohmann::json())))
-     << " draws of <code>" << escape(e.value("campaign", std::string())) << "</code> ("
-     << escape(e.value("varied", std::string())) << "; records in <code>"
-     << escape(e.value("folder", std::string()))
+  os << "<h3>" << escape_html(title) << "</h3>\n<p>" << escape_html(text(e.value("draws", nlohmann::json())))
+     << " draws of <code>" << escape_html(e.value("campaign", std::string())) << "</code> ("
+     << escape_html(e.value("varied", std::string())) << "; records in <code>"
+     << escape_html(e.value("folder", std::string()))
      << "</code>): the share of draws in which each claim holds, with its Wilson "
-     << escape(text(e.value("confidence_level", nlohmann::json()))) << " interval.</p>\n<ul>\n";
+     << escape_html(text(e.value("confidence_level", nlohmann::json()))) << " interval.</p>\n<ul>\n";
   for (const auto& c : e.value("claims", nlohmann::json::array()))
-    os << "<li>" << escape(c.value("claim", std::string())) << ": "
-       << escape(c.value("text", std::string())) << "</li>\n";
+    os << "<li>" << escape_html(c.value("claim", std::string())) << ": "
+       << escape_html(c.value("text", std::string())) << "</li>\n";
   os << "</ul>\n";
 }
 
@@ -187,8 +174,8 @@ nlohmann::json read_compare_file(const fs::path& file) {
 
 // `robosmc compare`'s plant × controller matrix (DIR/compare.json), one row per run
 void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ostream& os) {
-  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape(folder)
-     << "</code>. " << escape(c.value("what", ""))
+  os << "<section>\n<h2>Controller × plant matrix</h2>\n<p>Folder <code>" << escape_html(folder)
+     << "</code>. " << escape_html(c.value("what", ""))
      << ". ‖e‖<sub>RMS</sub> and MAE (largest over joints) in rad, chattering (largest over joints) "
         "in N·m/s, max |τ| in N·m, the share of samples at the torque limit (largest over "
         "joints).</p>\n<table class=\"summary\"><thead><tr><th>plant</th><th>controller</th>"
@@ -196,8 +183,8 @@ void compare_matrix(const nlohmann::json& c, const std::string& folder, std::ost
         "<th>saturated [%]</th></tr></thead><tbody>\n";
   for (const auto& r : c.value("matrix", nlohmann::json::array())) {
     const nlohmann::json share = r.value("saturated_share", nlohmann::json());
-    os << "<tr><td>" << escape(r.value("plant", "")) << "</td><td>"
-       << escape(r.value("controller", "")) << "</td><td>" << escape(r.value("status", ""))
+    os << "<tr><td>" << escape_html(r.value("plant", "")) << "</td><td>"
+       << escape_html(r.value("controller", "")) << "</td><td>" << escape_html(r.value("status", ""))
        << "</td><td>" << number(r.value("rms_norm", nlohmann::json())) << "</td><td>"
        << number(r.value("mae_max", nlohmann::json())) << "</td><td>"
        << number(r.value("chattering_max", nlohmann::json())) << "</td><td>"
@@ -214,7 +201,7 @@ void manifest_table(const nlohmann::json& s, std::ostream& os) {
     if (s.contains(key))
       os << "<tr><th>" << key << (std::string(key) == "sample_time" || std::string(key) == "duration"
                                       ? " [s]" : "")
-         << "</th><td>" << escape(text(s[key])) << "</td></tr>\n";
+         << "</th><td>" << escape_html(text(s[key])) << "</td></tr>\n";
   const nlohmann::json manifest = s.value("manifest", nlohmann::json::object());
   for (const auto& [key, value] : manifest.items()) {
     std::string shown = text(value);
@@ -223,7 +210,7 @@ void manifest_table(const nlohmann::json& s, std::ostream& os) {
       for (const auto& o : value) shown += (shown.empty() ? "" : ", ") + text(o);
       if (shown.empty()) shown = "none";
     }
-    os << "<tr><th>" << escape(key) << "</th><td><code>" << escape(shown) << "</code></td></tr>\n";
+    os << "<tr><th>" << escape_html(key) << "</th><td><code>" << escape_html(shown) << "</code></td></tr>\n";
   }
   os << "</tbody></table>\n";
 }
@@ -248,9 +235,9 @@ stats::Proportion share(std::size_t successes, std::size_t trials, const nlohman
 void campaign_tables(const nlohmann::json& s, std::ostream& os) {
   const nlohmann::json& c = s["campaign"];
   os << "<p>" << text(c["records"]) << " of " << text(c["runs_planned"])
-     << " runs recorded; campaign file <code>" << escape(text(c["file"])) << "</code> (sha256 <code>"
-     << escape(text(c["sha256"]).substr(0, 16)) << "…</code>), records digest <code>"
-     << escape(text(c["records_sha256"]).substr(0, 16)) << "…</code>. Means over the runs that "
+     << " runs recorded; campaign file <code>" << escape_html(text(c["file"])) << "</code> (sha256 <code>"
+     << escape_html(text(c["sha256"]).substr(0, 16)) << "…</code>), records digest <code>"
+     << escape_html(text(c["records_sha256"]).substr(0, 16)) << "…</code>. Means over the runs that "
      << "finished, with their " << text(s["statistics"]["confidence_level"])
      << " bootstrap CI; failure shares with their Wilson CI.</p>\n";
   os << "<table><tr><th>controller</th><th>failed</th><th>diverged</th><th>non-finite</th>"
@@ -260,12 +247,12 @@ void campaign_tables(const nlohmann::json& s, std::ostream& os) {
     const nlohmann::json& f = b["failures"];
     const nlohmann::json& m = b["metrics"];
     auto metric = [&m](const char* k) { return m.contains(k) ? estimate(m[k]) : std::string("-"); };
-    os << "<tr><td>" << escape(name) << "</td><td>"
-       << escape(stats::format_share(share(f["failed"], f["runs"], f))) << "</td><td>"
+    os << "<tr><td>" << escape_html(name) << "</td><td>"
+       << escape_html(stats::format_share(share(f["failed"], f["runs"], f))) << "</td><td>"
        << text(f["diverged"]) << "</td><td>" << text(f["nonfinite"]) << "</td><td>"
-       << text(f["bound_exceeded"]) << "</td><td>" << escape(metric("rms_norm")) << "</td><td>"
-       << escape(metric("max_abs")) << "</td><td>" << escape(metric("control_energy"))
-       << "</td><td>" << escape(metric("saturation")) << "</td><td>"
+       << text(f["bound_exceeded"]) << "</td><td>" << escape_html(metric("rms_norm")) << "</td><td>"
+       << escape_html(metric("max_abs")) << "</td><td>" << escape_html(metric("control_energy"))
+       << "</td><td>" << escape_html(metric("saturation")) << "</td><td>"
        << text(b["totals"]["faults_injected"]) << "</td></tr>\n";
   }
   os << "</table>\n";
@@ -277,8 +264,8 @@ void campaign_tables(const nlohmann::json& s, std::ostream& os) {
       if (p["metric"] != "rms_norm") continue;
       const nlohmann::json& w = p["a_wins"];
       const nlohmann::json& d = p["mean_difference_ci"];
-      os << "<tr><td>" << escape(text(p["a"])) << "</td><td>" << escape(text(p["b"])) << "</td><td>"
-         << escape(stats::format_share(share(w["successes"], w["trials"], w))) << "</td><td>"
+      os << "<tr><td>" << escape_html(text(p["a"])) << "</td><td>" << escape_html(text(p["b"])) << "</td><td>"
+         << escape_html(stats::format_share(share(w["successes"], w["trials"], w))) << "</td><td>"
          << text(p["pairs"]) << "</td><td>"
          << (d[0].is_null() ? std::string("-") : "[" + number(d[0]) + ", " + number(d[1]) + "]")
          << "</td></tr>\n";
@@ -286,14 +273,14 @@ void campaign_tables(const nlohmann::json& s, std::ostream& os) {
     os << "</table>\n";
   }
   for (const nlohmann::json& d : s["by_dimension"]) {
-    os << "<h3>Failed runs per value of <code>" << escape(text(d["key"])) << "</code></h3>\n<table><tr><th>value</th>";
-    for (const auto& [name, b] : d["values"][0]["controllers"].items()) os << "<th>" << escape(name) << "</th>";
+    os << "<h3>Failed runs per value of <code>" << escape_html(text(d["key"])) << "</code></h3>\n<table><tr><th>value</th>";
+    for (const auto& [name, b] : d["values"][0]["controllers"].items()) os << "<th>" << escape_html(name) << "</th>";
     os << "</tr>\n";
     for (const nlohmann::json& v : d["values"]) {
-      os << "<tr><td>" << escape(text(v["label"])) << "</td>";
+      os << "<tr><td>" << escape_html(text(v["label"])) << "</td>";
       for (const auto& [name, b] : v["controllers"].items())
         os << "<td>" << text(b["failures"]["failed"]) << "/" << text(b["failures"]["runs"]) << "<br><small>"
-           << escape(estimate(b["metrics"].value("rms_norm", nlohmann::json()))) << "</small></td>";
+           << escape_html(estimate(b["metrics"].value("rms_norm", nlohmann::json()))) << "</small></td>";
       os << "</tr>\n";
     }
     os << "</table>\n";
@@ -317,8 +304,8 @@ section{border-top:2px solid #888;margin-top:2em}
 
 std::string page(const std::string& title, const std::string& body) {
   return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
-         escape(title) + "</title>\n<style>" + kStyle + "</style></head><body>\n" + body +
-         "<p class=\"footer\">Written by robosmc " + escape(kVersion) + ".</p>\n</body></html>\n";
+         escape_html(title) + "</title>\n<style>" + kStyle + "</style></head><body>\n" + body +
+         "<p class=\"footer\">Written by robosmc " + escape_html(kVersion) + ".</p>\n</body></html>\n";
 }
 
 std::string megabytes(std::uintmax_t bytes) {
@@ -332,10 +319,10 @@ std::string megabytes(std::uintmax_t bytes) {
 void figure_list(const fs::path& folder, const std::vector<const Figure*>& figures,
                  std::ostream& os) {
   for (const Figure* f : figures)
-    os << "<figure><img class=\"figure\" alt=\"" << escape(f->title) << "\" src=\""
-       << svg_data_uri(read_bytes(folder / f->svg)) << "\"><figcaption>" << escape(f->title)
-       << " (<a href=\"" << escape(f->png) << "\"><code>" << escape(f->png)
-       << "</code></a>, <a href=\"" << escape(f->svg) << "\"><code>" << escape(f->svg)
+    os << "<figure><img class=\"figure\" alt=\"" << escape_html(f->title) << "\" src=\""
+       << svg_data_uri(read_bytes(folder / f->svg)) << "\"><figcaption>" << escape_html(f->title)
+       << " (<a href=\"" << escape_html(f->png) << "\"><code>" << escape_html(f->png)
+       << "</code></a>, <a href=\"" << escape_html(f->svg) << "\"><code>" << escape_html(f->svg)
        << "</code></a>)</figcaption></figure>\n";
 }
 
@@ -388,13 +375,14 @@ FolderPages write_folder_pages(const fs::path& folder, const std::string& more) 
   };
 
   std::ostringstream os;
-  os << "<h1>" << escape(out.heading) << "</h1>\n<p>Folder <code>"
-     << escape(fs::absolute(folder).string()) << "</code></p>\n";
+  os << "<h1>" << escape_html(out.heading) << "</h1>\n<p>Folder <code>"
+     << escape_html(fs::absolute(folder).string()) << "</code></p>\n";
   if (!s.value("description", std::string()).empty())
-    os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+    os << "<p>" << escape_html(s["description"].get<std::string>()) << "</p>\n";
   if (campaign) {
-    os << "<h2>Campaign " << escape(text(s["campaign"]["name"])) << "</h2>\n";
+    os << "<h2>Campaign " << escape_html(text(s["campaign"]["name"])) << "</h2>\n";
     campaign_tables(s, os);
+    fair_gains_tables(folder.string(), os);
   } else {
     os << "<h2>Summary</h2>\n";
     summary_table(s, os);
@@ -405,13 +393,13 @@ FolderPages write_folder_pages(const fs::path& folder, const std::string& more) 
   const fs::path scenario_copy = folder / "scenario.yaml";
   if (fs::exists(scenario_copy))
     os << "<details><summary>scenario file (<code>scenario.yaml</code>)</summary><pre>"
-       << escape(read_bytes(scenario_copy)) << "</pre></details>\n";
-  os << "<h2>Figures" << (groups.size() > 1 ? ": " + escape(title_of(groups.front())) : "")
+       << escape_html(read_bytes(scenario_copy)) << "</pre></details>\n";
+  os << "<h2>Figures" << (groups.size() > 1 ? ": " + escape_html(title_of(groups.front())) : "")
      << "</h2>\n";
   if (groups.size() > 1) {
     os << "<p>The other figure groups, one page each:</p>\n<ul>\n";
     for (std::size_t k = 1; k < groups.size(); ++k)
-      os << "<li><a href=\"" << page_name(groups[k], false) << "\">" << escape(title_of(groups[k]))
+      os << "<li><a href=\"" << page_name(groups[k], false) << "\">" << escape_html(title_of(groups[k]))
          << "</a> (" << of_group[groups[k]].size() << " figures)</li>\n";
     os << "</ul>\n";
   }
@@ -421,7 +409,7 @@ FolderPages write_folder_pages(const fs::path& folder, const std::string& more) 
     std::string body = os.str();
     if (k > 0) {
       std::ostringstream g;
-      g << "<h1>" << escape(out.heading) << "</h1>\n<p>Figures " << escape(title_of(groups[k]))
+      g << "<h1>" << escape_html(out.heading) << "</h1>\n<p>Figures " << escape_html(title_of(groups[k]))
         << "; the folder's summary, scenario and other figures: <a href=\"report.html\">"
            "report.html</a>.</p>\n";
       figure_list(folder, of_group[groups[k]], g);
@@ -442,20 +430,21 @@ FolderPages write_folder_pages(const fs::path& folder, const std::string& more) 
 void index_section(const fs::path& dir, const fs::path& folder, const FolderPages& f,
                    std::ostream& os) {
   const std::string relative = fs::relative(folder, dir).string();
-  os << "<section>\n<h2>" << escape(f.heading) << "</h2>\n<p>Folder <code>" << escape(relative)
+  os << "<section>\n<h2>" << escape_html(f.heading) << "</h2>\n<p>Folder <code>" << escape_html(relative)
      << "</code>. Figures, scenario and software: ";
   for (std::size_t k = 0; k < f.pages.size(); ++k) {
     const std::string href = fs::relative(f.pages[k], dir).string();
-    os << (k == 0 ? "" : ", ") << "<a href=\"" << escape(href) << "\">"
-       << escape(k == 0 ? "report.html" : f.titles[k - 1]) << "</a> (" << f.figures[k]
+    os << (k == 0 ? "" : ", ") << "<a href=\"" << escape_html(href) << "\">"
+       << escape_html(k == 0 ? "report.html" : f.titles[k - 1]) << "</a> (" << f.figures[k]
        << " figures, " << megabytes(fs::file_size(f.pages[k])) << ")";
   }
   os << ".</p>\n";
   const nlohmann::json& s = f.summary;
   if (!s.value("description", std::string()).empty())
-    os << "<p>" << escape(s["description"].get<std::string>()) << "</p>\n";
+    os << "<p>" << escape_html(s["description"].get<std::string>()) << "</p>\n";
   if (is_campaign_folder(folder.string())) {
     campaign_tables(s, os);
+    fair_gains_tables(folder.string(), os);
   } else {
     summary_table(s, os);
     all_ensemble_verdicts(s, os);
@@ -507,7 +496,7 @@ std::string write_report(const std::string& dir_name) {
     write_file_atomic(
         path.string(),
         page("robosmc report: " + fs::weakly_canonical(dir).filename().string(),
-             "<h1>robosmc report</h1>\n<p>Folder <code>" + escape(fs::absolute(dir).string()) +
+             "<h1>robosmc report</h1>\n<p>Folder <code>" + escape_html(fs::absolute(dir).string()) +
                  "</code>.</p>\n" + index.str()));
   }
   return path.string();

@@ -1,8 +1,8 @@
 // `robosmc reproduce PAPER --tuned` (app/papers/fair_gains.hpp): the bundled studies load, bad
 // studies are refused naming the key and the rule, Wang's study scenario keeps the Table 2 setup
 // of the reproduction's scenario, and a small study end to end: its held-out campaign gives, draw
-// by draw, the very ||e||_RMS each tune judged its gains on, and each claim's count is the count
-// of draws where the per-draw values satisfy it.
+// by draw, the very ||e||_RMS each tune judged its gains on, each claim's count is the count of
+// draws where the per-draw values satisfy it, and the report shows the study.
 #include "app/papers/fair_gains.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,8 @@
 
 #include "app/campaign/records.hpp"
 #include "app/papers/registry.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
 #include "support/scratch_dir.hpp"
@@ -196,6 +198,18 @@ TEST(FairGains, TheHeldOutCampaignIsTheTunesJudgementDrawByDraw) {
   EXPECT_EQ(claims[1]["paper_gains"]["holds_in"], count(0, 2, "chattering"));
   EXPECT_EQ(claims[1]["fair_gains"]["holds_in"], count(1, 3, "chattering"));
   EXPECT_NE(out.str().find("stiff is better: holds in"), std::string::npos) << out.str();
+
+  // the report of the held-out campaign carries the study: gains, scores, claims, convergence
+  (void)write_report(dir.string());
+  std::ifstream page_in(dir / "ensemble" / "report.html");
+  std::stringstream page;
+  page << page_in.rdbuf();
+  EXPECT_NE(page.str().find("gains: scenario → tuned"), std::string::npos);
+  EXPECT_NE(page.str().find("<td>stiff is better</td>"), std::string::npos);
+  EXPECT_NE(page.str().find("held-out score"), std::string::npos);
+  if (gnuplot_available()) {
+    EXPECT_TRUE(fs::exists(dir / "ensemble" / "fig_tune_convergence.svg"));
+  }
 
   // a rerun resumes the searches from their records: the same tuned gains
   std::ostringstream out2, err2;
