@@ -67,6 +67,10 @@ robosmc_app_room(tune)
 target_link_libraries(robosmc_app_tune PUBLIC robosmc_app_campaign robosmc_app_output
                       PRIVATE NLopt::nlopt SQLite::SQLite3 Threads::Threads)
 
+# robosmc realtime: the timed loop, its simulated robot and the figures (app/realtime/)
+robosmc_app_room(realtime)
+target_link_libraries(robosmc_app_realtime PUBLIC robosmc_app_output PRIVATE Threads::Threads)
+
 robosmc_app_room(report)
 target_link_libraries(robosmc_app_report PUBLIC robosmc_app_campaign robosmc_app_output)
 
@@ -84,7 +88,8 @@ robosmc_app_room(bench)
 target_link_libraries(robosmc_app_bench PUBLIC robosmc_app_papers PRIVATE mujoco::mujoco SQLite::SQLite3)
 
 robosmc_app_room(cli)
-target_link_libraries(robosmc_app_cli PUBLIC robosmc_app_papers robosmc_app_bench CLI11::CLI11)
+target_link_libraries(robosmc_app_cli PUBLIC robosmc_app_papers robosmc_app_bench robosmc_app_realtime
+                      CLI11::CLI11)
 
 # every room, for the tests
 add_library(robosmc_app INTERFACE)

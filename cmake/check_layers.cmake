@@ -4,23 +4,25 @@
 # error listing every include against the direction.
 #
 # library layers (include/robosmc/<layer>/, src/<layer>/): a layer uses only the ones before it
-#   core -> stats -> fractional -> model -> estimation -> control -> sim, and never the app;
+#   core -> stats -> fractional -> model -> estimation -> control -> sim -> deploy (the adapters
+#   a robot framework wraps), and never the app;
 # app rooms (app/<room>/): a room uses itself, the library and the rooms listed for it.
 cmake_minimum_required(VERSION 3.22)
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers.cmake: pass -DROOT=<source tree>")
 endif()
 
-set(library_layers core stats fractional model estimation control sim)
+set(library_layers core stats fractional model estimation control sim deploy)
 set(room_scenario "")
 set(room_output scenario)
 set(room_campaign output scenario)
+set(room_realtime output scenario)
 set(room_report campaign output scenario)
 set(room_tune campaign output scenario)
 set(room_papers report tune campaign output scenario)
 set(room_bench papers report tune campaign output scenario)
-set(room_cli bench papers report tune campaign output scenario)
-set(rooms scenario output campaign tune report papers bench cli)
+set(room_cli bench papers realtime report tune campaign output scenario)
+set(rooms scenario output campaign tune realtime report papers bench cli)
 
 set(violations "")
 file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/include/robosmc/*.hpp ${ROOT}/src/*.cpp

@@ -29,12 +29,13 @@ list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered 
 # One label per test (ctest -L takes a regular expression): `library` for a test of the library
 # alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
 # (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
-set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test)
+set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test triple_buffer_test
+    realtime_loop_test)
 # An app test links the rooms its #include lines name (app/<room>/…; app/papers/registry.hpp is
 # robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
 # nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
 # without the reports, reproductions and command line.
-set(core_rooms scenario registry output campaign tune)
+set(core_rooms scenario registry output campaign tune realtime)
 add_custom_target(robosmc_core_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -154,6 +155,18 @@ if(TARGET robosmc_cli)
                              "output folder .*tests/data: is not empty and was not written by robosmc"
                              ${CMAKE_CURRENT_SOURCE_DIR}/data/wang2020
                              reproduce wang2020 --out ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  # robosmc realtime: the cycles checked before anything is loaded or allocated; an unknown
+  # controller named; nothing written
+  robosmc_cli_bad_input_test(realtime_zero_cycles_exits_2
+                             "--cycles 0: must be a whole number from 1 to 10000000"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_cycles
+                             realtime ${planar2} --cycles 0
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_cycles)
+  robosmc_cli_bad_input_test(realtime_unknown_controller_exits_2
+                             "--controller pdd: no controller of that name"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_controller
+                             realtime ${planar2} --cycles 10 --controller pdd
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_controller)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)

@@ -119,6 +119,9 @@ class Simulator {
 
   Plant& plant() noexcept { return *plant_; }
   const Plant& plant() const noexcept { return *plant_; }
+  /// The reference q_d(t) and the true initial state x0 every run starts from (after configure).
+  const Trajectory& trajectory() const noexcept { return *trajectory_; }
+  const JointState& initial_state() const noexcept { return x0_; }
   const SimulationParams& params() const noexcept { return params_; }
   int substeps() const noexcept { return substeps_; }
 
