@@ -71,6 +71,11 @@ foreach(src ${test_sources})
   endif()
 endforeach()
 
+# docs/deployment/'s wrappers are compiled by this test, included from the source tree
+if(TARGET deployment_snippets_test)
+  target_include_directories(deployment_snippets_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
+
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
 # serial campaign (records digest and summary.json), --resume and bad input under mpiexec; without
 # it, the fallback's exit-2 message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
