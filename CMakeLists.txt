@@ -106,6 +106,15 @@ if(ROBOSMC_BUILD_APP)
   add_subdirectory(app)
 endif()
 
+# --- the C API: librobosmc_c.so (capi/, include/robosmc/c/robosmc.h, docs/deployment.md) --------
+# Not in a sanitizer build: its linker flags are the C++ compiler's (clang's --ld-path), and an
+# instrumented shared library needs an instrumented host program.
+option(ROBOSMC_C_API "Build the C API librobosmc_c.so (capi/)" ON)
+if(ROBOSMC_C_API AND ROBOSMC_BUILD_APP AND NOT ROBOSMC_SANITIZERS AND NOT ROBOSMC_TSAN)
+  enable_language(C)  # its test is a C program
+  add_subdirectory(capi)
+endif()
+
 # --- the Python package -------------------------------------------------------------------------
 if(ROBOSMC_PYTHON)
   if(NOT ROBOSMC_BUILD_APP)

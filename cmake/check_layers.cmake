@@ -6,7 +6,9 @@
 # library layers (include/robosmc/<layer>/, src/<layer>/): a layer uses only the ones before it
 #   core -> stats -> fractional -> model -> estimation -> control -> sim -> deploy (the adapters
 #   a robot framework wraps), and never the app;
-# app rooms (app/<room>/): a room uses itself, the library and the rooms listed for it.
+# app rooms (app/<room>/): a room uses itself, the library and the rooms listed for it;
+# the C API (capi/), a binding beside the app: the library, the scenario room and the registry
+# (app/papers/registry.hpp), never the command line or the other rooms.
 cmake_minimum_required(VERSION 3.22)
 if(NOT ROOT)
   message(FATAL_ERROR "check_layers.cmake: pass -DROOT=<source tree>")
@@ -26,7 +28,7 @@ set(rooms scenario output campaign tune realtime report papers bench cli)
 
 set(violations "")
 file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/include/robosmc/*.hpp ${ROOT}/src/*.cpp
-     ${ROOT}/src/*.hpp ${ROOT}/app/*.hpp ${ROOT}/app/*.cpp)
+     ${ROOT}/src/*.hpp ${ROOT}/app/*.hpp ${ROOT}/app/*.cpp ${ROOT}/capi/*.cpp ${ROOT}/capi/*.hpp)
 foreach(file ${files})
   # what the file is: a library layer or an app room
   set(unit "")
@@ -55,6 +57,10 @@ foreach(file ${files})
     endif()
     set(allowed_layers ${library_layers})
     set(allowed_rooms ${room_${unit}} ${unit})
+  elseif(file MATCHES "^capi/")
+    set(unit capi)
+    set(allowed_layers ${library_layers} c)  # and its own header, include/robosmc/c/
+    set(allowed_rooms scenario)
   else()
     continue()
   endif()
@@ -65,6 +71,8 @@ foreach(file ${files})
       if(NOT CMAKE_MATCH_1 IN_LIST allowed_layers)
         list(APPEND violations "${file} (${unit}) includes robosmc/${CMAKE_MATCH_1}/")
       endif()
+    elseif(unit STREQUAL "capi" AND line MATCHES "\"app/papers/registry\\.hpp\"")
+      # the registry alone (robosmc_app_registry), not the reproductions
     elseif(line MATCHES "\"app/([a-z_]+)/")
       if(NOT CMAKE_MATCH_1 IN_LIST allowed_rooms)
         list(APPEND violations "${file} (${unit}) includes app/${CMAKE_MATCH_1}/")

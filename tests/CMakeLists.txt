@@ -26,6 +26,7 @@ target_link_libraries(robosmc_test_support INTERFACE robosmc_alloc_counter)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
 list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
+list(FILTER test_sources EXCLUDE REGEX "/capi/")  # the C API's: registered below
 # One label per test (ctest -L takes a regular expression): `library` for a test of the library
 # alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
 # (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
@@ -91,6 +92,38 @@ if(TARGET robosmc_cli)
   add_test(NAME campaign.mpi_runner COMMAND mpi_runner_test)
   set_tests_properties(campaign.mpi_runner PROPERTIES TIMEOUT 600 ENVIRONMENT
                        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# The C API (include/robosmc/c/robosmc.h, librobosmc_c.so) from C: capi.c_program, a C99 program
+# built by the C compiler, runs controllers made from a scenario text and a file and every error
+# path, writing its torques; CApiCrossCheck recomputes them with the controllers directly (bit
+# for bit). Label capi (not library or app: the sanitizer passes do not build the C API). The
+# header also compiles as strict C89.
+if(TARGET robosmc_c)
+  add_library(capi_header_c89 OBJECT capi/header_c89.c)
+  set_target_properties(capi_header_c89 PROPERTIES C_STANDARD 90 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF)
+  target_compile_options(capi_header_c89 PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_include_directories(capi_header_c89 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  add_executable(capi_test_c capi/capi_test.c $<TARGET_OBJECTS:capi_header_c89>)
+  set_target_properties(capi_test_c PROPERTIES OUTPUT_NAME capi_test C_STANDARD 99
+                        C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(capi_test_c PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(capi_test_c PRIVATE robosmc_c m)
+  set(capi_torques ${CMAKE_CURRENT_BINARY_DIR}/capi_torques.txt)
+  set(capi_file_scenario ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_super_twisting.yaml)
+  add_test(NAME capi.c_program COMMAND capi_test_c ${capi_file_scenario} ${capi_torques})
+  set_tests_properties(capi.c_program PROPERTIES LABELS capi FIXTURES_SETUP capi_torques)
+
+  add_executable(capi_crosscheck_test capi/capi_crosscheck_test.cpp)
+  target_include_directories(capi_crosscheck_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
+  target_compile_definitions(capi_crosscheck_test PRIVATE ROBOSMC_CAPI_TORQUES="${capi_torques}"
+                             ROBOSMC_CAPI_FILE_SCENARIO="${capi_file_scenario}")
+  target_link_libraries(capi_crosscheck_test PRIVATE robosmc_app_registry robosmc_app_scenario
+                        robosmc::robosmc robosmc_test_support GTest::gtest_main robosmc_warnings)
+  add_dependencies(capi_crosscheck_test capi_test_c)
+  gtest_discover_tests(capi_crosscheck_test DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS capi FIXTURES_REQUIRED capi_torques)
 endif()
 
 # The installed package, consumed by an outside project (tests/packaging); not in a sanitizer

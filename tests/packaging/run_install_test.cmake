@@ -22,6 +22,13 @@ endfunction()
 step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}/prefix)
 step(${CMAKE_COMMAND} -E copy_directory ${WORK}/prefix ${WORK}/moved)
 file(REMOVE_RECURSE ${WORK}/prefix)
+# the C API, where the build has it: its header and shared library
+if(EXISTS ${BUILD_DIR}/capi)
+  file(GLOB_RECURSE c_library ${WORK}/moved/librobosmc_c.so)
+  if(NOT c_library OR NOT EXISTS ${WORK}/moved/include/robosmc/c/robosmc.h)
+    message(FATAL_ERROR "install test: the C API (include/robosmc/c/robosmc.h, librobosmc_c.so) is not installed")
+  endif()
+endif()
 set(robosmc ${WORK}/moved/bin/robosmc)
 set(data ${WORK}/moved/share/robosmc)
 

@@ -1,0 +1,92 @@
+// The C API's torques, written by the C program capi_test.c (ctest case capi.c_program, this
+// test's fixture), against the same controllers called directly in C++ on the same inputs: equal
+// bit for bit, sample by sample.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/papers/registry.hpp"
+#include "app/scenario/scenario.hpp"
+#include "capi_shared.h"
+
+namespace robosmc {
+namespace {
+
+// "label k tau_1 ... tau_n" per line, the torques as hex floats (exact)
+std::map<std::string, std::vector<std::vector<double>>> read_torques(const std::string& path) {
+  std::map<std::string, std::vector<std::vector<double>>> torques;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string label, value;
+    int k = -1;
+    fields >> label >> k;
+    auto& rows = torques[label];
+    EXPECT_EQ(k, static_cast<int>(rows.size())) << line;
+    rows.emplace_back();
+    while (fields >> value) rows.back().push_back(std::strtod(value.c_str(), nullptr));
+  }
+  return torques;
+}
+
+// the C program's loop, with the controller itself
+std::vector<std::vector<double>> direct_torques(Controller& controller, const JointState& x0) {
+  const Eigen::Index n = controller.dof();
+  JointState x(n);
+  Reference r(n);
+  Vector tau(n);
+  controller.reset(x0, 0.0);
+  std::vector<std::vector<double>> rows;
+  for (int k = 0; k < ROBOSMC_CAPI_SAMPLES; ++k) {
+    robosmc_capi_inputs(k, static_cast<std::size_t>(n), x.q.data(), x.qdot.data(), r.q.data(),
+                        r.qdot.data(), r.qddot.data(), r.qdddot.data());
+    (void)controller.update({0.001 * static_cast<double>(k), x, r}, tau);
+    rows.emplace_back(tau.data(), tau.data() + n);
+  }
+  return rows;
+}
+
+void expect_same_bits(const std::vector<std::vector<double>>& from_c,
+                      const std::vector<std::vector<double>>& direct, const std::string& label) {
+  ASSERT_EQ(from_c.size(), direct.size()) << label;
+  for (std::size_t k = 0; k < direct.size(); ++k) {
+    ASSERT_EQ(from_c[k].size(), direct[k].size()) << label << " sample " << k;
+    EXPECT_EQ(std::memcmp(from_c[k].data(), direct[k].data(), direct[k].size() * sizeof(double)), 0)
+        << label << " sample " << k << ": " << from_c[k][0] << " vs " << direct[k][0];
+  }
+  double largest = 0.0;
+  for (const auto& row : direct)
+    for (const double v : row) largest = std::max(largest, std::abs(v));
+  EXPECT_GT(largest, 0.0) << label << ": the torques compared are not all zero";
+}
+
+TEST(CApiCrossCheck, TheCProgramsTorquesEqualTheControllersBitForBit) {
+  const auto from_c = read_torques(ROBOSMC_CAPI_TORQUES);
+  ASSERT_EQ(from_c.size(), 3u) << "run the ctest case capi.c_program first (the fixture)";
+
+  app::Scenario text =
+      app::load_scenario_text(robosmc_capi_scenario, "(yaml string)", app::registry());
+  ASSERT_EQ(text.controllers.size(), 2u);
+  expect_same_bits(from_c.at("yaml_first"),
+                   direct_torques(*text.controllers[0].controller, text.simulator.initial_state()),
+                   "yaml_first");
+  app::Scenario text2 =
+      app::load_scenario_text(robosmc_capi_scenario, "(yaml string)", app::registry());
+  expect_same_bits(
+      from_c.at("yaml_pd"),
+      direct_torques(*text2.controllers[1].controller, text2.simulator.initial_state()), "yaml_pd");
+  app::Scenario file = app::load_scenario(ROBOSMC_CAPI_FILE_SCENARIO, app::registry());
+  expect_same_bits(from_c.at("file_first"),
+                   direct_torques(*file.controllers[0].controller, file.simulator.initial_state()),
+                   "file_first");
+}
+
+}  // namespace
+}  // namespace robosmc
