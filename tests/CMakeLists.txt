@@ -97,7 +97,7 @@ endif()
 # The C API (include/robosmc/c/robosmc.h, librobosmc_c.so) from C: capi.c_program, a C99 program
 # built by the C compiler, runs controllers made from a scenario text and a file and every error
 # path, writing its torques; CApiCrossCheck recomputes them with the controllers directly (bit
-# for bit). Label capi (not library or app: the sanitizer passes do not build the C API). The
+# for bit) and counts the allocations of the C API's real-time calls. Label capi (not library or app: the sanitizer passes do not build the C API). The
 # header also compiles as strict C89.
 if(TARGET robosmc_c)
   add_library(capi_header_c89 OBJECT capi/header_c89.c)
@@ -119,8 +119,9 @@ if(TARGET robosmc_c)
   target_include_directories(capi_crosscheck_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
   target_compile_definitions(capi_crosscheck_test PRIVATE ROBOSMC_CAPI_TORQUES="${capi_torques}"
                              ROBOSMC_CAPI_FILE_SCENARIO="${capi_file_scenario}")
-  target_link_libraries(capi_crosscheck_test PRIVATE robosmc_app_registry robosmc_app_scenario
-                        robosmc::robosmc robosmc_test_support GTest::gtest_main robosmc_warnings)
+  target_link_libraries(capi_crosscheck_test PRIVATE robosmc_c robosmc_app_registry
+                        robosmc_app_scenario robosmc::robosmc robosmc_test_support
+                        GTest::gtest_main robosmc_warnings)
   add_dependencies(capi_crosscheck_test capi_test_c)
   gtest_discover_tests(capi_crosscheck_test DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS capi FIXTURES_REQUIRED capi_torques)

@@ -11,7 +11,7 @@ namespace robosmc::app {
 
 struct LatencyFigures {
   std::int64_t median = 0, p99 = 0, p999 = 0, worst = 0;  ///< [ns]
-  long count = 0;                                          ///< values they are over
+  long count = 0;                                         ///< values they are over
 };
 
 /// The figures of `values` [ns], which it sorts in place. All zero for no values.

@@ -55,7 +55,8 @@ void* controller_thread(void* argument) noexcept {
     }
     const std::int64_t wake = monotonic_ns();
     record.wake_latency_ns[static_cast<std::size_t>(k)] = wake - deadline;
-    if (k > 0) record.period_error_ns[static_cast<std::size_t>(k - 1)] = wake - previous_wake - period;
+    if (k > 0)
+      record.period_error_ns[static_cast<std::size_t>(k - 1)] = wake - previous_wake - period;
     record.update_ns[static_cast<std::size_t>(k)] = job.cycle->run(k, static_cast<double>(k) * h);
     if (monotonic_ns() > deadline + period) ++record.deadline_misses;
     previous_wake = wake;
@@ -158,9 +159,8 @@ RealtimeRecord run_realtime_loop(ControlCycle& cycle, const RealtimeSettings& se
       record.fifo = true;
     } else {
       record.fifo_refusal = std::strerror(started);
-      warn << "robosmc: warning: SCHED_FIFO priority " << settings.fifo_priority
-           << " refused (" << record.fifo_refusal
-           << "): the controller thread runs at normal priority\n";
+      warn << "robosmc: warning: SCHED_FIFO priority " << settings.fifo_priority << " refused ("
+           << record.fifo_refusal << "): the controller thread runs at normal priority\n";
     }
   } else {
     record.fifo_refusal = "not requested";

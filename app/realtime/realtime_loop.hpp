@@ -37,8 +37,8 @@ class ControlCycle {
 
   const Vector& command() const noexcept { return tau_; }  ///< the torque last written [N·m]
   Status worst_status() const noexcept { return worst_; }
-  long not_ok_cycles() const noexcept { return not_ok_; }      ///< update() other than ok
-  long stale_states() const noexcept { return stale_; }        ///< read() gave an older state
+  long not_ok_cycles() const noexcept { return not_ok_; }  ///< update() other than ok
+  long stale_states() const noexcept { return stale_; }    ///< read() gave an older state
   /// sqrt(mean over the cycles of ‖q_d − q‖²) of the measured states [rad].
   double error_rms() const noexcept;
   long cycles() const noexcept { return cycles_; }
@@ -70,9 +70,9 @@ struct RealtimeSettings {
 struct RealtimeRecord {
   std::vector<std::int64_t> update_ns, wake_latency_ns, period_error_ns;
   long deadline_misses = 0;
-  bool fifo = false;          ///< SCHED_FIFO was in effect
-  bool memory_locked = false; ///< mlockall was in effect
-  std::string fifo_refusal;   ///< why not, e.g. "Operation not permitted" (empty if in effect)
+  bool fifo = false;           ///< SCHED_FIFO was in effect
+  bool memory_locked = false;  ///< mlockall was in effect
+  std::string fifo_refusal;    ///< why not, e.g. "Operation not permitted" (empty if in effect)
   std::string lock_refusal;
 };
 

@@ -17,7 +17,10 @@ namespace robosmc::app {
 namespace {
 
 nlohmann::json figures_json(const LatencyFigures& f) {
-  return {{"median", f.median}, {"p99", f.p99}, {"p99_9", f.p999}, {"worst", f.worst},
+  return {{"median", f.median},
+          {"p99", f.p99},
+          {"p99_9", f.p999},
+          {"worst", f.worst},
           {"count", f.count}};
 }
 
@@ -56,7 +59,8 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
     return kExitBadInput;
   }
   NamedController& chosen = sc.controllers.front();
-  const std::string dir = options.out_dir.empty() ? "out/" + sc.name + "-realtime" : options.out_dir;
+  const std::string dir =
+      options.out_dir.empty() ? "out/" + sc.name + "-realtime" : options.out_dir;
   std::optional<StagedFolder> staged;
   std::optional<OutputFolder> folder;
   try {
@@ -88,28 +92,27 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
     const LatencyFigures period = latency_figures(record.period_error_ns);
 
     nlohmann::json& summary = folder->summary();
-    summary["realtime"] = {
-        {"controller", chosen.name},
-        {"controller_type", std::string(chosen.controller->type())},
-        {"cycles", options.cycles},
-        {"rate_hz", 1.0 / h},
-        {"clock", "CLOCK_MONOTONIC, clock_nanosleep TIMER_ABSTIME"},
-        {"sched_fifo", record.fifo},
-        {"sched_fifo_refusal", record.fifo_refusal},
-        {"plant_thread_sched_fifo", robot.fifo()},
-        {"mlockall", record.memory_locked},
-        {"mlockall_refusal", record.lock_refusal},
-        {"update_ns", figures_json(update)},
-        {"wake_latency_ns", figures_json(wake)},
-        {"period_error_abs_ns", figures_json(period)},
-        {"deadline_misses", record.deadline_misses},
-        {"stale_states", cycle.stale_states()},
-        {"plant_steps", robot.steps()},
-        {"skipped_torques", robot.skipped_torques()},
-        {"plant_diverged_at_step", robot.diverged_at()},
-        {"worst_status", std::string(to_string(cycle.worst_status()))},
-        {"not_ok_cycles", cycle.not_ok_cycles()},
-        {"error_rms_norm", cycle.error_rms()}};
+    summary["realtime"] = {{"controller", chosen.name},
+                           {"controller_type", std::string(chosen.controller->type())},
+                           {"cycles", options.cycles},
+                           {"rate_hz", 1.0 / h},
+                           {"clock", "CLOCK_MONOTONIC, clock_nanosleep TIMER_ABSTIME"},
+                           {"sched_fifo", record.fifo},
+                           {"sched_fifo_refusal", record.fifo_refusal},
+                           {"plant_thread_sched_fifo", robot.fifo()},
+                           {"mlockall", record.memory_locked},
+                           {"mlockall_refusal", record.lock_refusal},
+                           {"update_ns", figures_json(update)},
+                           {"wake_latency_ns", figures_json(wake)},
+                           {"period_error_abs_ns", figures_json(period)},
+                           {"deadline_misses", record.deadline_misses},
+                           {"stale_states", cycle.stale_states()},
+                           {"plant_steps", robot.steps()},
+                           {"skipped_torques", robot.skipped_torques()},
+                           {"plant_diverged_at_step", robot.diverged_at()},
+                           {"worst_status", std::string(to_string(cycle.worst_status()))},
+                           {"not_ok_cycles", cycle.not_ok_cycles()},
+                           {"error_rms_norm", cycle.error_rms()}};
     folder->finish();
     staged->commit();
 
@@ -118,8 +121,11 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
           << chosen.controller->type() << "), " << options.cycles << " cycles at " << 1.0 / h
           << " Hz on CLOCK_MONOTONIC\n  SCHED_FIFO: " << in_effect(record.fifo, record.fifo_refusal)
           << ", mlockall: " << in_effect(record.memory_locked, record.lock_refusal) << "\n";
-      const Table table({{"[us]", 24}, {"median", 10, Align::right}, {"p99", 10, Align::right},
-                         {"p99.9", 10, Align::right}, {"worst", 10, Align::right}},
+      const Table table({{"[us]", 24},
+                         {"median", 10, Align::right},
+                         {"p99", 10, Align::right},
+                         {"p99.9", 10, Align::right},
+                         {"worst", 10, Align::right}},
                         "  ");
       table.header(out);
       const auto row = [&](const char* name, const LatencyFigures& f) {

@@ -19,7 +19,7 @@ struct RealtimeOptions {
   std::string out_dir;     ///< empty = out/<scenario name>-realtime/ (rules: staged_folder.hpp)
   std::string controller;  ///< empty = the scenario's first
   std::vector<std::string> overrides;  ///< --set key=value, as for robosmc run
-  long cycles = 100'000;   ///< in 1..kMaxRealtimeCycles
+  long cycles = 100'000;               ///< in 1..kMaxRealtimeCycles
   bool request_fifo = true;
   bool request_lock = true;
   bool wait_for_state = false;  ///< lockstep with the plant (SimulatedRobot), for tests

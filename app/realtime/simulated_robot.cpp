@@ -25,11 +25,14 @@ SimulatedRobot::SimulatedRobot(Plant& plant, const JointState& x0, double sample
       sample_time_(sample_time),
       wait_for_state_(wait_for_state),
       states_(StateSample{0, x0}),
-      torques_(TorqueSample{0, Vector::Zero(plant.dof())}) {
+      torques_(TorqueSample{0, Vector::Zero(plant.dof())}),
+      applied_(Vector::Zero(plant.dof())) {
   plant_.reset(x0);
 }
 
-SimulatedRobot::~SimulatedRobot() { stop(); }
+SimulatedRobot::~SimulatedRobot() {
+  stop();
+}
 
 void SimulatedRobot::start(int fifo_priority) {
   stopping_.store(false, std::memory_order_relaxed);
@@ -74,7 +77,6 @@ void SimulatedRobot::plant_thread(int fifo_priority) noexcept {
   }
   const NoExternalInput no_external;
   const Vector& tau_max = plant_.model().torque_limit();
-  Vector tau = Vector::Zero(dof_);
   long seen = 0;  // torques_written_ as last handled
   long step = 0;
   for (;;) {
@@ -87,8 +89,8 @@ void SimulatedRobot::plant_thread(int fifo_priority) noexcept {
     if (diverged_at_.load(std::memory_order_relaxed) > 0) continue;  // faulted: no more steps
     const TorqueSample& command = torques_.front();
     // the actuators' limits, as the simulator's saturation step
-    tau = command.tau.cwiseMax(-tau_max).cwiseMin(tau_max);
-    plant_.advance(static_cast<double>(step) * sample_time_, tau, no_external);
+    applied_ = command.tau.cwiseMax(-tau_max).cwiseMin(tau_max);
+    plant_.advance(static_cast<double>(step) * sample_time_, applied_, no_external);
     ++step;
     steps_.store(step, std::memory_order_release);
     if (!plant_.state().q.allFinite() || !plant_.state().qdot.allFinite()) {

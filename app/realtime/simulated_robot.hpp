@@ -71,6 +71,7 @@ class SimulatedRobot final : public RobotDriver {
   bool wait_for_state_;
   TripleBuffer<StateSample> states_;
   TripleBuffer<TorqueSample> torques_;
+  Vector applied_;  // the plant thread's saturated torque, sized here: that thread never allocates
   std::atomic<long> states_published_{0};  // x_k published: k (x0 at construction)
   std::atomic<long> torques_written_{0};   // write() calls, and the stop request's wake-up
   std::atomic<bool> stopping_{false}, fifo_{false};

@@ -42,9 +42,9 @@ class TripleBuffer {
  private:
   static constexpr unsigned kIndex = 3u, kFresh = 4u;
   std::array<T, 3> slots_;
-  unsigned back_ = 0;                   // the writer's slot
-  std::atomic<unsigned> middle_{1u};    // the slot in between, with the fresh mark
-  unsigned front_ = 2;                  // the reader's slot
+  unsigned back_ = 0;                 // the writer's slot
+  std::atomic<unsigned> middle_{1u};  // the slot in between, with the fresh mark
+  unsigned front_ = 2;                // the reader's slot
 };
 
 }  // namespace robosmc::app

@@ -3,6 +3,7 @@
 // bit for bit, sample by sample.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -14,6 +15,8 @@
 #include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "capi_shared.h"
+#include "robosmc/c/robosmc.h"
+#include "support/alloc_counter.hpp"
 
 namespace robosmc {
 namespace {
@@ -86,6 +89,32 @@ TEST(CApiCrossCheck, TheCProgramsTorquesEqualTheControllersBitForBit) {
   expect_same_bits(from_c.at("file_first"),
                    direct_torques(*file.controllers[0].controller, file.simulator.initial_state()),
                    "file_first");
+}
+
+// the header's promise: reset and update (and signals) allocate nothing, also through the C API
+TEST(CApiCrossCheck, ResetUpdateAndSignalsAllocateNothing) {
+  robosmc_controller* c = nullptr;
+  ASSERT_EQ(robosmc_create_from_yaml(robosmc_capi_scenario, nullptr, &c), ROBOSMC_OK);
+  const std::size_t n = robosmc_dof(c);
+  std::vector<double> q(n), qdot(n), q_d(n), qd_dot(n), qd_ddot(n), qd_dddot(n), tau(n);
+  std::vector<double> signals(robosmc_signal_count(c));
+  std::size_t allocations = 0;
+  {
+    test::AllocationScope scope;
+    EXPECT_EQ(robosmc_reset(c, 0.0, nullptr, nullptr, 0), ROBOSMC_OK);
+    for (int k = 0; k < ROBOSMC_CAPI_SAMPLES; ++k) {
+      robosmc_capi_inputs(k, n, q.data(), qdot.data(), q_d.data(), qd_dot.data(), qd_ddot.data(),
+                          qd_dddot.data());
+      if (k == 50) q[0] = std::nan("");  // the held path too
+      EXPECT_EQ(robosmc_update(c, 0.001 * k, q.data(), qdot.data(), q_d.data(), qd_dot.data(),
+                               qd_ddot.data(), qd_dddot.data(), n, tau.data()),
+                ROBOSMC_OK);
+      EXPECT_EQ(robosmc_signals(c, signals.data(), signals.size()), ROBOSMC_OK);
+    }
+    allocations = scope.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  robosmc_destroy(c);
 }
 
 }  // namespace

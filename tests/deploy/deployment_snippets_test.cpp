@@ -27,8 +27,7 @@ std::unique_ptr<robosmc::TorqueAdapter> make_robosmc_adapter(std::size_t joints)
   if (pd->configure(params, std::make_unique<robosmc::PlanarArm>(
                                 robosmc::PlanarArmParams::uniform(n, 0.3, 1.0))))
     return nullptr;
-  return std::make_unique<robosmc::TorqueAdapter>(std::move(pd),
-                                                  robosmc::Vector::Constant(n, 5.0));
+  return std::make_unique<robosmc::TorqueAdapter>(std::move(pd), robosmc::Vector::Constant(n, 5.0));
 }
 
 #include "docs/deployment/franka_torque_callback.hpp"
@@ -48,7 +47,8 @@ TEST(DeploymentSnippets, TheDocsShowTheCompiledFilesVerbatim) {
   const std::string page = read_text(ROBOSMC_SOURCE_DIR "/docs/deployment.md");
   ASSERT_FALSE(page.empty());
   for (const char* file : {"ros2_control_controller.hpp", "franka_torque_callback.hpp"}) {
-    const std::string snippet = read_text(std::string(ROBOSMC_SOURCE_DIR "/docs/deployment/") + file);
+    const std::string snippet =
+        read_text(std::string(ROBOSMC_SOURCE_DIR "/docs/deployment/") + file);
     ASSERT_FALSE(snippet.empty()) << file;
     EXPECT_NE(page.find("```cpp\n" + snippet + "```\n"), std::string::npos)
         << "docs/deployment.md does not show docs/deployment/" << file << " as it is";
@@ -58,15 +58,14 @@ TEST(DeploymentSnippets, TheDocsShowTheCompiledFilesVerbatim) {
 TEST(DeploymentSnippets, Ros2ControlWrapperWritesTheAdaptersTorques) {
   constexpr std::size_t n = 3;
   RobosmcController controller;
-  controller.node_->set_parameter(
-      "joints", rclcpp::Parameter({"joint_a", "joint_b", "joint_c"}));
+  controller.node_->set_parameter("joints", rclcpp::Parameter({"joint_a", "joint_b", "joint_c"}));
   ASSERT_EQ(controller.on_init(), controller_interface::CallbackReturn::SUCCESS);
   ASSERT_EQ(controller.on_configure(rclcpp_lifecycle::State()),
             controller_interface::CallbackReturn::SUCCESS);
   const auto commands = controller.command_interface_configuration().names;
   const auto states = controller.state_interface_configuration().names;
-  ASSERT_EQ(commands, (std::vector<std::string>{"joint_a/effort", "joint_b/effort",
-                                                "joint_c/effort"}));
+  ASSERT_EQ(commands,
+            (std::vector<std::string>{"joint_a/effort", "joint_b/effort", "joint_c/effort"}));
   ASSERT_EQ(states.size(), 2 * n);
   EXPECT_EQ(states[n], "joint_a/velocity");
   auto references = controller.export_reference_interfaces();
@@ -76,8 +75,10 @@ TEST(DeploymentSnippets, Ros2ControlWrapperWritesTheAdaptersTorques) {
   // the controller manager's part: loan the hardware's values to the controller
   std::array<double, 2 * n> hardware_state{};
   std::array<double, n> hardware_effort{};
-  for (std::size_t i = 0; i < 2 * n; ++i) controller.state_interfaces_.emplace_back(&hardware_state[i]);
-  for (std::size_t i = 0; i < n; ++i) controller.command_interfaces_.emplace_back(&hardware_effort[i]);
+  for (std::size_t i = 0; i < 2 * n; ++i)
+    controller.state_interfaces_.emplace_back(&hardware_state[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    controller.command_interfaces_.emplace_back(&hardware_effort[i]);
 
   auto direct = make_robosmc_adapter(n);
   direct->reset(nullptr, nullptr, 0.0);
@@ -86,11 +87,12 @@ TEST(DeploymentSnippets, Ros2ControlWrapperWritesTheAdaptersTorques) {
     for (std::size_t i = 0; i < n; ++i) {
       hardware_state[i] = 0.2 * std::sin(t + static_cast<double>(i));
       hardware_state[n + i] = 0.2 * std::cos(t + static_cast<double>(i));
-      *references[i].value_pointer() = 0.5 * std::sin(2.0 * t);   // upstream's q_d
-      *references[n + i].value_pointer() = std::cos(2.0 * t);     // and q̇_d
+      *references[i].value_pointer() = 0.5 * std::sin(2.0 * t);  // upstream's q_d
+      *references[n + i].value_pointer() = std::cos(2.0 * t);    // and q̇_d
     }
     if (k == 20) hardware_state[1] = std::nan("");  // a bad reading: the torque is held
-    ASSERT_EQ(controller.update_reference_from_subscribers(), controller_interface::return_type::OK);
+    ASSERT_EQ(controller.update_reference_from_subscribers(),
+              controller_interface::return_type::OK);
     ASSERT_EQ(controller.update_and_write_commands(rclcpp::Time(t), rclcpp::Duration(1e-3)),
               controller_interface::return_type::OK);
     std::array<double, n> q_d{}, qd_dot{}, tau{};

@@ -15,7 +15,8 @@
 #include <utility>
 #include <vector>
 
-// ---- rclcpp / rclcpp_lifecycle (stand-in) --------------------------------------------------------
+// ---- rclcpp / rclcpp_lifecycle (stand-in)
+// --------------------------------------------------------
 namespace rclcpp {
 class Time {
  public:
@@ -60,7 +61,8 @@ class LifecycleNode {
 };
 }  // namespace rclcpp_lifecycle
 
-// ---- hardware_interface (stand-in) ---------------------------------------------------------------
+// ---- hardware_interface (stand-in)
+// ---------------------------------------------------------------
 namespace hardware_interface {
 constexpr char HW_IF_POSITION[] = "position";
 constexpr char HW_IF_VELOCITY[] = "velocity";
@@ -99,7 +101,8 @@ class LoanedCommandInterface {
 };
 }  // namespace hardware_interface
 
-// ---- controller_interface (stand-in) -------------------------------------------------------------
+// ---- controller_interface (stand-in)
+// -------------------------------------------------------------
 namespace controller_interface {
 enum class return_type { OK, ERROR };
 enum class CallbackReturn { SUCCESS, FAILURE, ERROR };
@@ -140,7 +143,8 @@ class ChainableControllerInterface {
 };
 }  // namespace controller_interface
 
-// ---- libfranka (stand-in) ------------------------------------------------------------------------
+// ---- libfranka (stand-in)
+// ------------------------------------------------------------------------
 namespace franka {
 struct RobotState {
   std::array<double, 7> q{};   ///< measured joint positions [rad]
@@ -158,7 +162,8 @@ class Duration {
   std::uint64_t ms_;
 };
 struct Torques {
-  Torques(const std::array<double, 7>& torques) : tau_J(torques) {}  // NOLINT: implicit as in libfranka
+  Torques(const std::array<double, 7>& torques)
+      : tau_J(torques) {}  // NOLINT: implicit as in libfranka
   std::array<double, 7> tau_J{};
   bool motion_finished = false;
 };

@@ -131,9 +131,9 @@ TEST(TorqueAdapter, NonFiniteInputHoldsTheLastCommand) {
     tau.fill(7.0);  // a non-finite reference too
     std::array<double, kDof> qd = q;
     qd[0] = bad;
-    EXPECT_EQ(adapter.update(kH, q.data(), dq.data(), qd.data(), nullptr, nullptr, nullptr,
-                             tau.data()),
-              Status::input_not_finite);
+    EXPECT_EQ(
+        adapter.update(kH, q.data(), dq.data(), qd.data(), nullptr, nullptr, nullptr, tau.data()),
+        Status::input_not_finite);
     EXPECT_TRUE(same_bits(tau.data(), held.data(), kDof));
   }
   EXPECT_TRUE(same_bits(adapter.last_command().data(), held.data(), kDof));

@@ -49,8 +49,8 @@ class TorqueAdapter {
       torque_limit = Vector::Constant(n, std::numeric_limits<double>::infinity());
     if (torque_limit.size() != n)
       throw std::invalid_argument("TorqueAdapter: torque_limit has " +
-                                  std::to_string(torque_limit.size()) + " entries, the controller " +
-                                  std::to_string(n) + " joints");
+                                  std::to_string(torque_limit.size()) +
+                                  " entries, the controller " + std::to_string(n) + " joints");
     for (Eigen::Index i = 0; i < n; ++i)
       if (!(torque_limit[i] > 0.0))  // also refuses NaN
         throw std::invalid_argument("TorqueAdapter: torque_limit[" + std::to_string(i) +

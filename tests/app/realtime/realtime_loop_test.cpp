@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -96,8 +96,8 @@ TEST(RealtimeLoop, LockstepRunEqualsASynchronousLoopBitForBit) {
     applied = tau.cwiseMax(-tau_max).cwiseMin(tau_max);
     plant.advance(t, applied, none);
   }
-  EXPECT_TRUE(same_bits(cycle.command(), tau)) << cycle.command().transpose() << " vs "
-                                               << tau.transpose();
+  EXPECT_TRUE(same_bits(cycle.command(), tau))
+      << cycle.command().transpose() << " vs " << tau.transpose();
   EXPECT_EQ(cycle.error_rms(), std::sqrt(error_sq_sum / kCycles));
   EXPECT_GT(cycle.error_rms(), 0.0);  // the arm moved off its reference at all: a real run
   EXPECT_EQ(cycle.worst_status(), Status::ok);
