@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 #include <time.h>
 
@@ -45,6 +46,9 @@ void* controller_thread(void* argument) noexcept {
   const double h = job.settings.sample_time;
   const auto period = static_cast<std::int64_t>(std::llround(h * 1e9));
   const long cycles = job.settings.cycles;
+  // a normal-priority thread's sleeps end up to 50 us late by default (timer slack); 1 ns here
+  // (SCHED_FIFO threads have none anyway)
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   job.cycle->reset();
   // the first deadline two periods ahead: the thread's start-up is not the first cycle's cost
   std::int64_t deadline = monotonic_ns() + 2 * period;

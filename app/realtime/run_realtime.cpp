@@ -143,8 +143,8 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
         out << "  the plant diverged at step " << robot.diverged_at()
             << " (a non-finite state); it stopped there, the reads after it were stale\n";
       else if (cycle.stale_states() > options.cycles / 100)
-        out << "  the plant fell behind the loop in " << cycle.stale_states()
-            << " cycles: its integrator is slower than the sample rate on this machine\n";
+        out << "  the plant thread fell behind the loop in " << cycle.stale_states()
+            << " cycles: a step of its integrator, or its wake-up, took longer than a period\n";
       out << "outputs in " << dir << "/\n";
     }
   } catch (const ScenarioError& e) {
