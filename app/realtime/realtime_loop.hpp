@@ -62,7 +62,7 @@ struct RealtimeSettings {
   long cycles = 100'000;      ///< deadlines to run, in (0, kMaxRealtimeCycles]
   double sample_time = 1e-3;  ///< h [s], > 0
   bool request_fifo = true;   ///< ask for SCHED_FIFO on the controller thread
-  int fifo_priority = 80;     ///< its priority (1..99)
+  int fifo_priority = 80;     ///< its priority, 1..99 (the system refuses another: fallback)
   bool request_lock = true;   ///< ask for mlockall(MCL_CURRENT | MCL_FUTURE)
 };
 

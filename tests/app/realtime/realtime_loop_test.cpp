@@ -122,6 +122,33 @@ TEST(RealtimeLoop, ControlCycleAllocatesNothing) {
   EXPECT_EQ(cycle.stale_states(), 0);
 }
 
+TEST(RealtimeLoop, ARefusedSchedFifoFallsBackWithOneWarning) {
+  Scenario sc = load("pd");
+  const double h = sc.simulator.params().sample_time;
+  SimulatedRobot robot(sc.simulator.plant(), sc.simulator.initial_state(), h, true);
+  ControlCycle cycle(robot, *sc.controllers.front().controller, sc.simulator.trajectory());
+  RealtimeSettings settings;
+  settings.cycles = 20;
+  settings.sample_time = h;
+  settings.request_fifo = true;
+  settings.fifo_priority = 0;  // outside SCHED_FIFO's 1..99: refused for root and user alike
+  settings.request_lock = false;
+  std::ostringstream warnings;
+  robot.start();
+  const RealtimeRecord record = run_realtime_loop(cycle, settings, warnings);
+  robot.stop();
+  EXPECT_FALSE(record.fifo);
+  EXPECT_FALSE(record.fifo_refusal.empty());
+  const std::string text = warnings.str();
+  EXPECT_EQ(text.rfind("robosmc: warning: SCHED_FIFO priority 0 refused (" + record.fifo_refusal +
+                           "): the controller thread runs at normal priority\n",
+                       0),
+            0u)
+      << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);
+  EXPECT_EQ(cycle.cycles(), 20);  // and the loop ran on without it
+}
+
 TEST(RealtimeLoop, ControlCycleRefusesMismatchedJoints) {
   Scenario planar = load("pd");
   SimulatedRobot robot(planar.simulator.plant(), planar.simulator.initial_state(), 1e-3);
