@@ -1,7 +1,8 @@
-// docs/deployment.md's wrappers, compiled and run: the ros2_control ChainableController and the
-// libfranka torque callback of docs/deployment/, against the framework stand-ins of
-// framework_stand_ins.hpp (not the frameworks), give the adapter's torques bit for bit; and the
-// page shows exactly those files, so its code cannot drift from what compiles here.
+// docs/deployment.md's code, compiled and run: the adapter built in code and from a scenario, and
+// the ros2_control ChainableController and the libfranka torque callback of docs/deployment/,
+// against the framework stand-ins of framework_stand_ins.hpp (not the frameworks), which give the
+// adapter's torques bit for bit; and the page shows exactly those files, so its code cannot drift
+// from what compiles here.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,9 +11,12 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/papers/registry.hpp"
+#include "app/scenario/scenario.hpp"
 #include "deploy/framework_stand_ins.hpp"
 #include "robosmc/control/pd.hpp"
 #include "robosmc/deploy/torque_adapter.hpp"
@@ -30,6 +34,8 @@ std::unique_ptr<robosmc::TorqueAdapter> make_robosmc_adapter(std::size_t joints)
   return std::make_unique<robosmc::TorqueAdapter>(std::move(pd), robosmc::Vector::Constant(n, 5.0));
 }
 
+#include "docs/deployment/adapter_from_code.hpp"
+#include "docs/deployment/adapter_from_scenario.hpp"
 #include "docs/deployment/franka_torque_callback.hpp"
 #include "docs/deployment/ros2_control_controller.hpp"
 
@@ -46,13 +52,34 @@ std::string read_text(const std::string& path) {
 TEST(DeploymentSnippets, TheDocsShowTheCompiledFilesVerbatim) {
   const std::string page = read_text(ROBOSMC_SOURCE_DIR "/docs/deployment.md");
   ASSERT_FALSE(page.empty());
-  for (const char* file : {"ros2_control_controller.hpp", "franka_torque_callback.hpp"}) {
+  for (const char* file : {"adapter_from_code.hpp", "adapter_from_scenario.hpp",
+                           "ros2_control_controller.hpp", "franka_torque_callback.hpp"}) {
     const std::string snippet =
         read_text(std::string(ROBOSMC_SOURCE_DIR "/docs/deployment/") + file);
     ASSERT_FALSE(snippet.empty()) << file;
     EXPECT_NE(page.find("```cpp\n" + snippet + "```\n"), std::string::npos)
         << "docs/deployment.md does not show docs/deployment/" << file << " as it is";
   }
+}
+
+TEST(DeploymentSnippets, TheAdaptersBuiltInCodeAndFromAScenario) {
+  const auto pd = make_pd_adapter();
+  EXPECT_EQ(pd->dof(), 7);
+  EXPECT_EQ(pd->torque_limit()[4], 12.0);
+  const auto ct = adapter_from_scenario(
+      ROBOSMC_SOURCE_DIR "/scenarios/basics/planar2_pd_vs_computed_torque.yaml", "computed_torque");
+  EXPECT_EQ(ct->controller().type(), "computed_torque");
+  EXPECT_EQ(ct->torque_limit(), (Vector(2) << 60.0, 30.0).finished());
+  // the model-based law runs after its scenario is gone: it owns its model
+  std::array<double, 2> q{0.1, -0.2}, dq{}, q_d{0.11, -0.19}, tau{};
+  ct->reset(q.data(), dq.data(), 0.0);
+  EXPECT_EQ(ct->update(0.0, q.data(), dq.data(), q_d.data(), nullptr, nullptr, nullptr, tau.data()),
+            Status::ok);
+  EXPECT_TRUE(std::isfinite(tau[0]) && std::isfinite(tau[1]) && tau[0] != 0.0);
+  EXPECT_THROW(adapter_from_scenario(ROBOSMC_SOURCE_DIR "/scenarios/basics/"
+                                                        "planar2_pd_vs_computed_torque.yaml",
+                                     "pdd"),
+               app::ScenarioError);
 }
 
 TEST(DeploymentSnippets, Ros2ControlWrapperWritesTheAdaptersTorques) {
