@@ -3,10 +3,12 @@
 // bit for bit, sample by sample.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -72,7 +74,7 @@ void expect_same_bits(const std::vector<std::vector<double>>& from_c,
 
 TEST(CApiCrossCheck, TheCProgramsTorquesEqualTheControllersBitForBit) {
   const auto from_c = read_torques(ROBOSMC_CAPI_TORQUES);
-  ASSERT_EQ(from_c.size(), 3u) << "run the ctest case capi.c_program first (the fixture)";
+  ASSERT_EQ(from_c.size(), 4u) << "run the ctest case capi.c_program first (the fixture)";
 
   app::Scenario text =
       app::load_scenario_text(robosmc_capi_scenario, "(yaml string)", app::registry());
@@ -89,6 +91,16 @@ TEST(CApiCrossCheck, TheCProgramsTorquesEqualTheControllersBitForBit) {
   expect_same_bits(from_c.at("file_first"),
                    direct_torques(*file.controllers[0].controller, file.simulator.initial_state()),
                    "file_first");
+  // the same file's bytes as a YAML string, a controller by name
+  std::ifstream in(ROBOSMC_CAPI_FILE_SCENARIO, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  app::Scenario from_text = app::load_scenario_text(bytes, "(yaml string)", app::registry());
+  const auto named = std::find_if(from_text.controllers.begin(), from_text.controllers.end(),
+                                  [](const auto& c) { return c.name == "sta_implicit"; });
+  ASSERT_NE(named, from_text.controllers.end());
+  expect_same_bits(from_c.at("text_sta_implicit"),
+                   direct_torques(*named->controller, from_text.simulator.initial_state()),
+                   "text_sta_implicit");
 }
 
 // the header's promise: reset and update (and signals) allocate nothing, also through the C API

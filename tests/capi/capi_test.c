@@ -1,11 +1,12 @@
-/* The C API from C (compiled by the C compiler): a controller from the scenario text of
- * capi_shared.h and one from a bundled scenario file run a short loop each, writing every torque
- * (as C99 hex floats, exact) to the file argv[2] for capi_crosscheck_test.cpp to recompute with
- * the controllers called directly; then every error path: bad YAML, an unknown controller, a
- * missing file, wrong sizes, NULL pointers, NaN input (the last torque held), signals.
- * Usage: capi_test SCENARIO_FILE TORQUES_OUT. Exit status 0 when every check held. */
+/* The C API from C (compiled by the C compiler): controllers from the scenario text of
+ * capi_shared.h, from a bundled scenario file and from that file's text run a short loop each,
+ * writing every torque (as C99 hex floats, exact) to the file argv[2] for capi_crosscheck_test.cpp
+ * to recompute with the controllers called directly; then every error path: bad YAML, an unknown
+ * controller, a missing file, wrong sizes, NULL pointers, NaN input (the last torque held),
+ * signals. Usage: capi_test SCENARIO_FILE TORQUES_OUT. Exit status 0 when every check held. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "capi_shared.h"
@@ -121,8 +122,28 @@ static void error_paths(robosmc_controller* c) {
   CHECK(robosmc_signals(c, NULL, count) == ROBOSMC_ERROR_NULL_ARGUMENT);
 }
 
+/* the bytes of the file at `path`, NUL-terminated, in a malloc'd buffer (NULL when unreadable) */
+static char* read_text(const char* path) {
+  FILE* in = fopen(path, "rb");
+  char* text = NULL;
+  long size;
+  if (!in) return NULL;
+  if (fseek(in, 0, SEEK_END) == 0 && (size = ftell(in)) >= 0 && fseek(in, 0, SEEK_SET) == 0) {
+    text = (char*)malloc((size_t)size + 1);
+    if (text && fread(text, 1, (size_t)size, in) == (size_t)size) {
+      text[size] = '\0';
+    } else {
+      free(text);
+      text = NULL;
+    }
+  }
+  fclose(in);
+  return text;
+}
+
 int main(int argc, char** argv) {
-  robosmc_controller *first = NULL, *pd = NULL, *from_file = NULL;
+  robosmc_controller *first = NULL, *pd = NULL, *from_file = NULL, *from_text = NULL;
+  char* bundled_text;
   FILE* out;
   if (argc != 3) {
     fprintf(stderr, "usage: capi_test SCENARIO_FILE TORQUES_OUT\n");
@@ -136,9 +157,15 @@ int main(int argc, char** argv) {
   /* from the text: the first controller, and one by name */
   CHECK(robosmc_create_from_yaml(robosmc_capi_scenario, NULL, &first) == ROBOSMC_OK);
   CHECK(robosmc_create_from_yaml(robosmc_capi_scenario, "pd", &pd) == ROBOSMC_OK);
-  /* from a file: its first controller */
+  /* from a file: its first controller; and the same bundled file's text, a controller by name */
   CHECK(robosmc_create_from_file(argv[1], NULL, &from_file) == ROBOSMC_OK);
-  if (!first || !pd || !from_file) {
+  bundled_text = read_text(argv[1]);
+  CHECK(bundled_text != NULL);
+  if (bundled_text) {
+    CHECK(robosmc_create_from_yaml(bundled_text, "sta_implicit", &from_text) == ROBOSMC_OK);
+    free(bundled_text);
+  }
+  if (!first || !pd || !from_file || !from_text) {
     fprintf(stderr, "capi_test: %s\n", robosmc_last_error(NULL));
     return 1;
   }
@@ -151,6 +178,7 @@ int main(int argc, char** argv) {
   run_loop(first, "yaml_first", out);
   run_loop(pd, "yaml_pd", out);
   run_loop(from_file, "file_first", out);
+  run_loop(from_text, "text_sta_implicit", out);
   fclose(out);
 
   error_paths(first);
@@ -158,6 +186,7 @@ int main(int argc, char** argv) {
   robosmc_destroy(first);
   robosmc_destroy(pd);
   robosmc_destroy(from_file);
+  robosmc_destroy(from_text);
   if (failures) fprintf(stderr, "capi_test: %d checks failed\n", failures);
   return failures ? 1 : 0;
 }
