@@ -26,15 +26,17 @@ target_link_libraries(robosmc_test_support INTERFACE robosmc_alloc_counter)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/packaging/")
 list(FILTER test_sources EXCLUDE REGEX "/mpi_runner_test\\.cpp$")  # registered below
+list(FILTER test_sources EXCLUDE REGEX "/capi/")  # the C API's: registered below
 # One label per test (ctest -L takes a regular expression): `library` for a test of the library
 # alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
 # (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
-set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test tune_threads_test)
+set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test tune_threads_test
+    triple_buffer_test realtime_loop_test)
 # An app test links the rooms its #include lines name (app/<room>/…; app/papers/registry.hpp is
 # robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
 # nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
 # without the reports, reproductions and command line.
-set(core_rooms scenario registry output campaign tune)
+set(core_rooms scenario registry output campaign tune realtime)
 add_custom_target(robosmc_core_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -70,6 +72,11 @@ foreach(src ${test_sources})
   endif()
 endforeach()
 
+# docs/deployment/'s wrappers are compiled by this test, included from the source tree
+if(TARGET deployment_snippets_test)
+  target_include_directories(deployment_snippets_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
+
 # The campaign's MPI backend: with ROBOSMC_MPI, `mpiexec -np 2 robosmc campaign` against the
 # serial campaign (records digest and summary.json), --resume and bad input under mpiexec; without
 # it, the fallback's exit-2 message. One ctest case, so its GoogleTest cases (2 processes each) run in turn.
@@ -85,6 +92,39 @@ if(TARGET robosmc_cli)
   add_test(NAME campaign.mpi_runner COMMAND mpi_runner_test)
   set_tests_properties(campaign.mpi_runner PROPERTIES TIMEOUT 600 ENVIRONMENT
                        "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# The C API (include/robosmc/c/robosmc.h, librobosmc_c.so) from C: capi.c_program, a C99 program
+# built by the C compiler, runs controllers made from a scenario text and a file and every error
+# path, writing its torques; CApiCrossCheck recomputes them with the controllers directly (bit
+# for bit) and counts the allocations of the C API's real-time calls. Label capi (not library or app: the sanitizer passes do not build the C API). The
+# header also compiles as strict C89.
+if(TARGET robosmc_c)
+  add_library(capi_header_c89 OBJECT capi/header_c89.c)
+  set_target_properties(capi_header_c89 PROPERTIES C_STANDARD 90 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF)
+  target_compile_options(capi_header_c89 PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_include_directories(capi_header_c89 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  add_executable(capi_test_c capi/capi_test.c $<TARGET_OBJECTS:capi_header_c89>)
+  set_target_properties(capi_test_c PROPERTIES OUTPUT_NAME capi_test C_STANDARD 99
+                        C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(capi_test_c PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(capi_test_c PRIVATE robosmc_c m)
+  set(capi_torques ${CMAKE_CURRENT_BINARY_DIR}/capi_torques.txt)
+  set(capi_file_scenario ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_super_twisting.yaml)
+  add_test(NAME capi.c_program COMMAND capi_test_c ${capi_file_scenario} ${capi_torques})
+  set_tests_properties(capi.c_program PROPERTIES LABELS capi FIXTURES_SETUP capi_torques)
+
+  add_executable(capi_crosscheck_test capi/capi_crosscheck_test.cpp)
+  target_include_directories(capi_crosscheck_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/capi)
+  target_compile_definitions(capi_crosscheck_test PRIVATE ROBOSMC_CAPI_TORQUES="${capi_torques}"
+                             ROBOSMC_CAPI_FILE_SCENARIO="${capi_file_scenario}")
+  target_link_libraries(capi_crosscheck_test PRIVATE robosmc_c robosmc_app_registry
+                        robosmc_app_scenario robosmc::robosmc robosmc_test_support
+                        GTest::gtest_main robosmc_warnings)
+  add_dependencies(capi_crosscheck_test capi_test_c)
+  gtest_discover_tests(capi_crosscheck_test DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS capi FIXTURES_REQUIRED capi_torques)
 endif()
 
 # The installed package, consumed by an outside project (tests/packaging); not in a sanitizer
@@ -158,6 +198,18 @@ if(TARGET robosmc_cli)
                              "--budget is the fair-gains studies' \\(--tuned\\)"
                              ${CMAKE_CURRENT_BINARY_DIR}/cli_budget
                              reproduce ferrara2015 --budget 10 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_budget)
+  # robosmc realtime: the cycles checked before anything is loaded or allocated; an unknown
+  # controller named; nothing written
+  robosmc_cli_bad_input_test(realtime_zero_cycles_exits_2
+                             "--cycles 0: must be a whole number from 1 to 10000000"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_cycles
+                             realtime ${planar2} --cycles 0
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_cycles)
+  robosmc_cli_bad_input_test(realtime_unknown_controller_exits_2
+                             "--controller pdd: no controller of that name"
+                             ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_controller
+                             realtime ${planar2} --cycles 10 --controller pdd
+                             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_realtime_controller)
   robosmc_cli_test(bad_scenario_exits_2 2 "not_a_scenario.yaml: line 1: missing key 'plant'"
                    run ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_scenario.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   robosmc_cli_test(unknown_option_exits_2 2 "--frobnicate" run x.yaml --frobnicate)
