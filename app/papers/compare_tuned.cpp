@@ -25,12 +25,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // the plant's objective: one scale for every controller, the lowest ||e||_RMS at the scenario's
-// gains (so the best untuned controller scores 1 in ||e||), plus the saturated share
-std::string objective_text(double scale, const std::string& from) {
+// gains (so the best untuned controller scores 1 in ||e||), plus the saturated share; a failed
+// run scores 100 times the worst start's score, so that no search prefers failing
+std::string objective_text(double scale, const std::string& from, double failure) {
   return "# written by robosmc compare --tuned: ||e||_RMS on one scale for every controller on\n"
          "# this plant, the lowest at the scenario's gains (" +
-         from + "), plus the saturated share; noise seeds as draws\n" +
-         "weights: {rms: 1.0, chattering: 0.0, energy: 0.0, saturation: 1.0, failure: 10.0}\n" +
+         from + "), plus the saturated share; a failed run scores 100 x the worst start's\n" +
+         "# score (||e||_RMS / scale + 1); noise seeds as draws\n" +
+         "weights: {rms: 1.0, chattering: 0.0, energy: 0.0, saturation: 1.0, failure: " +
+         format_general(failure, 4) + "}\n" +
          "scales: {rms: " + format_general(scale, 17) + "}\n" +
          "training: {draws: 4, seed: 1}\nheld_out: {draws: 10, seed: 1001}\n" +
          "list_gains: one_factor\n";
@@ -57,8 +60,8 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
     study.scenario = file;
     study.budget = options.budget;
     study.metrics = {"rms_norm", "saturation"};
-    std::vector<std::string> left_out;
-    double best = INFINITY;
+    std::vector<std::string> left_out, diverged;
+    double best = INFINITY, worst = 0.0;
     std::string best_name;
     for (const YAML::Node& c : scenario["controllers"]) {
       const std::string controller = c["name"].as<std::string>();
@@ -66,13 +69,20 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
         left_out.push_back(controller);
         continue;
       }
+      const auto e = std::find_if(entries.begin(), entries.end(), [&](const CompareEntry& x) {
+        return x.scenario == name && x.controller == controller;
+      });
+      // a search starts from gains that run: one that diverged at the scenario's is left out
+      if (e == entries.end() || e->status != "ok" || !std::isfinite(e->rms_norm)) {
+        diverged.push_back(controller);
+        continue;
+      }
       study.controllers.push_back(controller);
-      for (const auto& e : entries)
-        if (e.scenario == name && e.controller == controller && e.status == "ok" &&
-            e.rms_norm < best) {
-          best = e.rms_norm;
-          best_name = controller;
-        }
+      worst = std::max(worst, e->rms_norm);
+      if (e->rms_norm < best) {
+        best = e->rms_norm;
+        best_name = controller;
+      }
     }
     if (study.controllers.size() < 2 || !std::isfinite(best)) {
       out << "  " << stem << ": fewer than two tunable controllers that run; skipped\n";
@@ -96,7 +106,8 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
       std::ofstream(dir / kOutputMarker) << "robosmc compare --tuned\n";
       study.objective = (dir / "objective.yaml").string();
       write_file_atomic(study.objective,
-                        objective_text(best, best_name + ": " + format_general(best, 4) + " rad"));
+                        objective_text(best, best_name + ": " + format_general(best, 4) + " rad",
+                                       std::ceil(100.0 * (worst / best + 1.0))));
     } catch (const std::exception& e) {
       err << "robosmc compare --tuned: " << e.what() << '\n';
       return kExitBadInput;
@@ -106,12 +117,17 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
       out << "; not tunable, left out:";
       for (const auto& c : left_out) out << ' ' << c;
     }
+    if (!diverged.empty()) {
+      out << "; not ok at the scenario's gains, left out:";
+      for (const auto& c : diverged) out << ' ' << c;
+    }
     out << ")\n";
     if (const int status =
             run_fair_gains(study, dir.string(), ro, "robosmc compare --tuned", out, err, &result))
       return status;
     result["plant"] = stem;
     result["not_tunable"] = left_out;
+    result["not_ok_at_scenario_gains"] = diverged;
     plants.push_back(result);
   }
   try {

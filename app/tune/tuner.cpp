@@ -414,6 +414,22 @@ TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& er
       draw_set(registry, o, objective, objective.held_out_draws, objective.held_out_seed);
 
   check_output_target(o.out_dir);
+  const Evaluator train(registry, training, o, dims);
+  std::vector<double> start;
+  for (const auto& d : dims) start.push_back(d.start);
+  // the start's runs set the reference; its evaluation is recorded from them
+  const std::vector<RunScore> start_runs = train.runs(start);
+  const Reference ref = reference_of(start_runs, objective);
+  int start_failed = 0;
+  const double start_score = score_of(start_runs, ref, objective, start_failed);
+  // a failed run must never beat the start, or the search would go looking for failures
+  if (!(objective.w_failure > start_score))
+    throw ScenarioError((o.objective.empty() ? std::string("the default objective")
+                                             : "objective " + o.objective) +
+                        ": weights.failure " + format_number(objective.w_failure) +
+                        " is not above the starting gains' training score " +
+                        format_general(start_score, 4) +
+                        ": a failed run would score better than the start; raise it well above");
   std::filesystem::create_directories(o.out_dir);
   write_file_atomic(o.out_dir + "/" + kOutputMarker, "robosmc tune\n");
   nlohmann::json fingerprint = {{"scenario", sha256_hex(scenario_text)},
@@ -425,18 +441,8 @@ TuneResult tune(const Registry& registry, const TuneOptions& o, std::ostream& er
                                                   : sha256_hex(read_input_file(o.objective,
                                                                                "objective file"))}};
   TuneRecords records(o.out_dir + "/tune.sqlite", fingerprint.dump(), o.resume);
-
-  const Evaluator train(registry, training, o, dims);
-  std::vector<double> start;
-  for (const auto& d : dims) start.push_back(d.start);
-  // the start's runs set the reference; its evaluation is recorded from them
-  const std::vector<RunScore> start_runs = train.runs(start);
-  const Reference ref = reference_of(start_runs, objective);
-  if (!records.find(gains_text(start))) {
-    int failed = 0;
-    const double score = score_of(start_runs, ref, objective, failed);
-    records.add(0, "start", gains_text(start), score, failed, training.runs());
-  }
+  if (!records.find(gains_text(start)))
+    records.add(0, "start", gains_text(start), start_score, start_failed, training.runs());
   std::uint64_t done = 0;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x = start;

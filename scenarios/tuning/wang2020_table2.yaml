@@ -4,7 +4,7 @@
 # max |e| passes 0.1 rad has lost the arm and fails. The draws are q(0) + N(0, (1e-9 rad)^2) per
 # joint, as in ../campaigns/wang2020_table2_ensemble.yaml (the runs are chaotic: a draw is one
 # sample of that spread; the scenario has no noise, so the seed changes nothing).
-weights: {rms: 1.0, chattering: 0.0, energy: 0.0, saturation: 1.0, failure: 10.0}
+weights: {rms: 1.0, chattering: 0.0, energy: 0.0, saturation: 1.0, failure: 1000.0}
 scales: {rms: 0.002}
 error_bound: 0.1
 training: {draws: 4, seed: 1}

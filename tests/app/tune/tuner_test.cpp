@@ -186,6 +186,12 @@ TEST(Tune, BadInputIsRefusedNamingTheRuleAndNothingIsWritten) {
     TuneOptions p = options(g, "out", 40);
     return refused(p);
   };
+  // the start scores 2 (each term 1): a failure weight of 1.5 would make failing the goal
+  EXPECT_NE(with_objective("tune_bad_failure",
+                           "weights: {rms: 1.0, chattering: 1.0, saturation: 0.0, failure: 1.5}\n"
+                           "training: {draws: 1, seed: 1}\nheld_out: {draws: 1, seed: 2}\n")
+                .find("weights.failure 1.5 is not above the starting gains' training score 2"),
+            std::string::npos);
   EXPECT_NE(with_objective("tune_bad_w", "weights: {rms: -1}\n")
                 .find("weights.rms: weight -1: must be finite and >= 0"),
             std::string::npos);
