@@ -295,8 +295,10 @@ json campaign_statistics(const CampaignRecords& records) {
     by_controller[controllers[c]] = failures_block(outcomes[c], all, run_ids, opt.level, true);
     // counts over every run, failed ones too: what was injected and what the controller held
     json totals = json::object();
-    for (const char* count : {"faults_injected", "invalid_samples", "input_not_finite",
-                              "output_not_finite", "samples"}) {
+    for (const char* count :
+         {"faults_injected", "invalid_samples", "input_not_finite", "output_not_finite", "samples",
+          "guard_late_sample", "guard_input_out_of_range", "guard_sample_time_repeated",
+          "guard_sample_time_backwards", "guard_sample_time_not_finite"}) {
       double sum = 0.0;
       for (double v : records.metric(controllers[c], count, 0))
         if (std::isfinite(v)) sum += v;

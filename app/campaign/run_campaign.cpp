@@ -79,6 +79,11 @@ ControllerRecord make_record(const std::string& controller, const RunResult& r,
   v.push_back({"input_not_finite", 0, static_cast<double>(r.input_not_finite)});
   v.push_back({"output_not_finite", 0, static_cast<double>(r.output_not_finite)});
   v.push_back({"faults_injected", 0, static_cast<double>(r.faults_injected)});
+  // the controller's guards (control/controller.hpp) that fired: guard_<status>, nonzero only
+  for (Status s : {Status::late_sample, Status::input_out_of_range, Status::sample_time_repeated,
+                   Status::sample_time_backwards, Status::sample_time_not_finite})
+    if (const long n = r.status_counts[static_cast<std::size_t>(s)].count; n > 0)
+      v.push_back({"guard_" + std::string(to_string(s)), 0, static_cast<double>(n)});
   if (r.status == RunStatus::diverged)
     out.status = "diverged";
   else if (m.invalid_samples > 0 || !std::isfinite(m.rms_norm))

@@ -113,6 +113,17 @@ nlohmann::json metrics_json(const Metrics& m) {
   return j;
 }
 
+nlohmann::json status_counts_json(const StatusCounts& counts) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int i = 1; i < kStatusCount; ++i) {  // every Status but ok
+    const StatusCount& c = counts[static_cast<std::size_t>(i)];
+    if (c.count > 0)
+      j[std::string(to_string(static_cast<Status>(i)))] = {{"count", c.count},
+                                                            {"first_t", number(c.first_t)}};
+  }
+  return j;
+}
+
 nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                          const std::string& timeseries_file) {
   nlohmann::json saturated = nlohmann::json::array();
@@ -126,7 +137,8 @@ nlohmann::json run_entry(const std::string& controller, const RunResult& r,
                       {"saturated_samples", saturated},
                       {"held_commands", {{"input_not_finite", r.input_not_finite},
                                          {"output_not_finite", r.output_not_finite}}},
-                      {"faults_injected", r.faults_injected}};
+                      {"faults_injected", r.faults_injected},
+                      {"guards", status_counts_json(r.status_counts)}};
   if (r.integrator.steps > 0)  // an error-controlled plant integrator (dopri5)
     j["integrator_counts"] = {{"steps", r.integrator.steps},
                               {"rejected", r.integrator.rejected},
@@ -201,7 +213,7 @@ void check_summary(const nlohmann::json& s, const SummaryCheck& c) {
     c.member(r, at, "saturated_samples", T::array, "a list");
     for (const auto& v : r.value("saturated_samples", nlohmann::json::array()))
       if (!v.is_number_integer()) c.fail(at + ".saturated_samples", "expected whole numbers");
-    for (const char* key : {"metrics", "over_seeds", "paper", "held_commands"})
+    for (const char* key : {"metrics", "over_seeds", "paper", "held_commands", "guards"})
       c.member(r, at, key, T::object, "an object");
     const nlohmann::json metrics = r.value("metrics", nlohmann::json::object());
     for (const auto& [key, v] : metrics.items()) {

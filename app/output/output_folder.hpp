@@ -35,6 +35,10 @@ nlohmann::json summary_document(const Scenario& scenario);
 nlohmann::json run_entry(const std::string& controller, const RunResult& result,
                          const std::string& timeseries_file);
 
+/// summary.json's "guards" of a run: every Status other than ok that update() reported at least
+/// once, as {"count": samples, "first_t": the first one's t [s]} (docs/scenarios.md).
+nlohmann::json status_counts_json(const StatusCounts& counts);
+
 /// Metrics as JSON: vectors as arrays; NaN (e.g. a settling time never reached) as null.
 nlohmann::json metrics_json(const Metrics& metrics);
 

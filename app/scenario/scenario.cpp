@@ -179,6 +179,24 @@ SensorParams sensors(const YamlNode& node, Eigen::Index n) {
   return s;
 }
 
+// `guards:` (docs/scenarios.md): the controllers' lateness factor and plausibility bounds
+InputGuards input_guards(const YamlNode& node, Eigen::Index n, const RobotModel& model) {
+  InputGuards g;
+  g.late_factor = node.number("late_factor", g.late_factor);
+  if (node.has("joint_limit_margin")) {  // the plant's joint range, widened by a margin
+    const double margin = node.number("joint_limit_margin");
+    if (!(margin >= 0.0)) node.fail("joint_limit_margin", "expected a number >= 0 [rad]");
+    g.q_min = model.q_min().array() - margin;
+    g.q_max = model.q_max().array() + margin;
+  }
+  g.q_min = node.vector("q_min", n, g.q_min);
+  g.q_max = node.vector("q_max", n, g.q_max);
+  g.qdot_max = node.vector("qdot_max", n, Vector());
+  if (auto err = g.validate(n)) node.fail(*err);
+  node.reject_unknown_keys();
+  return g;
+}
+
 std::vector<FigureGroup> figure_groups(const YamlNode& root, const std::set<std::string>& names,
                                        double duration) {
   std::vector<FigureGroup> groups;
@@ -343,6 +361,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
   for (const auto& a : root.sequence("acceleration_perturbations", false))
     sim.acceleration_perturbations.push_back(perturbation(a, n));
   for (const auto& f : root.sequence("faults", false)) sim.faults.push_back(fault(f, n));
+  if (root.has("guards")) sim.guards = input_guards(root.child("guards"), n, plant->model());
+  root.accept("guards");
   if (root.has("divergence")) {
     const YamlNode d = root.child("divergence");
     sim.runaway_position = d.number("position", sim.runaway_position);

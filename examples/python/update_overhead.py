@@ -54,11 +54,18 @@ c_ns = median(lambda: robosmc.time_update(cpp, 0.0, q, qd, ref, CALLS)[0])
 
 
 def from_python(ctrl, calls):
-    update = ctrl.update
+    # increasing sample times: a repeated one would only time the guard that holds it
+    update, t = ctrl.update, from_python.t
     start = time.perf_counter_ns()
     for _ in range(calls):
-        update(0.0, q, qd, ref)
-    return (time.perf_counter_ns() - start) / calls
+        t += 1.0
+        update(t, q, qd, ref)
+    elapsed = time.perf_counter_ns() - start
+    from_python.t = t
+    return elapsed / calls
+
+
+from_python.t = 1e6  # after every time time_update used
 
 
 b_ns = median(lambda: from_python(cpp, CALLS // 4))

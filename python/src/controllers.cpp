@@ -348,8 +348,13 @@ void bind_controllers(py::module_& m) {
         {
           py::gil_scoped_release release;  // a Python controller takes it back in compute()
           const auto start = std::chrono::steady_clock::now();
+          // the sample times increase (a repeated one would only time the guard that holds it):
+          // 1 µs apart, after t and after the controller's last sample
+          const double last = c.last_sample_time();
+          const double t0 = last >= t ? last : t;
           for (long k = 0; k < calls; ++k)
-            worst_status = worst(worst_status, c.update({t, y, r}, tau));
+            worst_status = worst(
+                worst_status, c.update({t0 + 1e-6 * static_cast<double>(k + 1), y, r}, tau));
           elapsed = std::chrono::steady_clock::now() - start;
         }
         raise_pending(c);
@@ -360,7 +365,8 @@ void bind_controllers(py::module_& m) {
       py::arg("controller"), py::arg("t"), py::arg("q"), py::arg("qdot"), py::arg("ref"),
       py::arg("calls") = 100000,
       "time_update(controller, t, q, qdot, ref, calls=100000) -> (ns per call, worst status): "
-      "`calls` updates with the same inputs, timed in C++ (steady_clock) around the loop: the "
+      "`calls` updates with the same inputs at increasing times (1 us apart, after t and after the "
+      "controller's last sample time), timed in C++ (steady_clock) around the loop: the "
       "cost of the C++ call itself, without Python (examples/python/update_overhead.py)");
 
   m.def(

@@ -29,10 +29,15 @@ PYBIND11_MODULE(_core, m) {
       .value("ok", Status::ok)
       .value("outside_layer", Status::outside_layer)
       .value("saturated", Status::saturated)
+      .value("late_sample", Status::late_sample)
       .value("beyond_memory", Status::beyond_memory)
       .value("lipschitz_invalid", Status::lipschitz_invalid)
+      .value("input_out_of_range", Status::input_out_of_range)
       .value("input_not_finite", Status::input_not_finite)
       .value("output_not_finite", Status::output_not_finite)
+      .value("sample_time_repeated", Status::sample_time_repeated)
+      .value("sample_time_backwards", Status::sample_time_backwards)
+      .value("sample_time_not_finite", Status::sample_time_not_finite)
       .value("size_mismatch", Status::size_mismatch)
       .value("not_configured", Status::not_configured);
 

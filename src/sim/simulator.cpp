@@ -80,6 +80,7 @@ MaybeError SimulationParams::validate(Eigen::Index dof) const {
   for (std::size_t i = 0; i < faults.size(); ++i)
     if (auto err = faults[i].validate(dof))
       return with_context(err, "faults[" + std::to_string(i) + "]: ");
+  if (auto err = guards.validate(dof)) return with_context(err, "guards.");
   return std::nullopt;
 }
 
@@ -190,7 +191,15 @@ Simulator::SampleFaults Simulator::inject_faults(Eigen::Index k, JointState& y,
   return at;
 }
 
-RunResult Simulator::run(Controller& controller) {
+MaybeError Simulator::prepare(Controller& controller) const {
+  if (auto err = controller.set_guards(params_.sample_time, params_.guards)) return err;
+  controller.reset(x0_, 0.0);
+  return std::nullopt;
+}
+
+RunResult Simulator::run(Controller& controller) { return run(controller, nullptr); }
+
+RunResult Simulator::run(Controller& controller, UpdateObserver* observer) {
   RunResult result;
   const Eigen::Index n = plant_->dof();
   if (controller.dof() != n) {
@@ -247,7 +256,13 @@ RunResult Simulator::run(Controller& controller) {
   for (auto& f : faults_) f.reset();
   previous_position_ = x0_.q;
   for (auto& y : sensor_line) y = x0_;
-  controller.reset(x0_, 0.0);
+  if (auto err = prepare(controller)) {
+    log.resize(0, cols);
+    result.status = RunStatus::diverged;
+    result.message = err->message;
+    return result;
+  }
+  if (observer) observer->begin(controller, N);
 
   Eigen::Index k = 0;
   for (; k < N; ++k) {
@@ -264,6 +279,7 @@ RunResult Simulator::run(Controller& controller) {
     // control, unless the measurement is missing
     if (!faulted.missing) {
       const Status status = controller.update({t, measured, ref}, command);
+      if (observer) observer->on_update({t, measured, ref}, command, status);
       if (status == Status::input_not_finite) ++result.input_not_finite;
       if (status == Status::output_not_finite) ++result.output_not_finite;
       received = measured;
@@ -353,6 +369,7 @@ RunResult Simulator::run(Controller& controller) {
     }
   }
   log.conservativeResize(k, cols);
+  result.status_counts = controller.status_counts();
   result.metrics = metrics.result();
   result.integrator = plant_->integrator_counts();
   return result;

@@ -121,20 +121,21 @@ TEST(Controller, NonFiniteMeasurementHoldsTheLastFiniteCommand) {
   pd.reset(s.x, 0.0);
   Vector good(2), tau(2);
   ASSERT_EQ(pd.update({0.0, s.x, s.r}, good), Status::ok);
+  double t = 0.0;
   for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
     JointState broken = s.x;
     broken.q[1] = bad;
     tau.setConstant(123.0);
-    EXPECT_EQ(pd.update({0.001, broken, s.r}, tau), Status::input_not_finite);
+    EXPECT_EQ(pd.update({t += 0.001, broken, s.r}, tau), Status::input_not_finite);
     EXPECT_TRUE(near(tau, good, {0.0}));
     Reference broken_ref = s.r;
     broken_ref.qdddot[0] = bad;
-    EXPECT_EQ(pd.update({0.001, s.x, broken_ref}, tau), Status::input_not_finite);
+    EXPECT_EQ(pd.update({t += 0.001, s.x, broken_ref}, tau), Status::input_not_finite);
     EXPECT_TRUE(near(tau, good, {0.0}));
   }
   // it recovers as soon as the input is finite again
   s.x.q[0] += 0.1;
-  EXPECT_EQ(pd.update({0.002, s.x, s.r}, tau), Status::ok);
+  EXPECT_EQ(pd.update({t += 0.001, s.x, s.r}, tau), Status::ok);
   EXPECT_FALSE(near(tau, good, {1e-6}));
 }
 
@@ -151,7 +152,7 @@ TEST(Controller, NonFiniteLawHoldsTheLastCommand) {
   s.r.q = s.x.q;  // zero error: finite command 0
   ASSERT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   s.r.q << 1e300, 0.0;
-  EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::output_not_finite);
+  EXPECT_EQ(pd.update({0.001, s.x, s.r}, tau), Status::output_not_finite);
   EXPECT_TRUE(tau.allFinite());
   EXPECT_TRUE(near(tau, Vector::Zero(2), {0.0}));
 }

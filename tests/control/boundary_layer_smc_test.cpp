@@ -39,8 +39,8 @@ TEST(BoundaryLayerSmc, IsFirstOrderSmcOutsideTheLayerAndLinearInside) {
   EXPECT_TRUE(near(tau_bl, tau_fo, {1e-12, 0.0}));
   // inside the layer: s_1 = 0.8 − 0.6 = 0.2, the relay's ±K becomes K s/φ
   x.q[0] -= 0.12;
-  ASSERT_EQ(bl.update({0.0, x, r}, tau_bl), Status::ok);
-  ASSERT_EQ(fo.update({0.0, x, r}, tau_fo), Status::ok);
+  ASSERT_EQ(bl.update({0.001, x, r}, tau_bl), Status::ok);
+  ASSERT_EQ(fo.update({0.001, x, r}, tau_fo), Status::ok);
   EXPECT_TRUE(near(bl.s()[0], 0.2, {1e-15, 0.0}));
   EXPECT_TRUE(near(tau_bl[0], tau_fo[0] + p.K - p.K * 0.2 / p.phi, {1e-12, 0.0}));
   EXPECT_TRUE(near(tau_bl[1], tau_fo[1], {1e-12, 0.0}));

@@ -36,13 +36,17 @@ std::size_t allocations_in_loop(Controller& c, Eigen::Index n, int steps) {
     x.q[0] += 1e-4;
     // any status: the allocations are what is counted
     (void)c.update({t, x, r}, tau);
-    if (k == steps / 2) {  // the non-finite and wrong-size paths too
+    if (k == steps / 2) {  // the non-finite, wrong-size and sample-time guards too
+      const double t_bad = t + 0.5e-3;  // between two samples: a valid time
       x.q[0] = std::nan("");
-      EXPECT_EQ(c.update({t, x, r}, tau), Status::input_not_finite);
+      EXPECT_EQ(c.update({t_bad, x, r}, tau), Status::input_not_finite);
       x.q[0] = 0.1;
-      EXPECT_EQ(c.update({t, wrong_x, r}, tau), Status::size_mismatch);
-      EXPECT_EQ(c.update({t, x, wrong_r}, tau), Status::size_mismatch);
-      EXPECT_EQ(c.update({t, x, r}, wrong_tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t_bad, wrong_x, r}, tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t_bad, x, wrong_r}, tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t_bad, x, r}, wrong_tau), Status::size_mismatch);
+      EXPECT_EQ(c.update({t_bad, x, r}, tau), Status::sample_time_repeated);
+      EXPECT_EQ(c.update({t, x, r}, tau), Status::sample_time_backwards);
+      EXPECT_EQ(c.update({std::nan(""), x, r}, tau), Status::sample_time_not_finite);
     }
   }
   return scope.count();

@@ -40,9 +40,9 @@ def test_pd_update_is_the_closed_form():
     assert status == robosmc.Status.ok
     np.testing.assert_allclose(tau, [400 * 0.4 + 40 * 0.7, 200 * 0.45 + 20 * -1.4], rtol=1e-15)
     # the reference as a tuple, and q_d alone (derivatives zero)
-    tau2, _ = pd.update(0.0, q, qd, ([0.5, 0.25], [1.0, -1.0]))
+    tau2, _ = pd.update(0.001, q, qd, ([0.5, 0.25], [1.0, -1.0]))
     assert np.array_equal(tau, tau2)
-    tau3, _ = pd.update(0.0, q, qd, [0.5, 0.25])
+    tau3, _ = pd.update(0.002, q, qd, [0.5, 0.25])
     np.testing.assert_allclose(tau3, [400 * 0.4 - 40 * 0.3, 200 * 0.45 - 20 * 0.4], rtol=1e-15)
 
 

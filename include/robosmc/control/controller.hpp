@@ -14,6 +14,30 @@
 ///    entries, otherwise it returns Status::size_mismatch without reading the inputs (a tau of
 ///    size dof() then holds the last finite command; a tau of another size is not written).
 ///
+/// The guards of update(), in the order they are checked, each with its Status (the worst one
+/// is returned; StatusCounts counts every one, see below):
+///  1. sizes (above): size_mismatch;
+///  2. the sample time t: NaN/inf is sample_time_not_finite; t equal to the previous sample's
+///     is sample_time_repeated, before it sample_time_backwards. Each holds the last command
+///     and leaves the law untouched (a fractional memory or an observer would otherwise take a
+///     step of dt <= 0); the previous sample time stays the last valid one, so after a clock
+///     jump backwards every sample holds until t passes it again (reset() starts over);
+///  3. the inputs: NaN/inf is input_not_finite; a measured q_i outside [q_min_i, q_max_i] or
+///     |q̇_i| > qdot_max_i (InputGuards, optional plausibility bounds such as the joint range
+///     plus a margin) is input_out_of_range. Both hold the last command: a reading that cannot
+///     be true is a sensor fault, and a law fed with it (a 1e30 encoder glitch through a
+///     sliding-mode gain) would command a torque spike or wind up its integrators;
+///  4. lateness: with an expected sample period h (set_guards()), a sample with
+///     t − t_prev > late_factor · h (default 1.5 h: one missed sample) is late_sample. The
+///     command is computed as usual (the law's own step stays h: what a real loop does when it
+///     missed a deadline), and late_sample is returned unless the law reports worse;
+///  5. the law's output: a non-finite tau is output_not_finite, the last command held.
+/// The first sample after reset() has no previous sample time: only its finiteness is checked.
+///
+/// Counts: status_counts() holds, per Status value, how many samples since reset() saw it and
+/// the sample time of the first one (MuJoCo's warning counters: mjData.warning[i].number and
+/// lastinfo). A fixed array: no allocation, reset by reset().
+///
 /// Usage:
 /// \code
 ///   robosmc::PdController pd;
@@ -22,10 +46,14 @@
 ///   robosmc::Status st = pd.update({t, measured, reference}, tau);  // every sample
 /// \endcode
 
+#include <array>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "robosmc/core/error.hpp"
 #include "robosmc/core/status.hpp"
 #include "robosmc/core/types.hpp"
 
@@ -36,6 +64,25 @@ struct ControlInput {
   double t;                    ///< sample instant [s]
   const JointState& measured;  ///< q, q̇ as the sensors report them
   const Reference& reference;  ///< q_d and its derivatives at t
+};
+
+/// How often one Status came out of update() since reset(), and when first.
+struct StatusCount {
+  long count = 0;                                           ///< samples
+  double first_t = std::numeric_limits<double>::quiet_NaN();  ///< [s] the first one's t
+};
+/// One StatusCount per Status value, indexed by the value.
+using StatusCounts = std::array<StatusCount, kStatusCount>;
+
+/// The optional guards a user sets (see the file comment): lateness and plausibility bounds.
+struct InputGuards {
+  double late_factor = 1.5;  ///< a sample is late when dt > late_factor · h; > 1
+  Vector q_min;     ///< lowest plausible measured q, per joint [rad]; empty = no bound
+  Vector q_max;     ///< highest plausible measured q, per joint [rad]; empty = no bound
+  Vector qdot_max;  ///< highest plausible |q̇|, per joint [rad/s], > 0; empty = no bound
+
+  /// Names the field, the index and the rule, e.g. "q_max[2] = -1 must be >= q_min[2] = 0".
+  MaybeError validate(Eigen::Index dof) const;
 };
 
 class Controller {
@@ -52,8 +99,25 @@ class Controller {
   /// Starts a run at t0 from state x0. Real-time safe.
   void reset(const JointState& x0, double t0) noexcept {
     last_tau_.setZero();
+    counts_ = {};
+    has_last_t_ = false;
     if (configured()) do_reset(x0, t0);
   }
+
+  /// Sets the guards' expected sample period `h` [s] (0 = unknown: no lateness check) and the
+  /// user's InputGuards (validated against dof()). After configure(); a later configure()
+  /// clears them. Not real-time (it may size the bounds), but it allocates nothing when called
+  /// again with bounds of the same sizes (the simulator calls it at the start of every run).
+  MaybeError set_guards(double h, const InputGuards& guards);
+  double expected_sample_period() const noexcept { return period_; }
+
+  /// The last valid sample time update() took since reset() [s]; NaN before the first.
+  double last_sample_time() const noexcept {
+    return has_last_t_ ? last_t_ : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  /// The counts per Status since reset() (see the file comment). Real-time safe.
+  const StatusCounts& status_counts() const noexcept { return counts_; }
 
   /// One control sample: writes the joint torque command into `tau` (size dof()).
   /// Real-time safe. Wrong sizes return size_mismatch (see the file comment); non-finite inputs
@@ -61,29 +125,38 @@ class Controller {
   [[nodiscard]] Status update(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
     if (!configured()) {
       tau.setZero();
-      return Status::not_configured;
+      return counted(Status::not_configured, in.t);
     }
     const Eigen::Index n = dof();
-    if (tau.size() != n) return Status::size_mismatch;
+    if (tau.size() != n) return counted(Status::size_mismatch, in.t);
     if (in.measured.q.size() != n || in.measured.qdot.size() != n || in.reference.q.size() != n ||
         in.reference.qdot.size() != n || in.reference.qddot.size() != n ||
-        in.reference.qdddot.size() != n) {
-      tau = last_tau_;
-      return Status::size_mismatch;
+        in.reference.qdddot.size() != n)
+      return held(Status::size_mismatch, in.t, tau);
+    // the sample time: finite and after the previous one
+    if (!std::isfinite(in.t)) return held(Status::sample_time_not_finite, in.t, tau);
+    bool late = false;
+    if (has_last_t_) {
+      const double dt = in.t - last_t_;
+      if (dt == 0.0) return held(Status::sample_time_repeated, in.t, tau);
+      if (dt < 0.0) return held(Status::sample_time_backwards, in.t, tau);
+      late = period_ > 0.0 && dt > late_factor_ * period_;
     }
+    last_t_ = in.t;
+    has_last_t_ = true;
+    if (late) counted(Status::late_sample, in.t);
+    // the inputs: finite and plausible
     if (!in.measured.q.allFinite() || !in.measured.qdot.allFinite() ||
         !in.reference.q.allFinite() || !in.reference.qdot.allFinite() ||
-        !in.reference.qddot.allFinite() || !in.reference.qdddot.allFinite()) {
-      tau = last_tau_;
-      return Status::input_not_finite;
-    }
+        !in.reference.qddot.allFinite() || !in.reference.qdddot.allFinite())
+      return held(Status::input_not_finite, in.t, tau);
+    if (!plausible(in.measured)) return held(Status::input_out_of_range, in.t, tau);
     const Status status = compute(in, tau);
-    if (!tau.allFinite()) {
-      tau = last_tau_;
-      return Status::output_not_finite;
-    }
+    if (!tau.allFinite()) return held(Status::output_not_finite, in.t, tau);
     last_tau_ = tau;
-    return status;
+    const Status reported = late ? worst(status, Status::late_sample) : status;
+    if (status != Status::ok || !late) counted(status, in.t);
+    return reported;
   }
 
   /// Names of the internal signals worth logging (e.g. "s_1", "psi_hat_1"); fixed at configure.
@@ -98,6 +171,7 @@ class Controller {
     dof_ = n;
     last_tau_ = Vector::Zero(n);
     signal_names_ = std::move(signal_names);
+    (void)set_guards(0.0, InputGuards{});  // no guards beyond the always-on ones
   }
 
   /// Derived reset; called only when configured. Must not allocate.
@@ -108,9 +182,32 @@ class Controller {
   virtual Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept = 0;
 
  private:
+  // counts `s` at sample time t and returns it
+  Status counted(Status s, double t) noexcept {
+    StatusCount& c = counts_[static_cast<std::size_t>(s)];
+    if (c.count++ == 0) c.first_t = t;
+    return s;
+  }
+  // holds the last finite command in `tau` and counts `s`
+  Status held(Status s, double t, Eigen::Ref<Vector> tau) noexcept {
+    tau = last_tau_;
+    return counted(s, t);
+  }
+  bool plausible(const JointState& y) const noexcept {
+    return (y.q.array() >= q_min_.array()).all() && (y.q.array() <= q_max_.array()).all() &&
+           (y.qdot.array().abs() <= qdot_max_.array()).all();
+  }
+
   Eigen::Index dof_ = 0;
   Vector last_tau_;
   std::vector<std::string> signal_names_;
+  // guards (set_guards) and their counts
+  double period_ = 0.0;
+  double late_factor_ = 1.5;
+  Vector q_min_, q_max_, qdot_max_;  // ±inf where the user gave no bound
+  double last_t_ = 0.0;
+  bool has_last_t_ = false;
+  StatusCounts counts_{};
 };
 
 }  // namespace robosmc

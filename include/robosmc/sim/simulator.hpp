@@ -73,6 +73,9 @@ struct SimulationParams {
   std::vector<PerturbationParams> torque_disturbances;         ///< d(t, x) [N·m]
   std::vector<PerturbationParams> acceleration_perturbations;  ///< added to q̈ [rad/s²]
   std::vector<FaultParams> faults;  ///< injected faults, acting in list order (sim/faults.hpp)
+  /// The controller's optional guards (control/controller.hpp): run() sets them with the
+  /// expected period sample_time before each run.
+  InputGuards guards;
   double runaway_position = 1e3;  ///< |q_i| beyond this [rad] means diverged
   double runaway_velocity = 1e5;  ///< |q̇_i| beyond this [rad/s] means diverged
   MetricsOptions metrics;
@@ -102,6 +105,9 @@ struct RunResult {
   long input_not_finite = 0;          ///< samples where the controller held its command (input)
   long output_not_finite = 0;         ///< samples where the controller held its command (law)
   long faults_injected = 0;  ///< (sample, joint) pairs the faults corrupted (sim/faults.hpp)
+  /// The controller's Status counts over the run (Controller::status_counts()): its guards'
+  /// findings (late samples after a sensor_missing, corrupt readings...) with their first t.
+  StatusCounts status_counts{};
   IntegratorCounts integrator;  ///< the plant integrator's steps and events (dopri5; else zeros)
 };
 
@@ -113,6 +119,22 @@ class Simulator {
   MaybeError configure(const SimulationParams& params, std::unique_ptr<Plant> plant,
                        std::unique_ptr<Trajectory> trajectory, const JointState& x0);
   RunResult run(Controller& controller);
+  /// What run() does to a controller before its first sample: sets its guards (expected period
+  /// sample_time, params().guards) and resets it at the initial state, t = 0. Shared with
+  /// `robosmc replay`, which feeds the recorded samples after it.
+  MaybeError prepare(Controller& controller) const;
+  /// Called by run() after every controller update with what the controller saw and did
+  /// (`robosmc run --record`). Real-time: it must not throw; whatever it stores it preallocates
+  /// in begin().
+  class UpdateObserver {
+   public:
+    virtual ~UpdateObserver() = default;
+    /// Before the run: at most `samples` updates follow.
+    virtual void begin(const Controller& controller, Eigen::Index samples) = 0;
+    virtual void on_update(const ControlInput& in, const Vector& tau, Status status) noexcept = 0;
+  };
+  /// run() with an observer of every update (nullptr: none).
+  RunResult run(Controller& controller, UpdateObserver* observer);
   /// The log's columns for `controller` (the CSV contract's header); run() logs N = samples()
   /// rows of them. After configure.
   std::vector<std::string> log_columns(const Controller& controller) const;
@@ -120,6 +142,7 @@ class Simulator {
   Plant& plant() noexcept { return *plant_; }
   const Plant& plant() const noexcept { return *plant_; }
   const SimulationParams& params() const noexcept { return params_; }
+  const JointState& initial_state() const noexcept { return x0_; }
   int substeps() const noexcept { return substeps_; }
 
  private:
