@@ -168,6 +168,10 @@ if(TARGET robosmc_cli)
                    "payload_mass +0 +kg.*payload_offset +\\[0, 0, 0\\] +m .*y must be 0.*payload_inertia +0"
                    list planar_arm)
   robosmc_cli_test(list_unknown_type_exits_2 2 "no controller or plant type 'pdd' \\(known: zero_torque, pd" list pdd)
+  # robosmc replay: a missing or bad replay file is bad input (docs/replay.md)
+  robosmc_cli_test(replay_missing_file_exits_2 2 "nope\\.replay: cannot open the replay file" replay nope.replay)
+  robosmc_cli_test(replay_not_a_replay_file_exits_2 2 "computed_torque\\.yaml: not a robosmc replay file"
+                   replay ${PROJECT_SOURCE_DIR}/scenarios/basics/planar2_pd_vs_computed_torque.yaml)
   robosmc_cli_test(version 0 "0\\.1\\.0" --version)
   # every controller's instruction counts under callgrind, the worst path found and named
   robosmc_cli_test(bench_instructions_quick 0

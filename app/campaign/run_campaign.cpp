@@ -22,6 +22,7 @@
 #include "app/campaign/campaign_summary.hpp"
 #include "app/campaign/mpi_runner.hpp"
 #include "app/output/output_folder.hpp"
+#include "app/output/replay.hpp"
 #include "app/output/run_scenario.hpp"
 #include "app/output/staged_folder.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -121,7 +122,8 @@ RunRecord plan_record(const RunPlan& plan) {
 // Runs `runs` on `jobs` workers; the calling thread writes each finished record. The queue is
 // bounded, so at most 2·jobs records wait in memory.
 void execute(const Campaign& c, const Registry& registry, const std::vector<std::uint64_t>& runs,
-             int jobs, CampaignRecords& records, const std::string& execution, Progress& progress) {
+             int jobs, CampaignRecords& records, const std::string& execution, Progress& progress,
+             const std::string& replay_dir) {
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::condition_variable ready, room;
@@ -134,7 +136,7 @@ void execute(const Campaign& c, const Registry& registry, const std::vector<std:
     for (std::size_t k; !stop && (k = next++) < runs.size();) {
       RunRecord record;
       try {
-        record = run_one(c, registry, planner.plan(runs[k]));
+        record = run_one(c, registry, planner.plan(runs[k]), replay_dir);
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -198,7 +200,7 @@ int run_only(const Campaign& c, const Registry& registry, const CampaignOptions&
     return kExitBadInput;
   }
   OutputFolder folder(staged->path(), sc);
-  ScenarioRuns runs = run_controllers(sc, &folder, false);
+  ScenarioRuns runs = run_controllers(sc, &folder, false, o.record);
   folder.summary()["campaign"] = {{"file", c.file},
                                   {"sha256", c.sha256},
                                   {"run", i},
@@ -265,7 +267,8 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& plan) {
+RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& plan,
+                  const std::string& replay_dir) {
   RunRecord record = plan_record(plan);
   Scenario sc;
   const auto load_start = Clock::now();
@@ -280,9 +283,17 @@ RunRecord run_one(const Campaign& c, const Registry& registry, const RunPlan& pl
   for (auto& [name, controller] : sc.controllers) {
     const auto start = Clock::now();
     try {
-      const RunResult r = sc.simulator.run(*controller);
+      std::optional<ReplayRecorder> recorder;
+      if (!replay_dir.empty()) recorder.emplace(replay_header(sc, name));
+      const RunResult r = sc.simulator.run(*controller, recorder ? &*recorder : nullptr);
       ControllerRecord cr = make_record(name, r, r.log.data.rows(), c.error_bound);
       cr.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      if (recorder && cr.status != "ok") {  // a failed run: its replay file, for debugging
+        const std::string file = "run" + std::to_string(plan.index) + "_" + name + ".replay";
+        std::filesystem::create_directories(replay_dir);
+        write_file_atomic(replay_dir + "/" + file, recorder->file_bytes());
+        cr.message += std::string(cr.message.empty() ? "" : "; ") + "replay: replays/" + file;
+      }
       record.controllers.push_back(std::move(cr));
     } catch (const std::exception& e) {
       record.controllers.push_back({name, "error", e.what(), {}, 0.0});
@@ -383,7 +394,8 @@ int run_campaign(const Registry& registry, const CampaignOptions& o, std::ostrea
   Progress progress = campaign_progress(runs.size(), o.quiet, err);
   try {
     const std::string execution = records->begin_execution(o.jobs);
-    execute(c, registry, runs, o.jobs, *records, execution, progress);
+    execute(c, registry, runs, o.jobs, *records, execution, progress,
+            o.record ? o.out_dir + "/replays" : std::string());
     progress.finish();
     finish_campaign(*records, o, out);
   } catch (const std::exception& e) {

@@ -36,12 +36,17 @@ struct CampaignOptions {
   std::optional<std::uint64_t> only;  ///< run this one run into out_dir/runs/<i>/
   std::string shard;   ///< "i/N": do only shard i's runs, into out_dir's own database
   bool quiet = false;  ///< no progress, no table
+  /// `--record`: the replay file of every failed run in out_dir/replays/ (docs/replay.md); with
+  /// `only`, of each controller of that run, in its folder
+  bool record = false;
 };
 
 /// Runs run `plan` of `campaign` in memory and returns its record (a scenario that does not load
 /// gives an `invalid` record, a controller that throws an `error` result: one bad run never
-/// stops a campaign).
-RunRecord run_one(const Campaign& campaign, const Registry& registry, const RunPlan& plan);
+/// stops a campaign). With `replay_dir`, a controller's run that fails (status other than ok)
+/// leaves its replay file there, `run<i>_<controller>.replay`, named in the record's message.
+RunRecord run_one(const Campaign& campaign, const Registry& registry, const RunPlan& plan,
+                  const std::string& replay_dir = {});
 
 /// The whole command; returns the exit status (2 for bad input, one message on `err`). Launched
 /// by mpirun in a world of more than one process, it is run_campaign_mpi's.

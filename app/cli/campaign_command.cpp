@@ -25,6 +25,9 @@ void add_campaign_command(CLI::App& cli, int& exit_code) {
       cmd->add_option("--only", *only, "Re-run run I alone into DIR/runs/I/ (full output)");
   cmd->add_option("--shard", opts->shard, "Do only shard i of N (i/N, from 0), own database");
   cmd->add_flag("--quiet", opts->quiet, "No progress and no table");
+  cmd->add_flag("--record", opts->record,
+                "Write the replay file of every failed run into --out/replays/ (named in its "
+                "record); with --only, of each controller of that run (docs/replay.md)");
 
   auto merge_out = std::make_shared<std::string>();
   auto shards = std::make_shared<std::vector<std::string>>();

@@ -23,6 +23,7 @@ void add_compare_command(CLI::App& cli, int& exit_code);
 void add_bench_command(CLI::App& cli, int& exit_code);
 void add_campaign_command(CLI::App& cli, int& exit_code);
 void add_tune_command(CLI::App& cli, int& exit_code);
+void add_replay_command(CLI::App& cli, int& exit_code);
 
 /// `--log full` (every sample) and `--log csv` (uncompressed), repeatable, on a command that writes
 /// output folders: each appends its scenario override (log_rate=full, log_format=csv) to

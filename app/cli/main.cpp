@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   robosmc::app::add_bench_command(cli, exit_code);
   robosmc::app::add_campaign_command(cli, exit_code);
   robosmc::app::add_tune_command(cli, exit_code);
+  robosmc::app::add_replay_command(cli, exit_code);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

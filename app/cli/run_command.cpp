@@ -1,4 +1,5 @@
-// `robosmc run SCENARIO.yaml [--out DIR] [--controller NAME]... [--set key=value]... [--log full|csv]...`
+// `robosmc run SCENARIO.yaml [--out DIR] [--controller NAME]... [--set key=value]... [--log full|csv]...
+//  [--record]`
 #include <iostream>
 #include <memory>
 
@@ -18,6 +19,9 @@ void add_run_command(CLI::App& cli, int& exit_code) {
                   "Override a scenario value: key.path=value (repeatable), e.g. "
                   "controllers.pd.kp=[50,50]");
   add_log_option(*cmd, opts->overrides);
+  cmd->add_flag("--record", opts->record,
+                "Also write <controller>.replay per run: every input and command, for robosmc "
+                "replay (docs/replay.md)");
   cmd->callback(
       [opts, &exit_code] { exit_code = run_scenario(registry(), *opts, std::cout, std::cerr); });
 }

@@ -206,6 +206,7 @@ void check_summary(const nlohmann::json& s, const SummaryCheck& c) {
     c.type(r, at, T::object, "an object");
     if (r.contains("controller")) c.file_name(r["controller"], at + ".controller");
     if (r.contains("timeseries")) c.file_name(r["timeseries"], at + ".timeseries");
+    if (r.contains("replay")) c.file_name(r["replay"], at + ".replay");
     c.member(r, at, "status", T::string, "a string");
     c.member(r, at, "message", T::string, "a string");
     if (r.contains("samples") && !(r["samples"].is_number_integer() && r["samples"] >= 0))

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/output/replay.hpp"
 #include "app/output/staged_folder.hpp"
 #include "app/output/table.hpp"
 #include "app/scenario/exit_status.hpp"
@@ -34,7 +35,7 @@ const RunResult* ScenarioRuns::find(std::string_view controller) const {
   return nullptr;
 }
 
-ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder, bool keep_logs) {
+ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder, bool keep_logs, bool record) {
   ScenarioRuns out;
   out.scenario = sc.name;
   out.plant = sc.plant_name;
@@ -42,9 +43,20 @@ ScenarioRuns run_controllers(Scenario& sc, OutputFolder* folder, bool keep_logs)
   out.sample_time = sc.simulator.params().sample_time;
   out.duration = sc.simulator.params().duration;
   for (auto& [name, controller] : sc.controllers) {
-    ControllerRun& run = out.runs.emplace_back(ControllerRun{name, sc.simulator.run(*controller)});
+    std::optional<ReplayRecorder> recorder;
+    if (record && folder) recorder.emplace(replay_header(sc, name));
+    ControllerRun& run = out.runs.emplace_back(
+        ControllerRun{name, sc.simulator.run(*controller, recorder ? &*recorder : nullptr)});
     run.samples = run.result.log.data.rows();
-    if (folder) folder->add(name, run.result);
+    if (folder) {
+      nlohmann::json& entry = folder->add(name, run.result);
+      if (recorder) {
+        const std::string file = name + ".replay";
+        write_file_atomic((std::filesystem::path(folder->dir()) / file).string(),
+                          recorder->file_bytes());
+        entry["replay"] = file;
+      }
+    }
     if (!keep_logs) run.result.log = RunLog{};
   }
   return out;
@@ -101,7 +113,7 @@ int run_scenario(const Registry& registry, const RunOptions& options, std::ostre
   }
   ScenarioRuns runs;
   try {
-    runs = run_controllers(sc, &*folder, options.keep_logs);
+    runs = run_controllers(sc, &*folder, options.keep_logs, options.record);
     if (options.annotate) options.annotate(folder->summary());
     folder->finish();
     staged->commit();

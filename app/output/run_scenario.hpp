@@ -25,6 +25,8 @@ struct RunOptions {
   std::vector<std::string> controllers;
   std::vector<std::string> overrides;
   bool quiet = false;  ///< no table on stdout
+  /// `--record`: also write `<controller>.replay` per run (app/output/replay_file.hpp).
+  bool record = false;
   /// Keep each run's time series in the ScenarioRuns handed back; otherwise a run's log is
   /// dropped once its CSV is written, so a scenario holds one log at a time.
   bool keep_logs = false;
@@ -54,9 +56,10 @@ struct ScenarioRuns {
 
 /// Runs every controller of `scenario`, in order. With a folder, adds each run to it (its CSV
 /// and summary entry); the caller may add to the summary and then calls folder->finish().
-/// Without `keep_logs`, each run's log is dropped after it was written.
+/// Without `keep_logs`, each run's log is dropped after it was written. With `record` and a
+/// folder, each run's replay file goes into the folder too.
 ScenarioRuns run_controllers(Scenario& scenario, OutputFolder* folder = nullptr,
-                             bool keep_logs = true);
+                             bool keep_logs = true, bool record = false);
 
 /// Runs a scenario, prints the metrics table to `out`, writes summary.json and the CSVs into a
 /// staging folder moved into place at the end (nothing is left on bad input or failure).

@@ -301,6 +301,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& path,
                             const Registry& registry, const LoadOptions& options) {
   Scenario sc;
   sc.file = path;
+  sc.loaded_as = path;
   sc.sha256 = sha256_hex(text);
   sc.text = text;
   sc.overrides = options.overrides;

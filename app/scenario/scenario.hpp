@@ -47,6 +47,8 @@ struct Scenario {
   std::string name;
   std::string description;
   std::string file;                    ///< path as given
+  std::string loaded_as;  ///< the path it was loaded as, which anchors its relative paths (a
+                          ///< caller may rename `file` for display, e.g. a campaign's run)
   std::string sha256;                  ///< of the file's bytes
   std::string text;                    ///< the file's bytes (copied into output folders)
   std::vector<std::string> overrides;  ///< the --set assignments applied
