@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scripts/fuzz.sh TARGET [EXECUTIONS]   (TARGET: scenario, set_override, csv, campaign, or all)
+# scripts/fuzz.sh TARGET [EXECUTIONS]   (TARGET: scenario, set_override, csv, campaign, replay, or all)
 # Builds the libFuzzer targets (build/fuzz: Clang, ASan + UBSan, ROBOSMC_FUZZ) and fuzzes TARGET
 # for EXECUTIONS inputs (default 1000000) from its seed corpus (the bundled scenarios and
 # campaigns, fuzz/seeds/) with a dictionary of every scenario key and word robosmc knows. An
@@ -19,7 +19,7 @@ cd "$(dirname "$0")/.."
 source scripts/deps.sh
 robosmc_install_packages
 
-all_targets=(campaign scenario set_override csv)  # the slowest first: they run two at a time
+all_targets=(campaign scenario set_override csv replay)  # the slowest first: they run two at a time
 target=${1:?usage: scripts/fuzz.sh TARGET|all [EXECUTIONS]}
 executions=${2:-1000000}
 if [ "$target" = all ]; then targets=("${all_targets[@]}"); else targets=("$target"); fi

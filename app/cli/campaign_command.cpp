@@ -1,5 +1,5 @@
 // `robosmc campaign CAMPAIGN.yaml --out DIR [--jobs N] [--resume] [--draws N] [--only I]
-//  [--shard i/N] [--quiet]` and `robosmc campaign merge OUT SHARD_DIR...`
+//  [--shard i/N] [--quiet] [--record]` and `robosmc campaign merge OUT SHARD_DIR...`
 #include <iostream>
 #include <memory>
 

@@ -101,6 +101,13 @@ std::string encode_replay_header(const ReplayHeader& h) {
 void ReplayRecorder::begin(const Controller& controller, Eigen::Index samples) {
   header_.dof = static_cast<std::uint32_t>(controller.dof());
   header_.signal_names = controller.signal_names();
+  // a file `robosmc replay` could not read is refused before the run
+  const std::uint64_t bytes = static_cast<std::uint64_t>(samples) * replay_sample_bytes(header_.dof);
+  if (bytes + encode_replay_header(header_).size() + 24 > kMaxReplayBytes)
+    throw ScenarioError("--record: " + header_.controller + "'s replay file would hold " +
+                        std::to_string(samples) + " samples of " +
+                        std::to_string(replay_sample_bytes(header_.dof)) +
+                        " bytes, over the replay files' limit of 1 GiB (docs/replay.md)");
   body_.assign(static_cast<std::size_t>(samples) * replay_sample_bytes(header_.dof), '\0');
   used_ = 0;
   samples_ = 0;

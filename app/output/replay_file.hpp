@@ -76,6 +76,7 @@ std::string encode_replay_header(const ReplayHeader& header);
 class ReplayRecorder final : public Simulator::UpdateObserver {
  public:
   explicit ReplayRecorder(ReplayHeader header) : header_(std::move(header)) {}
+  /// Sizes the buffer; throws ScenarioError when the file would be over kMaxReplayBytes.
   void begin(const Controller& controller, Eigen::Index samples) override;
   void on_update(const ControlInput& in, const Vector& tau, Status status) noexcept override;
   std::uint64_t samples() const noexcept { return samples_; }

@@ -211,6 +211,7 @@ RunResult Simulator::run(Controller& controller, UpdateObserver* observer) {
   const double h = params_.sample_time;
   const Eigen::Index N = params_.samples();
   const bool has_task = kinematics_ != nullptr;
+  if (observer) observer->begin(controller, N);  // before the log: it may refuse the run
 
   const auto& signal_names = controller.signal_names();
   // simulation-only signals, when the controller defines some: looked up once per run
@@ -262,7 +263,6 @@ RunResult Simulator::run(Controller& controller, UpdateObserver* observer) {
     result.message = err->message;
     return result;
   }
-  if (observer) observer->begin(controller, N);
 
   Eigen::Index k = 0;
   for (; k < N; ++k) {

@@ -160,6 +160,19 @@ TEST_F(Replay, ChangedParametersChangeTheCommandsAndTheCsvShowsThem) {
   EXPECT_NE(err_.find("kp"), std::string::npos) << err_;
 }
 
+TEST_F(Replay, ARecordingTooLargeToReadBackIsRefusedBeforeTheRun) {
+  Scenario sc = load_scenario((dir_ / "s.yaml").string(), registry(), {{}, {"pd"}});
+  ReplayRecorder recorder(replay_header(sc, "pd"));
+  try {
+    recorder.begin(*sc.controllers.front().controller, 9'000'000);  // 121 B each: 1.09 GB
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("over the replay files' limit of 1 GiB"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(Replay, BadFilesExitTwoNamingTheFileAndTheFault) {
   const std::string good = bytes("pd");
   auto patched = [&good](std::size_t at, std::uint32_t v) {
