@@ -27,11 +27,21 @@ struct robosmc_controller {
 
 namespace {
 
-// the statuses cross as their values: the two lists must stay the same
+// the statuses cross as their values: every value as core/status.hpp numbers it (a new Status
+// fails to compile here until robosmc.h has it)
 static_assert(ROBOSMC_STATUS_OK == static_cast<int>(robosmc::Status::ok));
+static_assert(ROBOSMC_STATUS_OUTSIDE_LAYER == static_cast<int>(robosmc::Status::outside_layer));
 static_assert(ROBOSMC_STATUS_SATURATED == static_cast<int>(robosmc::Status::saturated));
-static_assert(ROBOSMC_STATUS_INPUT_NOT_FINITE ==
-              static_cast<int>(robosmc::Status::input_not_finite));
+static_assert(ROBOSMC_STATUS_LATE_SAMPLE == static_cast<int>(robosmc::Status::late_sample));
+static_assert(ROBOSMC_STATUS_BEYOND_MEMORY == static_cast<int>(robosmc::Status::beyond_memory));
+static_assert(ROBOSMC_STATUS_LIPSCHITZ_INVALID == static_cast<int>(robosmc::Status::lipschitz_invalid));
+static_assert(ROBOSMC_STATUS_INPUT_OUT_OF_RANGE == static_cast<int>(robosmc::Status::input_out_of_range));
+static_assert(ROBOSMC_STATUS_INPUT_NOT_FINITE == static_cast<int>(robosmc::Status::input_not_finite));
+static_assert(ROBOSMC_STATUS_OUTPUT_NOT_FINITE == static_cast<int>(robosmc::Status::output_not_finite));
+static_assert(ROBOSMC_STATUS_SAMPLE_TIME_REPEATED == static_cast<int>(robosmc::Status::sample_time_repeated));
+static_assert(ROBOSMC_STATUS_SAMPLE_TIME_BACKWARDS == static_cast<int>(robosmc::Status::sample_time_backwards));
+static_assert(ROBOSMC_STATUS_SAMPLE_TIME_NOT_FINITE == static_cast<int>(robosmc::Status::sample_time_not_finite));
+static_assert(ROBOSMC_STATUS_SIZE_MISMATCH == static_cast<int>(robosmc::Status::size_mismatch));
 static_assert(ROBOSMC_STATUS_NOT_CONFIGURED == static_cast<int>(robosmc::Status::not_configured));
 static_assert(ROBOSMC_STATUS_NOT_CONFIGURED + 1 == robosmc::kStatusCount);
 

@@ -122,18 +122,19 @@ TEST(TorqueAdapter, NonFiniteInputHoldsTheLastCommand) {
   adapter.reset(q.data(), dq.data(), 0.0);
   ASSERT_EQ(adapter.update(0.0, q, dq, held), Status::ok);
   const double inf = std::numeric_limits<double>::infinity();
+  double t = 0.0;  // every call a new sample time (a repeated one is its own guard)
   for (const double bad : {std::nan(""), inf, -inf}) {
     std::array<double, kDof> q_bad = q;
     q_bad[4] = bad;
     tau.fill(7.0);
-    EXPECT_EQ(adapter.update(kH, q_bad, dq, tau), Status::input_not_finite);
+    EXPECT_EQ(adapter.update(t += kH, q_bad, dq, tau), Status::input_not_finite);
     EXPECT_TRUE(same_bits(tau.data(), held.data(), kDof));
     tau.fill(7.0);  // a non-finite reference too
     std::array<double, kDof> qd = q;
     qd[0] = bad;
-    EXPECT_EQ(
-        adapter.update(kH, q.data(), dq.data(), qd.data(), nullptr, nullptr, nullptr, tau.data()),
-        Status::input_not_finite);
+    EXPECT_EQ(adapter.update(t += kH, q.data(), dq.data(), qd.data(), nullptr, nullptr, nullptr,
+                             tau.data()),
+              Status::input_not_finite);
     EXPECT_TRUE(same_bits(tau.data(), held.data(), kDof));
   }
   EXPECT_TRUE(same_bits(adapter.last_command().data(), held.data(), kDof));

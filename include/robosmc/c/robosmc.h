@@ -55,13 +55,18 @@ enum robosmc_result {
 enum robosmc_status {
   ROBOSMC_STATUS_OK = 0,
   ROBOSMC_STATUS_OUTSIDE_LAYER = 1,
-  ROBOSMC_STATUS_SATURATED = 2, /* it clipped its command to a limit it knows */
-  ROBOSMC_STATUS_BEYOND_MEMORY = 3,
-  ROBOSMC_STATUS_LIPSCHITZ_INVALID = 4,
-  ROBOSMC_STATUS_INPUT_NOT_FINITE = 5,  /* NaN/inf input: the last finite torque was written */
-  ROBOSMC_STATUS_OUTPUT_NOT_FINITE = 6, /* the law broke down: the last finite torque was written */
-  ROBOSMC_STATUS_SIZE_MISMATCH = 7,
-  ROBOSMC_STATUS_NOT_CONFIGURED = 8
+  ROBOSMC_STATUS_SATURATED = 2,   /* it clipped its command to a limit it knows */
+  ROBOSMC_STATUS_LATE_SAMPLE = 3, /* dt above late_factor x the sample period; computed as usual */
+  ROBOSMC_STATUS_BEYOND_MEMORY = 4,
+  ROBOSMC_STATUS_LIPSCHITZ_INVALID = 5,
+  ROBOSMC_STATUS_INPUT_OUT_OF_RANGE = 6, /* an implausible reading: the last torque was written */
+  ROBOSMC_STATUS_INPUT_NOT_FINITE = 7,   /* NaN/inf input: the last finite torque was written */
+  ROBOSMC_STATUS_OUTPUT_NOT_FINITE = 8, /* the law broke down: the last finite torque was written */
+  ROBOSMC_STATUS_SAMPLE_TIME_REPEATED = 9,    /* t as the last sample's: the last torque held */
+  ROBOSMC_STATUS_SAMPLE_TIME_BACKWARDS = 10,  /* t before the last sample's: held likewise */
+  ROBOSMC_STATUS_SAMPLE_TIME_NOT_FINITE = 11, /* t NaN/inf: held likewise */
+  ROBOSMC_STATUS_SIZE_MISMATCH = 12,
+  ROBOSMC_STATUS_NOT_CONFIGURED = 13
 };
 
 /* Makes a controller from a scenario document given as YAML text (relative model paths resolve

@@ -145,7 +145,6 @@ class Simulator {
   const Trajectory& trajectory() const noexcept { return *trajectory_; }
   const JointState& initial_state() const noexcept { return x0_; }
   const SimulationParams& params() const noexcept { return params_; }
-  const JointState& initial_state() const noexcept { return x0_; }
   int substeps() const noexcept { return substeps_; }
 
  private:
