@@ -576,7 +576,7 @@ int run_tune(const Registry& registry, const TuneOptions& o, std::ostream& out,
   write_file_atomic(o.out_dir + "/tune.json", r.json.dump(2) + "\n");
   out << "tuned " << o.controller << " of " << o.scenario << ": " << r.evaluations
       << " evaluations, " << r.runs << " closed-loop runs (budget " << o.budget << ")\n";
-  const Table t({{"gain", 14}, {"start", 14}, {"tuned", 14}, {"range", 0}}, "  ");
+  const Table t({{"gain", 18}, {"start", 14}, {"tuned", 14}, {"range", 0}}, "  ");
   t.header(out);
   for (std::size_t i = 0; i < r.dimensions.size(); ++i) {
     const auto& d = r.dimensions[i];
