@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <ostream>
 
 #include "app/output/output_folder.hpp"
@@ -73,6 +74,9 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
 
   try {
     const double h = sc.simulator.params().sample_time;
+    // the scenario's guards and sample period, as a simulated run has them (Simulator::prepare)
+    if (auto guard_error = chosen.controller->set_guards(h, sc.simulator.params().guards))
+      throw std::runtime_error(guard_error->message);
     SimulatedRobot robot(sc.simulator.plant(), sc.simulator.initial_state(), h,
                          options.wait_for_state);
     ControlCycle cycle(robot, *chosen.controller, sc.simulator.trajectory());
@@ -93,6 +97,7 @@ int run_realtime(const Registry& registry, const RealtimeOptions& options, std::
 
     nlohmann::json& summary = folder->summary();
     summary["realtime"] = {{"controller", chosen.name},
+                           {"guards", status_counts_json(chosen.controller->status_counts())},
                            {"controller_type", std::string(chosen.controller->type())},
                            {"cycles", options.cycles},
                            {"rate_hz", 1.0 / h},

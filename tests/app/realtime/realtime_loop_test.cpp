@@ -202,6 +202,10 @@ TEST(RunRealtime, WritesTheFiguresToSummaryJson) {
   EXPECT_EQ(rt.at("period_error_abs_ns").at("count"), 49);
   EXPECT_EQ(rt.at("sched_fifo"), false);
   EXPECT_EQ(rt.at("mlockall"), false);
+  // the controller's guard counts: the loop's sample times advance by h, so no time guard fires
+  ASSERT_TRUE(rt.at("guards").is_object());
+  for (const char* guard : {"sample_time_repeated", "sample_time_backwards", "late_sample"})
+    EXPECT_FALSE(rt.at("guards").contains(guard)) << guard;
   for (const char* figures : {"update_ns", "wake_latency_ns", "period_error_abs_ns"}) {
     const auto& f = rt.at(figures);
     EXPECT_LE(f.at("median").get<long>(), f.at("p99").get<long>()) << figures;
