@@ -110,12 +110,15 @@ TEST_F(GuardsSummary, ACleanRunHasNoGuardsAndTheBoundsAreOptional) {
                 "faults:\n  - {kind: sensor_value, joints: [1], start: 0.4, value: 1e30}\n"),
             0)
       << err_;
-  for (const auto& r : summary()["runs"]) {
+  // a copy: a range-for over summary()["runs"] would outlive the temporary (ASan caught it)
+  const nlohmann::json with_fault = summary();
+  for (const auto& r : with_fault["runs"]) {
     EXPECT_FALSE(r["guards"].contains("input_out_of_range"));
     EXPECT_FALSE(r["guards"].contains("late_sample"));
   }
   ASSERT_EQ(run(kScenario), 0) << err_;
-  for (const auto& r : summary()["runs"]) EXPECT_EQ(r["guards"], nlohmann::json::object());
+  const nlohmann::json clean = summary();
+  for (const auto& r : clean["runs"]) EXPECT_EQ(r["guards"], nlohmann::json::object());
 }
 
 TEST_F(GuardsSummary, BadGuardsAreBadInput) {
