@@ -113,6 +113,11 @@ MaybeError FfotsmcSpoParams::validate(Eigen::Index n) const {
                                require_positive("torque_limit", torque_limit)))
       return err;
   }
+  if (anti_windup == AntiWindup::back_calculation)
+    return Error{"anti_windup = back_calculation is not offered by ffotsmc_spo (its fractional "
+                 "operators keep no state to correct): use none or clamp"};
+  if (auto err = validate_anti_windup(torque_limit, anti_windup, anti_windup_gain, sample_time, n))
+    return err;
   if (memory == FractionalMemory::window && (window_terms < 1 || window_terms > 100000))
     return Error{"window_terms = " + std::to_string(window_terms) + " must be in [1, 100000]"};
   if (memory != FractionalMemory::window)
@@ -226,7 +231,8 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params,
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
   set_dof(n, std::move(names));
-  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_, &accel_, &tau_ff_})
+  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_, &accel_, &tau_ff_, &reach_held_,
+                    &sat_dir_})
     *v = Vector::Zero(n);
   model_ = params.model_feedforward ? std::move(model) : nullptr;
   std::vector<std::string> truth;
@@ -241,6 +247,8 @@ void FfotsmcSpoController::do_reset(const JointState& x0, double) noexcept {
   s_.setZero();
   psi_hat_.setZero();
   ubar_.setZero();
+  reach_held_.setZero();
+  sat_dir_.setZero();
   first_ = true;  // the operators start at the first sample, which brings e(t0)
 }
 
@@ -289,6 +297,15 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   // eq. (27)
   for (Eigen::Index j = 0; j < n; ++j)
     reach_in_[j] = -p.k1[j] * s_[j] - p.k2[j] * sig(s_[j], p.r2[j]);
+  if (p.anti_windup == AntiWindup::clamp) {
+    // the memory operator D^{2−β−α} of (27): while the last command was clipped, its input may
+    // not move further towards the limit (ū, so τ, grows with it: M_o η > 0)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (sat_dir_[j] != 0.0 && sat_dir_[j] * (reach_in_[j] - reach_held_[j]) > 0.0)
+        reach_in_[j] = reach_held_[j];
+      reach_held_[j] = reach_in_[j];
+    }
+  }
   reaching_.update(reach_in_, reach_);
   composite_.update(f_, composite_out_);
   first_ = false;
@@ -300,7 +317,9 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
                   p.eta[j];
     // eq. (14): τ = M_o η ū + C_o ẋ
     double t = p.m_o[j] * p.eta[j] * ubar + p.c_o[j] * x.qdot[j];
+    if (p.torque_limit.size()) sat_dir_[j] = 0.0;
     if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {
+      sat_dir_[j] = t > 0.0 ? 1.0 : -1.0;
       t = std::copysign(p.torque_limit[j], t);
       ubar = (t - p.c_o[j] * x.qdot[j]) / (p.m_o[j] * p.eta[j]);  // what the SPO must be told
       status = Status::saturated;
@@ -327,11 +346,14 @@ Status FfotsmcSpoController::feedforward_torque(const ControlInput& in,
   Status status = Status::ok;
   if (p.torque_limit.size()) {
     bool clipped = false;
-    for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      sat_dir_[j] = 0.0;
       if (std::abs(tau_ff_[j]) > p.torque_limit[j]) {
+        sat_dir_[j] = tau_ff_[j] > 0.0 ? 1.0 : -1.0;
         tau_ff_[j] = std::copysign(p.torque_limit[j], tau_ff_[j]);
         clipped = true;
       }
+    }
     if (clipped) {  // what the SPO must be told: the acceleration the clipped torque gives
       model_->forward_dynamics(x.q, x.qdot, tau_ff_, accel_);
       status = Status::saturated;

@@ -2,6 +2,7 @@
 #include "robosmc/control/galicki_tsm.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -57,7 +58,7 @@ MaybeError GalickiTsmParams::validate(Eigen::Index dof) const {
     if (auto e = first_error(require_size("initial_torque", initial_torque, dof),
                              require_finite("initial_torque", initial_torque)))
       return e;
-  return std::nullopt;
+  return validate_anti_windup(torque_limit, anti_windup, anti_windup_gain, sample_time, dof);
 }
 
 MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
@@ -110,7 +111,7 @@ MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
   llt_ = Eigen::LLT<Matrix>(n);
   for (Vector* x : {&v_, &integral_, &q0_, &q_prev_, &qdot_prev_, &qd_, &qdd_, &e_, &ed_, &edd_,
                     &w_, &s_, &un_, &ur_, &vdot_, &F_, &a_now_, &a_prev_, &tmp_, &tmp2_, &qp_,
-                    &qm_, &vp_, &vm_, &hp_, &hm_})
+                    &qm_, &vp_, &vm_, &hp_, &hm_, &applied_})
     *x = Vector::Zero(n);
   diff_init_ = {Vector::Zero(n), Vector::Zero(n)};
   std::vector<std::string> names;
@@ -167,6 +168,8 @@ void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
     v_ = params_.initial_torque;
   else
     v_.setZero();
+  applied_ = v_;
+  (void)saturate(params_.torque_limit, applied_);
   gain_ = ur_norm_ = 0.0;
   s_.setZero();
   qd_ = x0.qdot;
@@ -200,8 +203,10 @@ Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> 
     qd_ = x.qdot;
     if (!first_) {
       // model q̈ with the held command, plus the unknown part's mean over the last sample
-      model_acceleration(x.q, x.qdot, v_, a_now_);
-      model_acceleration(q_prev_, qdot_prev_, v_, a_prev_);
+      // the command the plant got: v, or sat(v) with torque limits
+      const Vector& held = params_.torque_limit.size() ? applied_ : v_;
+      model_acceleration(x.q, x.qdot, held, a_now_);
+      model_acceleration(q_prev_, qdot_prev_, held, a_prev_);
       qdd_ = (x.qdot - qdot_prev_) / h + 0.5 * (a_now_ - a_prev_);
     }
     q_prev_ = x.q;
@@ -248,8 +253,12 @@ Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   // ---- dynamic computed torque (17), concatenated with v′ for t − t0 < T′ (26)
   vdot_ = m_hat_ * (un_ + ur_) + F_;
   if (in.t - t0_ >= p.switch_time) {
-    v_ += h * vdot_;
-    integral_ += h * w_;
+    if (p.torque_limit.size()) {
+      protected_step(h);
+    } else {
+      v_ += h * vdot_;      // eq. (17): v = ∫ v̇
+      integral_ += h * w_;  // eq. (12): I = ∫ w
+    }
   }
 
   // ---- the differentiator's gain for the next step: L = L′ + L″ (Section 3)
@@ -260,8 +269,40 @@ Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> 
                       p.c4 * nqd * nqd * nqd + p.c5 * nqd + alpha1);
     L_ = Lp + Lpp;
   }
-  tau = v_;
-  return Status::ok;
+  if (!p.torque_limit.size()) {
+    tau = v_;
+    return Status::ok;
+  }
+  applied_ = v_;
+  const bool clipped = saturate(p.torque_limit, applied_);
+  tau = applied_;
+  return clipped ? Status::saturated : Status::ok;
+}
+
+void GalickiTsmController::protected_step(double h) noexcept {
+  const GalickiTsmParams& p = params_;
+  tmp_ = v_ + h * vdot_;  // the unsaturated command τ_u of eq. (17)
+  for (Eigen::Index i = 0; i < v_.size(); ++i) {
+    const double lim = p.torque_limit[i], tu = tmp_[i];
+    switch (p.anti_windup) {
+      case AntiWindup::none:
+        v_[i] = tu;
+        integral_[i] += h * w_[i];
+        break;
+      case AntiWindup::clamp:
+        // eq. (17): v holds while v̇ pushes τ_u further past the limit
+        if (!clamp_holds(tu, lim, vdot_[i])) v_[i] = tu;
+        // eq. (12): I's increment h w lowers the command (u_n has −Λ s^β, s = ë + I)
+        if (!clamp_holds(tu, lim, -w_[i])) integral_[i] += h * w_[i];
+        break;
+      case AntiWindup::back_calculation: {
+        const double excess = std::clamp(tu, -lim, lim) - tu;  // τ − τ_u
+        v_[i] = tu + h * p.anti_windup_gain * excess;                          // eq. (17)
+        integral_[i] += h * (w_[i] - p.anti_windup_gain * excess / m_hat_);  // eq. (12)
+        break;
+      }
+    }
+  }
 }
 
 void GalickiTsmController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "robosmc/control/anti_windup.hpp"
+
 namespace robosmc {
 
 MaybeError InnerLoopParams::validate() const {
@@ -19,6 +21,7 @@ MaybeError InnerLoopController::configure_inner_loop(const InnerLoopParams& para
   model_ = std::move(model);
   B_ = Matrix::Zero(n, n);
   u_ = n_hat_ = friction_ = Vector::Zero(n);
+  limit_ = Vector();
   set_dof(n, std::move(signal_names));
   return std::nullopt;
 }
@@ -39,7 +42,13 @@ Status InnerLoopController::compute(const ControlInput& in, Eigen::Ref<Vector> t
   model_->mass_matrix(q, B_);
   tau.noalias() = B_ * u_;
   tau += inner_.scale * n_hat_;
-  return status;
+  if (!limit_.size()) return status;
+  tau_u_ = tau;
+  tau_sat_ = tau;
+  if (!saturate(limit_, tau_sat_)) return status;
+  on_saturation(B_, tau_u_, tau_sat_);
+  tau = tau_sat_;
+  return worst(status, Status::saturated);
 }
 
 MaybeError InnerLoopPdParams::validate(Eigen::Index dof) const {

@@ -178,6 +178,9 @@ MaybeError SuboptimalParams::validate(Eigen::Index dof) const {
       return err;
   if (perturbation_bound.size())
     if (auto err = require_size("perturbation_bound", perturbation_bound, dof)) return err;
+  // the sample time is the controller's, checked in configure(); here only the gain's sign
+  if (auto err = validate_anti_windup(torque_limit, anti_windup, anti_windup_gain, 0.0, dof))
+    return err;
   for (Eigen::Index i = 0; i < dof; ++i) {
     const double f0 = perturbation_bound.size() ? perturbation_bound[i] : 0.0;
     if (!perturbation_bound.size() && !(u_max[i] > 0.0)) continue;
@@ -195,6 +198,9 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
   const Eigen::Index n = model->dof();
   if (auto err = params.validate(n)) return err;
   if (auto err = require_positive("sample_time", sample_time)) return err;
+  if (auto err = validate_anti_windup(params.torque_limit, params.anti_windup,
+                                      params.anti_windup_gain, sample_time, n))
+    return err;
   params_ = params;
   h_ = sample_time;
   lipschitz_ = params.lipschitz.size() ? params.lipschitz : Vector(2.0 * params.u_max);
@@ -226,7 +232,12 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
   std::vector<std::string> truth;
   for (Eigen::Index i = 0; i < n; ++i) truth.push_back("sdot_" + std::to_string(i + 1));
   set_truth_signal_names(std::move(truth));
-  return configure_inner_loop(params.inner_loop, std::move(model), std::move(names));
+  du_ = push_ = excess_ = Vector::Zero(n);
+  llt_ = Eigen::LLT<Matrix>(n);
+  if (auto err = configure_inner_loop(params.inner_loop, std::move(model), std::move(names)))
+    return err;
+  set_torque_limit(params.torque_limit);
+  return std::nullopt;
 }
 
 void SuboptimalController::do_reset(const JointState&, double) noexcept {
@@ -237,6 +248,7 @@ void SuboptimalController::do_reset(const JointState&, double) noexcept {
   xi1_.setZero();
   sdot_hat_.setZero();
   u_.setZero();
+  du_.setZero();
   s_t0_.setZero();
   sdot_t0_.setZero();
   margin_.setConstant(kNaN);
@@ -295,7 +307,8 @@ Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vec
       xi1_[k] = s_[k] - phi_[i].value(in.t);
       const double xi2 = sdot_hat_[k] - phi_[i].derivative(in.t);
       // s̈ = … − w (38): the plant's g is −1, so u̇ is the algorithm's w with the sign flipped
-      u_[k] -= h_ * algorithm_[i].update(xi1_[k], xi2);  // u = ∫ w dt (39)
+      du_[k] = -h_ * algorithm_[i].update(xi1_[k], xi2);
+      u_[k] += du_[k];  // u = ∫ w dt (39)
     }
   } else {
     xi1_ = s_;
@@ -303,6 +316,28 @@ Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vec
   s_prev_ = s_;
   u = u_;
   return Status::ok;
+}
+
+void SuboptimalController::on_saturation(const Matrix& B, const Vector& tau_u,
+                                        const Vector& tau) noexcept {
+  if (!started_) return;  // u = 0 is held before t0: nothing integrates yet
+  switch (params_.anti_windup) {
+    case AntiWindup::none: return;
+    case AntiWindup::clamp:
+      // eq. (39): u_i holds while this sample's increment pushes τ_i further past its limit;
+      // its effect on the torque through (33) is (B Δu)_i
+      push_.noalias() = B * du_;
+      for (Eigen::Index i = 0; i < u_.size(); ++i)
+        if (clamp_holds(tau_u[i], params_.torque_limit[i], push_[i])) u_[i] -= du_[i];
+      return;
+    case AntiWindup::back_calculation:
+      // eq. (39) with u̇ = w + k_aw B⁻¹(τ − τ_u): the excess torque in u's units through (33)
+      push_ = tau - tau_u;
+      llt_.compute(B);
+      excess_ = llt_.solve(push_);
+      u_ += (h_ * params_.anti_windup_gain) * excess_;
+      return;
+  }
 }
 
 void SuboptimalController::truth_signals(const JointState& x, const Vector& qddot, const Vector&,

@@ -2,6 +2,7 @@
 // controllers and reproduction this paper adds to the tool.
 #include "app/papers/ferrara2015/ferrara2015.hpp"
 #include "app/scenario/inner_loop_keys.hpp"
+#include "app/scenario/anti_windup_keys.hpp"
 #include "app/scenario/keys.hpp"
 #include "app/scenario/payload_keys.hpp"
 #include "robosmc/control/inner_loop.hpp"
@@ -112,17 +113,31 @@ const std::vector<Key<SuboptimalParams>>& suboptimal_keys() {
   return keys;
 }
 
+// the suboptimal keys and the saturation keys
+const std::vector<Key<SuboptimalParams>>& suboptimal_all_keys() {
+  static const std::vector<Key<SuboptimalParams>> keys = [] {
+    std::vector<Key<SuboptimalParams>> k = suboptimal_keys();
+    for (auto& a : anti_windup_keys<SuboptimalParams>(
+             "clamp (default: u = int w of (39) holds), back_calculation or none"))
+      k.push_back(std::move(a));
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Controller> suboptimal(const YamlNode& node, const ControllerContext& ctx,
                                        SuboptimalVariant variant) {
   SuboptimalParams p = SuboptimalParams::uniform(ctx.dof);  // Table I's joint-1 values
-  read_keys(node, suboptimal_keys(), p, ctx.dof);
+  auto model = ctx.nominal_model();
+  if (wants_plant_torque_limit(node)) p.torque_limit = plant_torque_limit(node, *model);
+  read_keys(node, suboptimal_all_keys(), p, ctx.dof);
   auto c = std::make_unique<SuboptimalController>(variant);
-  auto err = c->configure(p, ctx.nominal_model(), ctx.sample_time);
+  auto err = c->configure(p, std::move(model), ctx.sample_time);
   return configured(std::move(c), err, node);
 }
 
 std::vector<KeyDoc> suboptimal_docs() {
-  return describe_keys(suboptimal_keys(), SuboptimalParams::uniform(1));
+  return describe_keys(suboptimal_all_keys(), SuboptimalParams::uniform(1));
 }
 
 // what `robosmc tune` searches for the suboptimal laws: the surface gain m and U_max over two

@@ -1,6 +1,7 @@
 // Galicki 2015: finite-time continuous TSM with the uniform robust exact differentiator: the
 // plants, controllers and reproduction this paper adds to the tool.
 #include "app/papers/galicki2015/galicki2015.hpp"
+#include "app/scenario/anti_windup_keys.hpp"
 #include "app/scenario/keys.hpp"
 #include "robosmc/control/first_order_smc.hpp"
 #include "robosmc/control/galicki_tsm.hpp"
@@ -90,12 +91,26 @@ const std::vector<Key<GalickiTsmParams>>& galicki_tsm_keys() {
   return keys;
 }
 
+// galicki_tsm's keys and the saturation keys
+const std::vector<Key<GalickiTsmParams>>& galicki_tsm_all_keys() {
+  static const std::vector<Key<GalickiTsmParams>> keys = [] {
+    std::vector<Key<GalickiTsmParams>> k = galicki_tsm_keys();
+    for (auto& a : anti_windup_keys<GalickiTsmParams>(
+             "clamp (default: v of (17) and the integral of (12) hold), back_calculation or none"))
+      k.push_back(std::move(a));
+    return k;
+  }();
+  return keys;
+}
+
 std::unique_ptr<Controller> galicki_tsm(const YamlNode& node, const ControllerContext& ctx) {
   GalickiTsmParams p;
-  read_keys(node, galicki_tsm_keys(), p, ctx.dof);
+  auto model = ctx.nominal_model();
+  if (wants_plant_torque_limit(node)) p.torque_limit = plant_torque_limit(node, *model);
+  read_keys(node, galicki_tsm_all_keys(), p, ctx.dof);
   p.sample_time = ctx.sample_time;
   auto c = std::make_unique<GalickiTsmController>();
-  if (auto err = c->configure(p, ctx.nominal_model())) node.fail(*err);
+  if (auto err = c->configure(p, std::move(model))) node.fail(*err);
   return c;
 }
 
@@ -127,7 +142,7 @@ void register_galicki2015(Registry& registry) {
       "galicki_tsm",
       "Galicki 2015 continuous finite-time TSM, eq. (12)-(17), (25)-(26): literal or implicit "
       "u_r, exact derivatives or the Levant differentiator",
-      galicki_tsm, [] { return describe_keys(galicki_tsm_keys(), GalickiTsmParams{}); },
+      galicki_tsm, [] { return describe_keys(galicki_tsm_all_keys(), GalickiTsmParams{}); },
       // what `robosmc tune` searches: the manifold's lambda0..2 and Lambda over two decades
       // around the scenario's, kappa > 1 (Theorem 1) absolute on a log scale; the model and
       // disturbance bounds are facts about the plant, not gains

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/papers/wang2020/wang2020.hpp"
+#include "app/scenario/anti_windup_keys.hpp"
 #include "app/scenario/keys.hpp"
 #include "robosmc/control/ffotsmc_spo.hpp"
 #include "robosmc/model/siso_axis.hpp"
@@ -29,6 +30,17 @@ std::unique_ptr<RobotModel> siso_axis(const YamlNode& node, const std::string&) 
   return std::make_unique<SisoAxis>(p);
 }
 
+// `keys` followed by the saturation keys (control/anti_windup.hpp)
+template <typename P>
+std::vector<Key<P>> with_anti_windup(std::vector<Key<P>> keys) {
+  for (auto& k : anti_windup_keys<P>(
+           "none (default: the published law; the SPO is told the clipped command anyway) or "
+           "clamp (the reaching operator D^(2-beta-alpha) is fed a held input)",
+           false))
+    keys.push_back(std::move(k));
+  return keys;
+}
+
 constexpr const char* kDefaultPreset = "FFOTSMCSPO";  // the paper's proposed law
 
 std::string preset_words() {
@@ -40,7 +52,7 @@ std::string preset_words() {
 // the keys after `preset`, whose defaults are the preset's (FFOTSMCSPO when absent)
 const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
   using P = FfotsmcSpoParams;
-  static const std::vector<Key<P>> keys = {
+  static const std::vector<Key<P>> keys = with_anti_windup<P>({
       joint_key("beta", &P::beta, "-", "in (0.5, 1], order of the reaching law (Table 1)"),
       joint_key("alpha", &P::alpha, "-", "in (0, 1], order of the surface (Table 1)"),
       joint_key("r1", &P::r1, "-", "in (0, 1], terminal exponent of the surface (Table 1)"),
@@ -55,7 +67,6 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
       joint_key("g1", &P::g1, "rad/s", "> 0, SPO gain", "STAND-IN 10 eta^2 epsilon0"),
       joint_key("g2", &P::g2, "rad/s^2", "> 0, SPO gain", "STAND-IN 4 eta^2 g1"),
       joint_key("epsilon0", &P::epsilon0, "rad", "> 0, SPO boundary layer", "STAND-IN 1e-3"),
-      joint_key("torque_limit", &P::torque_limit, "N m", "> 0, the command is clipped to it"),
       enum_key("spo_method", &P::spo_method,
                {{"exact", SpoMethod::exact}, {"explicit_euler", SpoMethod::explicit_euler}},
                "the SPO's discretization"),
@@ -76,7 +87,7 @@ const std::vector<Key<FfotsmcSpoParams>>& ffotsmc_spo_keys() {
       bool_key("model_feedforward", &P::model_feedforward,
                "NOT IN THE PAPER: tau = M(q) eta ubar + h(q, qdot) from the nominal model "
                "instead of (14); M_o, C_o unused"),
-  };
+  });
   return keys;
 }
 
@@ -85,6 +96,7 @@ std::unique_ptr<Controller> ffotsmc_spo(const YamlNode& node, const ControllerCo
   const std::string preset = node.string("preset", kDefaultPreset);
   FfotsmcSpoParams p;
   if (auto err = FfotsmcSpoParams::preset(preset, n, p)) node.fail(*err);
+  if (wants_plant_torque_limit(node)) p.torque_limit = plant_torque_limit(node, *ctx.nominal_model());
   read_keys(node, ffotsmc_spo_keys(), p, n);
   p.sample_time = ctx.sample_time;
   auto c = std::make_unique<FfotsmcSpoController>();

@@ -19,6 +19,14 @@
 /// sum-of-exponentials operator. With β = α = 1 every operator is the identity or the backward
 /// difference exactly, so the law is the classic SMC (r1 = r2 = 1) or TSMC with an SPO.
 ///
+/// Torque limits (torque_limit; none by default): the command is clipped and the SPO is told
+/// the ū the clipped torque gives, so its integrator x̂3 (Ψ̂) never winds up. The law's other
+/// memory is the reaching operator D^{2−β−α} of (27), a Grünwald–Letnikov sum over past inputs:
+/// it has no state to stop, so `anti_windup: clamp` stops what it is fed instead — while the last
+/// command was clipped, its input may not move further in the direction of the limit (it is fed
+/// the held input; moving back inward is always allowed). Default none: the law as published
+/// (and as this tool ran it before). back_calculation is not offered (no state to correct).
+///
 /// Presets (Table 1): SMCSPO β=1, α=1, r1=r2=1; TSMCSPO 1, 1, 0.9, 0.9; FOSMCSPO 1, 0.7, 1, 1;
 /// FOTSMCSPO 1, 0.7, 0.9, 0.9; FFOTSMCSPO 0.9, 0.7, 0.9, 0.9.
 ///
@@ -37,6 +45,7 @@
 #include <string_view>
 #include <vector>
 
+#include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/controller.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
@@ -81,6 +90,9 @@ struct FfotsmcSpoParams {
   SpoFeed spo_feed = SpoFeed::quadratic;
   int spo_substeps = 1;
   Vector torque_limit;  ///< |τ| bound the controller clips to and tells its SPO [N·m]; empty: none
+  /// while clipped: none (default) or clamp (D^{2−β−α}'s input held, see the file comment)
+  AntiWindup anti_windup = AntiWindup::none;
+  double anti_windup_gain = 0.0;  ///< unused (back_calculation is not offered here)
   double sample_time = 1e-3;  ///< h [s], > 0: the fractional operators' and the SPO's step
   FractionalMemory memory = FractionalMemory::window;
   std::size_t window_terms = 50;  ///< N of the window [samples]
@@ -152,6 +164,7 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
   Vector e_, f_, reach_in_, reach_, composite_out_;  // per-sample scratch, sized by configure()
   std::unique_ptr<RobotModel> model_;                // model_feedforward's nominal model
   Vector accel_, tau_ff_;                            // η ū and the feed-forward torque
+  Vector reach_held_, sat_dir_;  // clamp: D^{2−β−α}'s last input, the last clip's sign (±1, 0)
   bool first_ = true;
 };
 

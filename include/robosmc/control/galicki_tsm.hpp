@@ -41,6 +41,14 @@
 ///    paper's time-varying gain L(t) = L′ + L″ (frozen within a step, taken from the previous
 ///    sample) or a constant L; the concatenated control (26) holds v = v′ for t <= T′.
 ///
+/// Torque limits (control/anti_windup.hpp; none by default): τ = sat(v), and the two integrators
+/// of the law are protected by `anti_windup` (default clamp): v of (17), whose increment h v̇
+/// moves the command directly (G = 1), and the manifold's integral I of (12), whose increment
+/// h w lowers the command (s = ë + I enters u_n with −Λ s^β, so G ≈ −m̂ per unit of I·(1/s)).
+/// clamp holds v_i (resp. I_i) while v_i + h v̇_i is beyond the limit and v̇_i (resp. −w_i)
+/// pushes outward; back_calculation adds h k_aw (τ − τ_u) to v and −h k_aw (τ − τ_u)/m̂ to I.
+/// With the exact derivatives, the model's q̈ then uses the applied (clipped) command.
+///
 /// Real-time contract: configure() validates (messages name the value and the rule) and sizes
 /// everything; reset() and update() never allocate, throw or log.
 
@@ -50,6 +58,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/controller.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
@@ -115,6 +124,10 @@ struct GalickiTsmParams {
   Vector initial_acceleration = Vector();
   double switch_time = 0.0;  ///< T′ of (26) [s]: v = v′ for t - t0 <= T′ (differentiator only)
   Vector initial_torque = Vector();  ///< v′ = v(0) [N·m] per joint; empty = 0 (the paper)
+  // saturation (NOT IN THE PAPER, control/anti_windup.hpp)
+  Vector torque_limit = Vector();  ///< |τ_i| bound [N·m], > 0 (+inf: none); empty = none
+  AntiWindup anti_windup = AntiWindup::clamp;  ///< how v and I behave while τ is clipped
+  double anti_windup_gain = 10.0;   ///< k_aw of back_calculation [1/s], in (0, 1/h]; 10: the excess bleeds off in 0.1 s
 
   /// Checks the theorem's conditions and every field; messages name the field, value and rule.
   MaybeError validate(Eigen::Index dof) const;
@@ -132,6 +145,8 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
   double m_inv_min() const noexcept { return m_inv_min_; }
   double m_inv_max() const noexcept { return m_inv_max_; }
   const Vector& s() const noexcept { return s_; }  ///< the last sliding vector (12)
+  const Vector& v() const noexcept { return v_; }  ///< v = ∫v̇ of (17) for the next sample
+  const Vector& integral() const noexcept { return integral_; }  ///< I = ∫w of (12)
   double robust_gain() const noexcept { return gain_; }  ///< the last K of (16)
   const Vector& qdot_estimate() const noexcept { return qd_; }
   const Vector& qddot_estimate() const noexcept { return qdd_; }
@@ -151,6 +166,8 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
   void model_acceleration(const Vector& q, const Vector& qdot, const Vector& tau,
                           Vector& qddot) noexcept;
   void model_rate(const Vector& q, const Vector& qdot, const Vector& qddot) noexcept;  // F̂
+  // v += h v̇, I += h w with the torque limits and the anti-windup mode
+  void protected_step(double h) noexcept;
 
   GalickiTsmParams params_;
   std::unique_ptr<RobotModel> model_;
@@ -158,6 +175,7 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
   double m_inv_min_ = 0.0, m_inv_max_ = 0.0, m_hat_ = 0.0, rho_ = 0.0;
   // state
   Vector v_, integral_, q0_, q_prev_, qdot_prev_;
+  Vector applied_;  // sat(v), the command the plant got (with torque limits)
   double t0_ = 0.0;
   bool first_ = true;
   double L_ = 0.0, gain_ = 0.0, ur_norm_ = 0.0;

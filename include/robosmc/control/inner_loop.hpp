@@ -9,6 +9,10 @@
 /// \f$F_s\,\mathrm{sgn}(\dot q)\f$ only when asked): the paper neglects the static friction in the
 /// design while the plant has it (Sec. IV-A). The scale κ (default 1) is a configurable mismatch.
 ///
+/// Torque limits (optional, set_torque_limit()): τ is clipped to ±limit per joint and the
+/// sample reports Status::saturated; the derived class is told (on_saturation()) so that it can
+/// protect its integrators (control/anti_windup.hpp).
+///
 /// A derived class writes the outer law — the joint acceleration command u — in acceleration();
 /// this class turns it into torque. Real-time safe like every Controller.
 
@@ -42,6 +46,17 @@ class InnerLoopController : public Controller {
                                   std::vector<std::string> signal_names = {});
   /// The outer law: writes u (size dof()). Must not allocate.
   virtual Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept = 0;
+  /// After configure_inner_loop(): |τ_i| <= limit_i (> 0, +inf: none; empty: no limits, the
+  /// default). Checked by the caller. Not real-time safe.
+  void set_torque_limit(const Vector& limit) {
+    limit_ = limit;
+    tau_u_ = tau_sat_ = Vector::Zero(dof());
+  }
+  /// Called when this sample's τ_u = B u + n̂ was clipped to τ: `B` is B(q) of (33). Must not
+  /// allocate. The default does nothing.
+  virtual void on_saturation(const Matrix& B, const Vector& tau_u, const Vector& tau) noexcept {
+    (void)B, (void)tau_u, (void)tau;
+  }
 
  private:
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept final;
@@ -50,6 +65,7 @@ class InnerLoopController : public Controller {
   std::unique_ptr<RobotModel> model_;
   Matrix B_;
   Vector u_, n_hat_, friction_;
+  Vector limit_, tau_u_, tau_sat_;  // torque limits (empty: none), τ_u and τ of a clipped sample
 };
 
 /// PD outer loop on the inner loop (the paper's baseline, "classical PD control [36]"):

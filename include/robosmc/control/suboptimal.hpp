@@ -39,9 +39,12 @@
 /// \endcode
 
 #include <memory>
+
+#include <Eigen/Cholesky>
 #include <string_view>
 #include <vector>
 
+#include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/inner_loop.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
@@ -144,6 +147,13 @@ struct SuboptimalParams {
   DifferentiatorDiscretization discretization = DifferentiatorDiscretization::implicit_euler;
   SlidingRateAtStart sdot_start = SlidingRateAtStart::differentiator;
   InnerLoopParams inner_loop;
+  /// NOT IN THE PAPER: |τ_i| bound of the inner loop's command [N·m], > 0 (+inf: none); empty =
+  /// none. While τ is clipped, u = ∫w (39) is protected by `anti_windup` (control/anti_windup.hpp):
+  /// clamp holds u_i while its increment pushes τ_i further out ((B Δu)_i has τ_u,i's sign);
+  /// back_calculation adds h k_aw B⁻¹(τ − τ_u) to u (the excess torque mapped through (33)).
+  Vector torque_limit;
+  AntiWindup anti_windup = AntiWindup::clamp;
+  double anti_windup_gain = 10.0;  ///< k_aw of back_calculation [1/s], in (0, 1/h]
 
   /// m = 10, α* = 0.9, U_max = (630, 2130, 10250): Table I (simulation) for 3 joints.
   static SuboptimalParams table_one();
@@ -187,6 +197,7 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
   Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
+  void on_saturation(const Matrix& B, const Vector& tau_u, const Vector& tau) noexcept override;
 
  private:
   void start(double t) noexcept;  // at t0: design φ, initialise ξ_max
@@ -199,6 +210,8 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
   std::vector<TransientFunction> phi_;
   Vector lipschitz_, s_, s_prev_, xi1_, sdot_hat_, u_, margin_, s_t0_, sdot_t0_;
   Vector ref_qdot_, ref_qddot_;  // the last sample's reference, for truth_signals
+  Vector du_, push_, excess_;    // this sample's increment of u, B Δu, B⁻¹(τ − τ_u)
+  Eigen::LLT<Matrix> llt_;
   bool first_sample_ = true, started_ = false;
 };
 
