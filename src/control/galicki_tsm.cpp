@@ -171,6 +171,7 @@ void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
   applied_ = v_;
   (void)saturate(params_.torque_limit, applied_);
   gain_ = ur_norm_ = 0.0;
+  limited_ = false;
   s_.setZero();
   qd_ = x0.qdot;
   // the "good initial guess" of the paper: the nominal q̈ at the initial state and torque
@@ -273,25 +274,28 @@ Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> 
     tau = v_;
     return Status::ok;
   }
+  // saturated: the command was clipped, or the law's own τ_u was beyond a limit
   applied_ = v_;
   const bool clipped = saturate(p.torque_limit, applied_);
   tau = applied_;
-  return clipped ? Status::saturated : Status::ok;
+  return clipped || limited_ ? Status::saturated : Status::ok;
 }
 
 void GalickiTsmController::protected_step(double h) noexcept {
   const GalickiTsmParams& p = params_;
   tmp_ = v_ + h * vdot_;  // the unsaturated command τ_u of eq. (17)
+  limited_ = false;
   for (Eigen::Index i = 0; i < v_.size(); ++i) {
     const double lim = p.torque_limit[i], tu = tmp_[i];
+    limited_ = limited_ || std::abs(tu) > lim;
     switch (p.anti_windup) {
       case AntiWindup::none:
         v_[i] = tu;
         integral_[i] += h * w_[i];
         break;
       case AntiWindup::clamp:
-        // eq. (17): v holds while v̇ pushes τ_u further past the limit
-        if (!clamp_holds(tu, lim, vdot_[i])) v_[i] = tu;
+        // eq. (17): v stops at the limit while v̇ pushes τ_u further past it
+        v_[i] = clamp_holds(tu, lim, vdot_[i]) ? std::clamp(tu, -lim, lim) : tu;
         // eq. (12): I's increment h w lowers the command (u_n has −Λ s^β, s = ë + I)
         if (!clamp_holds(tu, lim, -w_[i])) integral_[i] += h * w_[i];
         break;

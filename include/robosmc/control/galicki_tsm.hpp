@@ -45,8 +45,8 @@
 /// of the law are protected by `anti_windup` (default clamp): v of (17), whose increment h v̇
 /// moves the command directly (G = 1), and the manifold's integral I of (12), whose increment
 /// h w lowers the command (s = ë + I enters u_n with −Λ s^β, so G ≈ −m̂ per unit of I·(1/s)).
-/// clamp holds v_i (resp. I_i) while v_i + h v̇_i is beyond the limit and v̇_i (resp. −w_i)
-/// pushes outward; back_calculation adds h k_aw (τ − τ_u) to v and −h k_aw (τ − τ_u)/m̂ to I.
+/// clamp stops v_i at the limit (resp. holds I_i) while v_i + h v̇_i is beyond it and v̇_i (resp.
+/// −w_i) pushes outward; back_calculation adds h k_aw (τ − τ_u) to v and −h k_aw (τ − τ_u)/m̂ to I.
 /// With the exact derivatives, the model's q̈ then uses the applied (clipped) command.
 ///
 /// Real-time contract: configure() validates (messages name the value and the rule) and sizes
@@ -175,7 +175,8 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
   double m_inv_min_ = 0.0, m_inv_max_ = 0.0, m_hat_ = 0.0, rho_ = 0.0;
   // state
   Vector v_, integral_, q0_, q_prev_, qdot_prev_;
-  Vector applied_;  // sat(v), the command the plant got (with torque limits)
+  Vector applied_;        // sat(v), the command the plant got (with torque limits)
+  bool limited_ = false;  // this sample's τ_u = v + h v̇ was beyond a limit
   double t0_ = 0.0;
   bool first_ = true;
   double L_ = 0.0, gain_ = 0.0, ur_norm_ = 0.0;
