@@ -232,7 +232,7 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
   std::vector<std::string> truth;
   for (Eigen::Index i = 0; i < n; ++i) truth.push_back("sdot_" + std::to_string(i + 1));
   set_truth_signal_names(std::move(truth));
-  du_ = push_ = excess_ = Vector::Zero(n);
+  du_ = u_prev_ = push_ = excess_ = Vector::Zero(n);
   llt_ = Eigen::LLT<Matrix>(n);
   if (auto err = configure_inner_loop(params.inner_loop, std::move(model), std::move(names)))
     return err;
@@ -249,6 +249,7 @@ void SuboptimalController::do_reset(const JointState&, double) noexcept {
   sdot_hat_.setZero();
   u_.setZero();
   du_.setZero();
+  u_prev_.setZero();
   s_t0_.setZero();
   sdot_t0_.setZero();
   margin_.setConstant(kNaN);
@@ -301,6 +302,7 @@ Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vec
   first_sample_ = false;
   if (!started_ && in.t >= params_.t0 - 0.5 * h_) start(in.t);
   if (started_) {
+    u_prev_ = u_;  // what clamp restores (exactly) on a joint it holds
     for (size_t i = 0; i < algorithm_.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
       // ξ1 = Σ = s − φ, its rate from the estimate of ṡ (Remark 1)
@@ -328,7 +330,7 @@ void SuboptimalController::on_saturation(const Matrix& B, const Vector& tau_u,
       // its effect on the torque through (33) is (B Δu)_i
       push_.noalias() = B * du_;
       for (Eigen::Index i = 0; i < u_.size(); ++i)
-        if (clamp_holds(tau_u[i], params_.torque_limit[i], push_[i])) u_[i] -= du_[i];
+        if (clamp_holds(tau_u[i], params_.torque_limit[i], push_[i])) u_[i] = u_prev_[i];
       return;
     case AntiWindup::back_calculation:
       // eq. (39) with u̇ = w + k_aw B⁻¹(τ − τ_u): the excess torque in u's units through (33)

@@ -210,7 +210,8 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
   std::vector<TransientFunction> phi_;
   Vector lipschitz_, s_, s_prev_, xi1_, sdot_hat_, u_, margin_, s_t0_, sdot_t0_;
   Vector ref_qdot_, ref_qddot_;  // the last sample's reference, for truth_signals
-  Vector du_, push_, excess_;    // this sample's increment of u, B Δu, B⁻¹(τ − τ_u)
+  Vector du_, u_prev_;           // this sample's increment of u, and u before it
+  Vector push_, excess_;         // B Δu, B⁻¹(τ − τ_u)
   Eigen::LLT<Matrix> llt_;
   bool first_sample_ = true, started_ = false;
 };
