@@ -85,7 +85,7 @@ struct Loop {
   RobotModel& plant;
   double h;
   std::function<void(double, Reference&)> reference;
-  std::function<Vector(double)> disturbance;  // torque on the plant [N·m]
+  std::function<Vector(double, const JointState&)> disturbance;  // torque on the plant [N·m]
 
   // |e(t)| per sample (the largest joint) and the worst status seen; runs `steps` samples
   std::vector<double> run(Controller& c, const JointState& x0, int steps,
@@ -105,7 +105,7 @@ struct Loop {
       e.push_back((x.q - r.q).cwiseAbs().maxCoeff());
       applied = tau;
       (void)saturate(plant.torque_limit(), applied);
-      applied += disturbance(t);
+      applied += disturbance(t, x);
       for (int i = 0; i < 10; ++i) {  // semi-implicit Euler at h/10
         plant.forward_dynamics(x.q, x.qdot, applied, qdd);
         x.qdot += 0.1 * h * qdd;
@@ -161,7 +161,7 @@ Loop comau_loop(PlanarArm& arm) {
                 r.qddot = t < 2.0 ? Vector(q1 * (6 - 12 * s) / 4.0) : Vector::Zero(3);
                 r.qdddot = t < 2.0 ? Vector(q1 * (-12.0 / 8.0)) : Vector::Zero(3);
               },
-              [](double t) {
+              [](double t, const JointState&) {
                 return t >= 0.5 && t < 1.5 ? Vector(-1.1 * Vector{{400.0, 250.0, 60.0}})
                                            : Vector(Vector::Zero(3));
               }};
@@ -287,6 +287,44 @@ TEST(GalickiAntiWindup, EachModeIntegratesAsDefinedOnAnOpenLoopSaturation) {
   }
 }
 
+TEST(GalickiAntiWindup, ProtectedRecoveryAfterAHeldBackArmBeatsTheUnprotectedLaw) {
+  // scenarios/galicki2015/experiment1_windup.yaml: experiment 1 (D = −2(q − q(0)) − 2q̇ on the
+  // left, so +2(q − q(0)) + 2q̇ on the torque side), limits (80, 40) N·m, (−45, −22) N·m on [2, 4] s
+  EddaParams ep;
+  ep.torque_limit = Vector{{80.0, 40.0}};
+  EddaModel edda(ep);
+  JointState x0(2);
+  x0.q = Vector{{-M_PI / 4, M_PI / 4}};
+  const Vector q0 = x0.q;
+  Loop loop{edda, 1e-4,
+            [](double t, Reference& r) {
+              r.q = Vector{{std::cos(t), std::sin(t)}};
+              r.qdot = Vector{{-std::sin(t), std::cos(t)}};
+              r.qddot = Vector{{-std::cos(t), -std::sin(t)}};
+              r.qdddot = Vector{{std::sin(t), -std::cos(t)}};
+            },
+            [q0](double t, const JointState& x) {
+              Vector d = 2.0 * (x.q - q0) + 2.0 * x.qdot;  // experiment 1's D
+              if (t >= 2.0 && t < 4.0) d += Vector{{-45.0, -22.0}};
+              return d;
+            }};
+  const int steps = 45000;  // 4.5 s
+  Recovery r[3];
+  const AntiWindup modes[3] = {AntiWindup::none, AntiWindup::clamp, AntiWindup::back_calculation};
+  for (int m = 0; m < 3; ++m) {
+    auto c = galicki(modes[m], ep.torque_limit);
+    Status st = Status::ok;
+    r[m] = recovery(loop.run(*c, x0, steps, &st), 40000, 1e-4, 1e-3);
+    EXPECT_EQ(st, Status::saturated);
+    std::printf("galicki_tsm %-16s after the push: max|e| %.4g rad, within 1 mrad after %.3g s\n",
+                std::string(to_string(modes[m])).c_str(), r[m].max_error, r[m].time);
+  }
+  for (int m = 1; m < 3; ++m) {
+    EXPECT_LT(r[m].max_error, r[0].max_error);
+    EXPECT_LE(r[m].time, r[0].time);
+  }
+}
+
 // ---- without limits, or with +inf ones, every law is the law without the feature -------------
 
 TEST(AntiWindup, InfiniteOrNoLimitsLeaveEveryLawBitIdentical) {
@@ -298,7 +336,7 @@ TEST(AntiWindup, InfiniteOrNoLimitsLeaveEveryLawBitIdentical) {
                 r.qddot = Vector{{-std::cos(t), -std::sin(t)}};
                 r.qdddot = Vector{{std::sin(t), -std::cos(t)}};
               },
-              [](double) { return Vector(Vector::Zero(2)); }};
+              [](double, const JointState&) { return Vector(Vector::Zero(2)); }};
   JointState x0(2);
   x0.q = Vector{{-M_PI / 4, M_PI / 4}};
   auto plain = galicki(AntiWindup::none, Vector());
@@ -311,7 +349,7 @@ TEST(AntiWindup, InfiniteOrNoLimitsLeaveEveryLawBitIdentical) {
 
   PlanarArm arm(comau_smart3_params());
   Loop f_loop = comau_loop(arm);
-  f_loop.disturbance = [](double) { return Vector(Vector::Zero(3)); };
+  f_loop.disturbance = [](double, const JointState&) { return Vector(Vector::Zero(3)); };
   const JointState z(3);
   auto s_plain = ssosm(AntiWindup::none, false);
   const auto e_s = f_loop.run(*s_plain, z, 1500);
@@ -346,7 +384,7 @@ TEST(FfotsmcSpoAntiWindup, ClampShortensTheRecoveryAfterAPushBeyondTheLimit) {
   sp.torque_limit = 300.0;
   SisoAxis axis(sp);
   Loop loop{axis, 1e-3, [](double, Reference&) {},
-            [](double t) {
+            [](double t, const JointState&) {
               return Vector(Vector::Constant(1, 10.0 * std::sin(10.0 * t) +
                                                     (t >= 1.0 && t < 3.0 ? -600.0 : 0.0)));
             }};
