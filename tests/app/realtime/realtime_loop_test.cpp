@@ -1,7 +1,7 @@
 // robosmc realtime's loop: the timed thread and the simulated robot's plant thread handing the
 // state and the torque over through their mailboxes give, in lockstep, the same run as a
-// synchronous loop bit for bit; the cycle allocates nothing; the command's bad input exits 2
-// with nothing written. No test asserts a speed (the command measures them).
+// synchronous loop bit for bit; the command's bad input exits 2 with nothing written (that a
+// cycle allocates nothing: control_cycle_alloc_test.cpp, outside the TSan pass). No test asserts a speed (the command measures them).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +18,6 @@
 #include "app/realtime/simulated_robot.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
-#include "support/alloc_counter.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -101,25 +100,6 @@ TEST(RealtimeLoop, LockstepRunEqualsASynchronousLoopBitForBit) {
   EXPECT_EQ(cycle.error_rms(), std::sqrt(error_sq_sum / kCycles));
   EXPECT_GT(cycle.error_rms(), 0.0);  // the arm moved off its reference at all: a real run
   EXPECT_EQ(cycle.worst_status(), Status::ok);
-}
-
-TEST(RealtimeLoop, ControlCycleAllocatesNothing) {
-  Scenario sc = load("pd_gravity");
-  const double h = sc.simulator.params().sample_time;
-  SimulatedRobot robot(sc.simulator.plant(), sc.simulator.initial_state(), h, true);
-  ControlCycle cycle(robot, *sc.controllers.front().controller, sc.simulator.trajectory());
-  robot.start();
-  cycle.reset();
-  cycle.run(0, 0.0);  // the first wake-up of the plant thread's wait is not this thread's
-  std::size_t allocations = 0;
-  {
-    test::AllocationScope scope;
-    for (long k = 1; k < 200; ++k) cycle.run(k, static_cast<double>(k) * h);
-    allocations = scope.count();
-  }
-  robot.stop();
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_EQ(cycle.stale_states(), 0);
 }
 
 TEST(RealtimeLoop, ARefusedSchedFifoFallsBackWithOneWarning) {
