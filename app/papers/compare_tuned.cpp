@@ -18,6 +18,7 @@
 #include "app/papers/registry.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/limits.hpp"
+#include "app/tune/search_space.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -60,13 +61,26 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
     study.scenario = file;
     study.budget = options.budget;
     study.metrics = {"rms_norm", "saturation"};
-    std::vector<std::string> left_out, diverged;
+    std::vector<std::string> left_out, diverged, unsearchable;
     double best = INFINITY, worst = 0.0;
     std::string best_name;
     for (const YAML::Node& c : scenario["controllers"]) {
       const std::string controller = c["name"].as<std::string>();
       if (!declares_tunable_gains(registry(), c["type"].as<std::string>(""))) {
         left_out.push_back(controller);
+        continue;
+      }
+      // a gain whose relative range is empty (a start of 0: the siso axis's PD has kd = 0)
+      // cannot be searched without an absolute range: left out, with the tuner's reason
+      try {
+        TuneOptions probe;
+        probe.scenario = file;
+        probe.controller = controller;
+        TuneObjective one_factor;
+        one_factor.list_gains = TuneObjective::ListGains::one_factor;
+        (void)search_space(registry(), probe, one_factor, YAML::Clone(scenario));
+      } catch (const ScenarioError& e) {
+        unsearchable.push_back(controller + " (" + e.what() + ")");
         continue;
       }
       const auto e = std::find_if(entries.begin(), entries.end(), [&](const CompareEntry& x) {
@@ -121,6 +135,7 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
       out << "; not ok at the scenario's gains, left out:";
       for (const auto& c : diverged) out << ' ' << c;
     }
+    for (const auto& c : unsearchable) out << "; no search space, left out: " << c;
     out << ")\n";
     if (const int status =
             run_fair_gains(study, dir.string(), ro, "robosmc compare --tuned", out, err, &result))
@@ -128,6 +143,7 @@ int run_compare_tuned(const CompareOptions& options, const std::vector<CompareEn
     result["plant"] = stem;
     result["not_tunable"] = left_out;
     result["not_ok_at_scenario_gains"] = diverged;
+    result["no_search_space"] = unsearchable;
     plants.push_back(result);
   }
   try {

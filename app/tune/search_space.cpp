@@ -133,7 +133,9 @@ std::vector<TuneDimension> search_space(const Registry& registry, const TuneOpti
       if (!(d.low < d.high) || !std::isfinite(d.low) || !std::isfinite(d.high))
         throw ScenarioError(name + ": range [" + format_number(d.low) + ", " +
                             format_number(d.high) + "]: expected finite low < high" +
-                            (range ? "" : " (the start value times the declared factors)"));
+                            (range ? ""
+                                   : " (the start value times the declared factors; a start of 0 "
+                                     "needs an absolute range in the objective's ranges)"));
       if (d.log && !(d.low > 0.0))
         throw ScenarioError(name + ": range [" + format_number(d.low) + ", " +
                             format_number(d.high) + "] is searched on a log scale: low must be > 0");

@@ -109,6 +109,7 @@ controllers:
   - {name: soft, type: pd, kp: 30.0, kd: 3.0}
   - {name: stiff, type: pd, kp: 300.0, kd: 8.0}
   - {name: relay, type: zero_torque}
+  - {name: no_kd, type: pd, kp: 30.0, kd: 0.0}
 )";
   CompareOptions options;
   options.out_dir = (scratch.path() / "out").string();
@@ -125,6 +126,11 @@ controllers:
   ASSERT_EQ(json["plants"].size(), 1u);
   const auto& plant = json["plants"][0];
   EXPECT_EQ(plant["not_tunable"], nlohmann::json::array({"relay"}));
+  // kd = 0 gives an empty relative range: left out with the tuner's reason, not the end of it
+  ASSERT_EQ(plant["no_search_space"].size(), 1u);
+  EXPECT_NE(plant["no_search_space"][0].get<std::string>().find("no_kd (controllers.no_kd.kd"),
+            std::string::npos)
+      << plant["no_search_space"];
   ASSERT_EQ(plant["controllers"].size(), 2u);
   ASSERT_EQ(plant["claims"].size(), 2u);
   for (const char* gains : {"paper_gains", "fair_gains"}) {
@@ -132,7 +138,7 @@ controllers:
     for (const auto& c : plant["claims"]) lowest += c[gains]["holds_in"].get<int>();
     EXPECT_EQ(lowest, 10) << gains;
   }
-  const double best = std::min(entries[0].rms_norm, entries[1].rms_norm);
+  const double best = std::min(entries[0].rms_norm, entries[1].rms_norm);  // soft, stiff
   std::ifstream objective(scratch.path() / "out" / "tuned" / "one_link" / "objective.yaml");
   std::stringstream text;
   text << objective.rdbuf();
