@@ -7,7 +7,7 @@
 #      output and campaign rooms; any report fails the test), then each fuzz target of fuzz/ for
 #      10^4 inputs (scripts/fuzz.sh; a crash fails the pass);
 #   3. build/tsan: Clang, the threaded tests (the library's, parallel runs, campaigns, tune, the
-#      realtime loop's mailbox and threads) under ThreadSanitizer (ctest -L threads).
+#      realtime loop's mailbox and threads, live gain changes) under ThreadSanitizer (ctest -L threads).
 # Each pass prints how long it took. ROBOSMC_TEST_PASSES="release" (or "release asan", …) runs
 # fewer; ROBOSMC_FUZZ_EXECUTIONS sets the fuzz inputs per target (default 10000).
 set -euo pipefail
@@ -86,7 +86,7 @@ tsan_pass() {
   fresh_unless "$build" '(/usr/bin/)?clang\+\+-14'
   cmake -S . -B "$build" "${sanitizer_flags[@]}" -DROBOSMC_TSAN=ON -DROBOSMC_UNITY_BUILD=OFF
   cmake --build "$build" -j"$jobs" --target thread_safety_test parallel_runs_test run_campaign_test \
-    tune_threads_test triple_buffer_test realtime_loop_test
+    tune_threads_test triple_buffer_test realtime_loop_test live_gains_threads_test
   TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
     ctest --test-dir "$build" --output-on-failure -j"$jobs" -L threads -E "$not_built_here"
 }

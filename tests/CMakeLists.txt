@@ -31,12 +31,27 @@ list(FILTER test_sources EXCLUDE REGEX "/capi/")  # the C API's: registered belo
 # alone, `app` for one that includes app/ headers, with `-threads` for the tests that run threads
 # (the ThreadSanitizer pass): -L library, -L app and -L threads each select theirs.
 set(threaded_tests thread_safety_test parallel_runs_test run_campaign_test tune_threads_test
-    triple_buffer_test realtime_loop_test)
+    triple_buffer_test realtime_loop_test live_gains_threads_test)
 # An app test links the rooms its #include lines name (app/<room>/…; app/papers/registry.hpp is
 # robosmc_app_registry's). robosmc_core_tests builds the library's tests and the app's that use
 # nothing above the campaign room: what the sanitizer passes of scripts/test.sh build and run,
 # without the reports, reproductions and command line.
 set(core_rooms scenario registry output campaign tune realtime)
+# Precompiled headers: the external headers most tests include (GoogleTest, Eigen, nlohmann/json,
+# the standard library's), parsed once for all of them: a third of a test file's compile time.
+# Off with the unity build, so the one build without batches (the ThreadSanitizer pass) still
+# checks that each test file includes what it uses.
+if(ROBOSMC_UNITY_BUILD)
+  add_executable(robosmc_test_pch support/pch.cpp)  # an executable: the same -fPIE as the tests
+  target_link_libraries(robosmc_test_pch PRIVATE robosmc::robosmc robosmc_test_support
+                        robosmc_warnings)
+  if(TARGET robosmc_app_output)  # nlohmann/json comes with the app
+    target_link_libraries(robosmc_test_pch PRIVATE robosmc_app_output)
+    target_precompile_headers(robosmc_test_pch PRIVATE <nlohmann/json.hpp>)
+  endif()
+  target_precompile_headers(robosmc_test_pch PRIVATE <gtest/gtest.h> <Eigen/Dense> <algorithm> <cmath> <filesystem> <fstream> <limits> <random> <sstream>
+    <string> <vector>)
+endif()
 add_custom_target(robosmc_core_tests)
 foreach(src ${test_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -65,6 +80,9 @@ foreach(src ${test_sources})
   endif()
   target_link_libraries(${name} PRIVATE robosmc::robosmc robosmc_test_support GTest::gtest_main
                         robosmc_warnings)
+  if(TARGET robosmc_test_pch)
+    target_precompile_headers(${name} REUSE_FROM robosmc_test_pch)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
   list(REMOVE_ITEM rooms ${core_rooms})
   if(NOT rooms)

@@ -3,7 +3,7 @@
 /// A simulated robot behind the RobotDriver interface (robosmc/deploy/robot_driver.hpp): the
 /// scenario's plant (analytic or MuJoCo) advanced on a thread of its own, one sample per torque
 /// it receives, as a robot's firmware would. The torque and the measured state cross between the
-/// threads through lock-free mailboxes (triple_buffer.hpp), so the control thread's read() and
+/// threads through lock-free mailboxes (robosmc/core/triple_buffer.hpp), so the control thread's read() and
 /// write() never lock, allocate or wait (unless asked to, see `wait_for_state`).
 ///
 /// Cycle k: read(k) gives x_k, the state after the torques of cycles < k; write(k, τ_k) wakes the
@@ -17,7 +17,7 @@
 #include <atomic>
 #include <thread>
 
-#include "app/realtime/triple_buffer.hpp"
+#include "robosmc/core/triple_buffer.hpp"
 #include "robosmc/deploy/robot_driver.hpp"
 #include "robosmc/sim/plant.hpp"
 

@@ -11,10 +11,12 @@ MaybeError ZeroTorqueController::configure(Eigen::Index dof) {
   return std::nullopt;
 }
 
-MaybeError PdParams::validate(Eigen::Index dof) const {
+MaybeError PdGains::validate(Eigen::Index dof) const {
   return first_error(require_size("kp", kp, dof), require_size("kd", kd, dof),
                      require_positive("kp", kp), require_nonnegative("kd", kd));
 }
+
+MaybeError PdParams::validate(Eigen::Index dof) const { return PdGains{kp, kd}.validate(dof); }
 
 MaybeError PdController::configure(const PdParams& params, std::unique_ptr<RobotModel> model) {
   if (auto err = params.validate(params.kp.size())) return err;

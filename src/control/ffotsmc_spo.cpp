@@ -87,6 +87,13 @@ SpoParams FfotsmcSpoParams::observer(Eigen::Index j) const {
   return o;
 }
 
+MaybeError FfotsmcSpoGains::validate(Eigen::Index n) const {
+  return first_error(require_size("lambda1", lambda1, n), require_size("k1", k1, n),
+                     require_size("k2", k2, n), require_size("k3", k3, n),
+                     require_positive("lambda1", lambda1), require_positive("k1", k1),
+                     require_positive("k2", k2), require_positive("k3", k3));
+}
+
 MaybeError FfotsmcSpoParams::validate(Eigen::Index n) const {
   if (n <= 0) return Error{"dof = " + std::to_string(n) + " must be > 0"};
   if (auto err = first_error(

@@ -21,13 +21,17 @@ MaybeError require_greater(std::string_view name, double v, double lo, std::stri
 
 }  // namespace
 
+MaybeError GalickiTsmGains::validate(Eigen::Index) const {
+  return first_error(require_greater("lambda0", lambda0, 0.0, "Theorem 1"),
+                     require_greater("lambda1", lambda1, 0.0, "Theorem 1"),
+                     require_greater("lambda2", lambda2, 0.0, "Theorem 1"),
+                     require_greater("Lambda", Lambda, 0.0, "Theorem 1"),
+                     require_greater("kappa", kappa, 1.0, "Theorem 1"));
+}
+
 MaybeError GalickiTsmParams::validate(Eigen::Index dof) const {
   if (auto e = first_error(
-          require_greater("lambda0", lambda0, 0.0, "Theorem 1"),
-          require_greater("lambda1", lambda1, 0.0, "Theorem 1"),
-          require_greater("lambda2", lambda2, 0.0, "Theorem 1"),
-          require_greater("Lambda", Lambda, 0.0, "Theorem 1"),
-          require_greater("kappa", kappa, 1.0, "Theorem 1"),
+          GalickiTsmGains{lambda0, lambda1, lambda2, Lambda, kappa}.validate(dof),
           require_in("beta", beta, 0.0, 1.0, true, true), require_nonnegative("c1", c1),
           require_nonnegative("c2", c2), require_nonnegative("c3", c3),
           require_nonnegative("c4", c4), require_nonnegative("c5", c5),
@@ -158,16 +162,26 @@ void GalickiTsmController::model_rate(const Vector& q, const Vector& qdot,
 }
 
 void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
+  if (params_.initial_torque.size())
+    v_ = params_.initial_torque;
+  else
+    v_.setZero();
+  start(x0, t0);
+}
+
+bool GalickiTsmController::seed_command(const JointState& x, double t, const Vector& tau) noexcept {
+  v_ = tau;
+  start(x, t);
+  return true;
+}
+
+void GalickiTsmController::start(const JointState& x0, double t0) noexcept {
   t0_ = t0;
   first_ = true;
   q0_ = x0.q;
   q_prev_ = x0.q;
   qdot_prev_ = x0.qdot;
   integral_.setZero();
-  if (params_.initial_torque.size())
-    v_ = params_.initial_torque;
-  else
-    v_.setZero();
   applied_ = v_;
   (void)saturate(params_.torque_limit, applied_);
   gain_ = ur_norm_ = 0.0;

@@ -20,16 +20,14 @@ MaybeError InnerLoopController::configure_inner_loop(const InnerLoopParams& para
   inner_ = params;
   model_ = std::move(model);
   B_ = Matrix::Zero(n, n);
-  u_ = n_hat_ = friction_ = Vector::Zero(n);
+  llt_ = Eigen::LLT<Matrix>(n);
+  u_ = n_hat_ = rhs_ = Vector::Zero(n);
   limit_ = Vector();
   set_dof(n, std::move(signal_names));
   return std::nullopt;
 }
 
-Status InnerLoopController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
-  const Status status = acceleration(in, u_);
-  const Vector& q = in.measured.q;
-  const Vector& qdot = in.measured.qdot;
+void InnerLoopController::model_terms(const Vector& q, const Vector& qdot) noexcept {
   // n_hat: the modelled part of n(q, q̇), Ferrara 2015 eq. (33)
   n_hat_.setZero();
   if (inner_.coriolis_gravity) model_->bias(q, qdot, n_hat_);
@@ -40,6 +38,19 @@ Status InnerLoopController::compute(const ControlInput& in, Eigen::Ref<Vector> t
     if (inner_.static_friction) n_hat_[i] += fs[i] * ((qdot[i] > 0.0) - (qdot[i] < 0.0));
   }
   model_->mass_matrix(q, B_);
+}
+
+bool InnerLoopController::seed_command(const JointState& x, double, const Vector& tau) noexcept {
+  model_terms(x.q, x.qdot);
+  rhs_ = tau - inner_.scale * n_hat_;  // τ − n̂ of (33)
+  llt_.compute(B_);
+  u_ = llt_.solve(rhs_);
+  return seed_acceleration(u_);
+}
+
+Status InnerLoopController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
+  const Status status = acceleration(in, u_);
+  model_terms(in.measured.q, in.measured.qdot);
   tau.noalias() = B_ * u_;
   tau += inner_.scale * n_hat_;
   if (!limit_.size()) return status;

@@ -256,6 +256,12 @@ void SuboptimalController::do_reset(const JointState&, double) noexcept {
   for (auto& a : algorithm_) a.reset(0.0);
 }
 
+bool SuboptimalController::seed_acceleration(const Vector& u) noexcept {
+  u_ = u;
+  u_prev_ = u;
+  return true;
+}
+
 void SuboptimalController::start(double t) noexcept {
   const bool integral = variant_ == SuboptimalVariant::integral;
   for (size_t i = 0; i < algorithm_.size(); ++i) {

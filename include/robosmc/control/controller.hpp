@@ -38,6 +38,11 @@
 /// the sample time of the first one (MuJoCo's warning counters: mjData.warning[i].number and
 /// lastinfo). A fixed array: no allocation, reset by reset().
 ///
+/// Bumpless changes: blend_from_last_command() after a change of gains (LiveGains,
+/// control/live_gains.hpp, hands them over from another thread) and take_over() when this
+/// controller replaces a running one: the command continues from the last one, and the
+/// difference to the law's own fades out linearly (docs/deployment.md, "Bumpless changes").
+///
 /// Usage:
 /// \code
 ///   robosmc::PdController pd;
@@ -101,7 +106,35 @@ class Controller {
     last_tau_.setZero();
     counts_ = {};
     has_last_t_ = false;
+    blend_ = BlendState::off;
     if (configured()) do_reset(x0, t0);
+  }
+
+  /// Bumpless transfer: the next update()'s command is the last one, and the difference
+  /// between the law's own command and it fades out linearly over `blend_time` [s] (<= 0 or
+  /// NaN: no blend, the law's command at once). Call between two updates, after a change of
+  /// gains (control/live_gains.hpp) or by take_over(). The blended command is not clipped
+  /// again: a law's torque limit holds for its own command. Real-time safe.
+  void blend_from_last_command(double blend_time) noexcept {
+    if (!(blend_time > 0.0) || !std::isfinite(blend_time)) return;
+    blend_time_ = blend_time;
+    blend_ = BlendState::pending;
+  }
+
+  /// Takes over from a running controller (a PD used for homing, say): starts this one at the
+  /// measured state x and time t (reset()), seeds the law's own command integrator so that its
+  /// first command is `tau_running` where the law has one (seed_command()), and blends from
+  /// `tau_running` over `blend_time` [s] (blend_from_last_command()). Returns whether the law
+  /// was seeded: its own command then continues `tau_running`, and the blend has only one
+  /// sample's change left to fade. A `tau_running` of another size than dof() is ignored
+  /// (false, no blend). Real-time safe.
+  bool take_over(const JointState& x, double t, Eigen::Ref<const Vector> tau_running,
+                 double blend_time) noexcept {
+    reset(x, t);
+    if (!configured() || tau_running.size() != dof() || !tau_running.allFinite()) return false;
+    last_tau_ = tau_running;
+    blend_from_last_command(blend_time);
+    return seed_command(x, t, last_tau_);
   }
 
   /// Sets the guards' expected sample period `h` [s] (0 = unknown: no lateness check) and the
@@ -153,6 +186,7 @@ class Controller {
     if (!plausible(in.measured)) return held(Status::input_out_of_range, in.t, tau);
     const Status status = compute(in, tau);
     if (!tau.allFinite()) return held(Status::output_not_finite, in.t, tau);
+    if (blend_ != BlendState::off) blend(in.t, tau);
     last_tau_ = tau;
     const Status reported = late ? worst(status, Status::late_sample) : status;
     if (status != Status::ok || !late) counted(status, in.t);
@@ -170,6 +204,7 @@ class Controller {
   void set_dof(Eigen::Index n, std::vector<std::string> signal_names = {}) {
     dof_ = n;
     last_tau_ = Vector::Zero(n);
+    blend_offset_ = Vector::Zero(n);
     signal_names_ = std::move(signal_names);
     (void)set_guards(0.0, InputGuards{});  // no guards beyond the always-on ones
   }
@@ -180,6 +215,15 @@ class Controller {
   /// Derived control law with finite inputs of size dof(). Must not allocate. May leave `tau`
   /// non-finite only if the law itself broke down (the base class then holds the last command).
   virtual Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept = 0;
+
+  /// Called by take_over() right after reset(x, t): a law that integrates its command (Galicki's
+  /// v = ∫v̇, Ferrara's u = ∫w) sets that integrator so that its next command is `tau` and
+  /// returns true. The default (a law whose command is a function of the current sample, PD,
+  /// or whose state cannot be solved for it) does nothing and returns false. Must not allocate.
+  virtual bool seed_command(const JointState& x, double t, const Vector& tau) noexcept {
+    (void)x, (void)t, (void)tau;
+    return false;
+  }
 
  private:
   // counts `s` at sample time t and returns it
@@ -192,6 +236,21 @@ class Controller {
   Status held(Status s, double t, Eigen::Ref<Vector> tau) noexcept {
     tau = last_tau_;
     return counted(s, t);
+  }
+  // the bumpless blend: the first sample after blend_from_last_command() keeps the last
+  // command; the offset to the law's own command then fades linearly
+  void blend(double t, Eigen::Ref<Vector> tau) noexcept {
+    if (blend_ == BlendState::pending) {
+      blend_offset_ = last_tau_ - tau;
+      blend_t0_ = t;
+      blend_ = BlendState::fading;
+    }
+    const double w = 1.0 - (t - blend_t0_) / blend_time_;
+    if (w <= 0.0) {
+      blend_ = BlendState::off;
+      return;
+    }
+    tau += w * blend_offset_;
   }
   bool plausible(const JointState& y) const noexcept {
     return (y.q.array() >= q_min_.array()).all() && (y.q.array() <= q_max_.array()).all() &&
@@ -208,6 +267,11 @@ class Controller {
   double last_t_ = 0.0;
   bool has_last_t_ = false;
   StatusCounts counts_{};
+  // the bumpless blend (blend_from_last_command())
+  enum class BlendState { off, pending, fading };
+  BlendState blend_ = BlendState::off;
+  double blend_time_ = 0.0, blend_t0_ = 0.0;
+  Vector blend_offset_;
 };
 
 }  // namespace robosmc

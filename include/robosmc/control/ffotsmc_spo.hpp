@@ -121,6 +121,16 @@ struct FfotsmcSpoParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
+/// The gains the FFOTSMC-SPO family can change while it runs (control/live_gains.hpp): the
+/// surface's slope λ1 of (18) and the reaching law's k1, k2, k3 of (27). Not η: it is the SPO's bandwidth too, and
+/// its gains g1, g2 follow from it at configure(); not the orders, which size the operators.
+struct FfotsmcSpoGains {
+  Vector lambda1;      ///< > 0, per joint
+  Vector k1, k2, k3;   ///< > 0, per joint
+  /// The rules of FfotsmcSpoParams::validate for these four.
+  MaybeError validate(Eigen::Index dof) const;
+};
+
 class FfotsmcSpoController final : public Controller, public TruthSignalSource {
  public:
   /// Validates, configures the operators and observers, sizes every buffer. `model`: the
@@ -129,6 +139,17 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
   MaybeError configure(const FfotsmcSpoParams& params, std::unique_ptr<RobotModel> model = nullptr);
   std::string_view type() const noexcept override { return "ffotsmc_spo"; }
   const FfotsmcSpoParams& params() const noexcept { return params_; }
+
+  // live gains (control/live_gains.hpp)
+  using Gains = FfotsmcSpoGains;
+  FfotsmcSpoGains gains() const { return {params_.lambda1, params_.k1, params_.k2, params_.k3}; }
+  /// Real-time safe for gains of dof() entries (Gains::validate).
+  void set_gains(const FfotsmcSpoGains& g) noexcept {
+    params_.lambda1 = g.lambda1;
+    params_.k1 = g.k1;
+    params_.k2 = g.k2;
+    params_.k3 = g.k3;
+  }
 
   /// Signals: s_j, psi_hat_j (j = 1..n).
   void signals(Eigen::Ref<Vector> out) const noexcept override;

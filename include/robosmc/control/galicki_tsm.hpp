@@ -133,12 +133,35 @@ struct GalickiTsmParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
+/// The gains Galicki's law can change while it runs (control/live_gains.hpp): the manifold's
+/// (12) and the law's (15), (16). β, the model and disturbance bounds are facts of the plant.
+struct GalickiTsmGains {
+  double lambda0, lambda1, lambda2;  ///< > 0, eq. (12)
+  double Lambda;                     ///< > 0, eq. (15)
+  double kappa;                      ///< > 1, eq. (16)
+  /// The rules of GalickiTsmParams::validate for these five (Theorem 1).
+  MaybeError validate(Eigen::Index dof) const;
+};
+
 class GalickiTsmController final : public Controller, public TruthSignalSource {
  public:
   /// `model` (required): the nominal model for M̂'s bounds, F̂ and the exact q̈. Not RT safe.
   MaybeError configure(const GalickiTsmParams& params, std::unique_ptr<RobotModel> model);
   std::string_view type() const noexcept override { return "galicki_tsm"; }
   const GalickiTsmParams& params() const noexcept { return params_; }
+
+  // live gains (control/live_gains.hpp)
+  using Gains = GalickiTsmGains;
+  GalickiTsmGains gains() const noexcept {
+    return {params_.lambda0, params_.lambda1, params_.lambda2, params_.Lambda, params_.kappa};
+  }
+  void set_gains(const GalickiTsmGains& g) noexcept {
+    params_.lambda0 = g.lambda0;
+    params_.lambda1 = g.lambda1;
+    params_.lambda2 = g.lambda2;
+    params_.Lambda = g.Lambda;
+    params_.kappa = g.kappa;
+  }
 
   double m_hat() const noexcept { return m_hat_; }  ///< the scalar of M̂ = m̂ I [kg·m²]
   double rho() const noexcept { return rho_; }      ///< ρ of eq. (9)
@@ -160,9 +183,13 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
+  /// v = ∫v̇ of (17) is the command: v(t) = τ, the rest as at a start from (x, t)
+  bool seed_command(const JointState& x, double t, const Vector& tau) noexcept override;
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
 
  private:
+  // a start from (x0, t0) with v already set: by do_reset (v = v′) or seed_command (v = τ)
+  void start(const JointState& x0, double t0) noexcept;
   void model_acceleration(const Vector& q, const Vector& qdot, const Vector& tau,
                           Vector& qddot) noexcept;
   void model_rate(const Vector& q, const Vector& qdot, const Vector& qddot) noexcept;  // F̂

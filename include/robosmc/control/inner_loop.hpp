@@ -16,6 +16,7 @@
 /// A derived class writes the outer law — the joint acceleration command u — in acceleration();
 /// this class turns it into torque. Real-time safe like every Controller.
 
+#include <Eigen/Cholesky>
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
@@ -57,14 +58,25 @@ class InnerLoopController : public Controller {
   virtual void on_saturation(const Matrix& B, const Vector& tau_u, const Vector& tau) noexcept {
     (void)B, (void)tau_u, (void)tau;
   }
+  /// take_over(): the acceleration command that gives τ through (33), u = B(q)⁻¹(τ − n̂), for an
+  /// outer law that integrates u to start from (returns true). The default (PD: no integrator)
+  /// returns false. Must not allocate.
+  virtual bool seed_acceleration(const Vector& u) noexcept {
+    (void)u;
+    return false;
+  }
 
  private:
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept final;
+  bool seed_command(const JointState& x, double t, const Vector& tau) noexcept final;
+  // B(q) and n̂(q, q̇) of (33) into B_, n_hat_
+  void model_terms(const Vector& q, const Vector& qdot) noexcept;
 
   InnerLoopParams inner_;
   std::unique_ptr<RobotModel> model_;
   Matrix B_;
-  Vector u_, n_hat_, friction_;
+  Eigen::LLT<Matrix> llt_;  // B(q) = LLᵀ for seed_command()
+  Vector u_, n_hat_, rhs_;  // rhs_: τ − n̂ in seed_command()
   Vector limit_, tau_u_, tau_sat_;  // torque limits (empty: none), τ_u and τ of a clipped sample
 };
 

@@ -35,12 +35,29 @@ struct PdParams {
   MaybeError validate(Eigen::Index dof) const;
 };
 
+/// The gains PD can change while it runs (control/live_gains.hpp).
+struct PdGains {
+  Vector kp;  ///< [N·m/rad], > 0
+  Vector kd;  ///< [N·m·s/rad], >= 0
+  /// The rules of PdParams::validate for these two.
+  MaybeError validate(Eigen::Index dof) const;
+};
+
 class PdController final : public Controller {
  public:
   /// `model` is required when gravity_compensation is set. Not real-time safe.
   MaybeError configure(const PdParams& params, std::unique_ptr<RobotModel> model = nullptr);
   std::string_view type() const noexcept override { return "pd"; }
   const PdParams& params() const noexcept { return params_; }
+
+  // live gains (control/live_gains.hpp)
+  using Gains = PdGains;
+  PdGains gains() const { return {params_.kp, params_.kd}; }
+  /// Real-time safe for gains of dof() entries (Gains::validate).
+  void set_gains(const PdGains& g) noexcept {
+    params_.kp = g.kp;
+    params_.kd = g.kd;
+  }
 
  protected:
   void do_reset(const JointState&, double) noexcept override {}

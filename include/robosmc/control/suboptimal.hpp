@@ -196,6 +196,8 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
 
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
+  /// u = ∫w of (39) starts from the running command's u (held until t0, as u = 0 otherwise)
+  bool seed_acceleration(const Vector& u) noexcept override;
   Status acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept override;
   void on_saturation(const Matrix& B, const Vector& tau_u, const Vector& tau) noexcept override;
 

@@ -10,7 +10,7 @@
 #include <array>
 #include <atomic>
 
-namespace robosmc::app {
+namespace robosmc {
 
 template <class T>
 class TripleBuffer {
@@ -47,4 +47,4 @@ class TripleBuffer {
   unsigned front_ = 2;                // the reader's slot
 };
 
-}  // namespace robosmc::app
+}  // namespace robosmc

@@ -6,9 +6,9 @@
 #include <atomic>
 #include <thread>
 
-#include "app/realtime/triple_buffer.hpp"
+#include "robosmc/core/triple_buffer.hpp"
 
-namespace robosmc::app {
+namespace robosmc {
 namespace {
 
 TEST(TripleBuffer, ReaderTakesTheNewestPublishedValue) {
@@ -73,4 +73,4 @@ TEST(TripleBuffer, TwoThreadsSeeWholeValuesInOrder) {
 }
 
 }  // namespace
-}  // namespace robosmc::app
+}  // namespace robosmc
