@@ -337,6 +337,22 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   return status;
 }
 
+void FfotsmcSpoController::command_applied(const ControlInput& in,
+                                           Eigen::Ref<const Vector> tau) noexcept {
+  const FfotsmcSpoParams& p = params_;
+  const Vector& qdot = in.measured.qdot;
+  if (model_) {
+    tau_ff_ = tau;
+    model_->forward_dynamics(in.measured.q, qdot, tau_ff_, accel_);
+  }
+  for (Eigen::Index j = 0; j < dof(); ++j) {
+    // ū of τ: (14) inverted, or the model's acceleration over η (feed-forward)
+    const double ubar = model_ ? accel_[j] / p.eta[j]
+                               : (tau[j] - p.c_o[j] * qdot[j]) / (p.m_o[j] * p.eta[j]);
+    ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
+  }
+}
+
 Status FfotsmcSpoController::feedforward_torque(const ControlInput& in,
                                                Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;

@@ -132,7 +132,7 @@ struct SwitchRun {
 SwitchRun run_switch(RobotModel& plant, double h, int steps, int k_switch, Controller& first,
                      Controller& second, bool take_over, double blend_time,
                      const std::function<void(double, Reference&)>& reference,
-                     const JointState& x0) {
+                     const JointState& x0, const std::function<void(int)>& each = {}) {
   const Eigen::Index n = plant.dof();
   JointState x = x0;
   Reference r(n);
@@ -151,6 +151,7 @@ SwitchRun run_switch(RobotModel& plant, double h, int steps, int k_switch, Contr
     }
     const Status st = c->update({t, x, r}, tau);
     EXPECT_TRUE(st == Status::ok || st == Status::saturated) << to_string(st) << " at " << t;
+    if (each) each(k);
     out.tau.push_back(tau);
     out.error.push_back((x.q - r.q).cwiseAbs().maxCoeff());
     for (int i = 0; i < 10; ++i) {
@@ -225,30 +226,53 @@ void check_switch(const SwitchCase& sc) {
   EXPECT_LE(over.error.back(), std::max(over.error[k_switch], 1e-3)) << sc.name;
 }
 
+std::unique_ptr<FfotsmcSpoController> ffotsmcspo_for_the_axis() {
+  FfotsmcSpoParams p;
+  EXPECT_FALSE(FfotsmcSpoParams::preset("FFOTSMCSPO", 1, p));
+  p.m_o = Vector::Constant(1, 6.7);  // the axis's own m and c: the SPO's model is exact
+  p.c_o = Vector::Constant(1, 2400.0);
+  auto c = std::make_unique<FfotsmcSpoController>();
+  EXPECT_FALSE(c->configure(p));
+  return c;
+}
+
+void sine_reference(double t, Reference& r) {
+  r.q[0] = 0.1 * std::sin(2.0 * t);
+  r.qdot[0] = 0.2 * std::cos(2.0 * t);
+  r.qddot[0] = -0.4 * std::sin(2.0 * t);
+  r.qdddot[0] = -0.8 * std::cos(2.0 * t);
+}
+
 TEST(Bumpless, PdToFfotsmcSpoOnTheSisoAxis) {
   SisoAxis axis(SisoAxisParams{});
   SwitchCase sc{"pd -> ffotsmc_spo (SISO axis)",
                 axis,
                 1e-3,
                 [] { return pd(Vector::Constant(1, 2e5), Vector::Constant(1, 2e3)); },
-                [] {
-                  FfotsmcSpoParams p;
-                  EXPECT_FALSE(FfotsmcSpoParams::preset("FFOTSMCSPO", 1, p));
-                  p.m_o = Vector::Constant(1, 6.7);
-                  p.c_o = Vector::Constant(1, 2400.0);
-                  auto c = std::make_unique<FfotsmcSpoController>();
-                  EXPECT_FALSE(c->configure(p));
-                  return std::unique_ptr<Controller>(std::move(c));
-                },
-                [](double t, Reference& r) {
-                  r.q[0] = 0.1 * std::sin(2.0 * t);
-                  r.qdot[0] = 0.2 * std::cos(2.0 * t);
-                  r.qddot[0] = -0.4 * std::sin(2.0 * t);
-                  r.qdddot[0] = -0.8 * std::cos(2.0 * t);
-                },
+                [] { return std::unique_ptr<Controller>(ffotsmcspo_for_the_axis()); },
+                sine_reference,
                 JointState(1),
                 false};
   check_switch(sc);
+}
+
+TEST(Bumpless, TheSpoIsToldTheBlendedCommand) {
+  // the axis has no perturbation and the SPO its exact model: Ψ = 0. Were the SPO told the
+  // law's own command while the plant gets the blended one, it would see the offset (40 N·m
+  // here) as a perturbation (Ψ̂ reached 5 rad/s² in the blend before command_applied())
+  SisoAxis axis(SisoAxisParams{});
+  auto first = pd(Vector::Constant(1, 2e5), Vector::Constant(1, 2e3));
+  auto law = ffotsmcspo_for_the_axis();
+  Vector sig(2);  // s, Ψ̂
+  double psi_max = 0.0;
+  (void)run_switch(axis, 1e-3, 1200, 1000, *first, *law, true, 0.1, sine_reference,
+                   JointState(1), [&](int k) {
+                     if (k < 1000) return;
+                     law->signals(sig);
+                     psi_max = std::max(psi_max, std::abs(sig[1]));
+                   });
+  std::printf("max |psi_hat| over the blend and after it: %.3g rad/s^2\n", psi_max);
+  EXPECT_LT(psi_max, 0.5);
 }
 
 TEST(Bumpless, PdToGalickiTsmOnEdda) {

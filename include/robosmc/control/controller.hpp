@@ -186,7 +186,7 @@ class Controller {
     if (!plausible(in.measured)) return held(Status::input_out_of_range, in.t, tau);
     const Status status = compute(in, tau);
     if (!tau.allFinite()) return held(Status::output_not_finite, in.t, tau);
-    if (blend_ != BlendState::off) blend(in.t, tau);
+    if (blend_ != BlendState::off) blend(in, tau);
     last_tau_ = tau;
     const Status reported = late ? worst(status, Status::late_sample) : status;
     if (status != Status::ok || !late) counted(status, in.t);
@@ -225,6 +225,13 @@ class Controller {
     return false;
   }
 
+  /// Called when the base class changed this sample's command (a blend): a law whose observer
+  /// takes its own command as the plant's input (Wang's SPO) is told what was applied instead,
+  /// as after a clip. The default does nothing. Must not allocate.
+  virtual void command_applied(const ControlInput& in, Eigen::Ref<const Vector> tau) noexcept {
+    (void)in, (void)tau;
+  }
+
  private:
   // counts `s` at sample time t and returns it
   Status counted(Status s, double t) noexcept {
@@ -239,18 +246,19 @@ class Controller {
   }
   // the bumpless blend: the first sample after blend_from_last_command() keeps the last
   // command; the offset to the law's own command then fades linearly
-  void blend(double t, Eigen::Ref<Vector> tau) noexcept {
+  void blend(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
     if (blend_ == BlendState::pending) {
       blend_offset_ = last_tau_ - tau;
-      blend_t0_ = t;
+      blend_t0_ = in.t;
       blend_ = BlendState::fading;
     }
-    const double w = 1.0 - (t - blend_t0_) / blend_time_;
+    const double w = 1.0 - (in.t - blend_t0_) / blend_time_;
     if (w <= 0.0) {
       blend_ = BlendState::off;
       return;
     }
     tau += w * blend_offset_;
+    command_applied(in, tau);
   }
   bool plausible(const JointState& y) const noexcept {
     return (y.q.array() >= q_min_.array()).all() && (y.q.array() <= q_max_.array()).all() &&

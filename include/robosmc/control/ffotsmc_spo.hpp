@@ -162,6 +162,8 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
  protected:
   void do_reset(const JointState& x0, double t0) noexcept override;
   Status compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept override;
+  /// a blended command: the SPO is told the ū it gives, as after a clip
+  void command_applied(const ControlInput& in, Eigen::Ref<const Vector> tau) noexcept override;
 
  private:
   // the torque of model_feedforward from ū (s_, reach_, composite_out_, psi_hat_ computed)
