@@ -8,6 +8,7 @@
 
 #include "robosmc/control/computed_torque.hpp"
 #include "robosmc/control/pd.hpp"
+#include "robosmc/control/switching.hpp"
 #include "robosmc/control/zero_torque.hpp"
 #include "robosmc/model/coupling_scaled.hpp"
 #include "robosmc/model/mujoco_model.hpp"
@@ -173,6 +174,28 @@ std::unique_ptr<Controller> configured(std::unique_ptr<Controller> c, MaybeError
   return c;
 }
 
+// `type: switch`: one controller, then another from `at` on (control/switching.hpp)
+std::unique_ptr<Controller> switching(const YamlNode& node, const ControllerContext& ctx) {
+  for (const char* key : {"first", "then"})
+    if (!node.has(key)) node.fail(key, std::string("missing key '") + key + "' (a controller)");
+  auto first = ctx.make_nested(node.child("first"));
+  auto then = ctx.make_nested(node.child("then"));
+  SwitchingParams p;
+  p.at = node.number("at");
+  p.blend_time = node.number("blend_time", p.blend_time);
+  p.sample_time = ctx.sample_time;
+  auto c = std::make_unique<SwitchingController>();
+  auto err = c->configure(std::move(first), std::move(then), p);
+  return configured(std::move(c), err, node);
+}
+
+std::vector<KeyDoc> switching_docs() {
+  return {{"first", "required", "", "a controller node (type and its keys; no name, no model)"},
+          {"then", "required", "", "a controller node, running from `at` on"},
+          {"at", "required", "s", "the switch time, not NaN (.inf: never)"},
+          {"blend_time", "0.1", "s", ">= 0, the blend from the running command (0: none)"}};
+}
+
 std::unique_ptr<Controller> zero_torque(const YamlNode& node, const ControllerContext& ctx) {
   auto c = std::make_unique<ZeroTorqueController>();
   auto err = c->configure(ctx.dof);
@@ -239,6 +262,10 @@ Registry Registry::builtin() {
       [] { return describe_keys(computed_torque_keys(), ComputedTorqueParams::defaults(1)); },
       {{"kp"}, {"kd"}}});
   register_smc_baselines(r);
+  r.add(ControllerType{"switch",
+                       "one controller, then another taking over without a jump in torque "
+                       "(a homing PD, then a sliding-mode law)",
+                       switching, switching_docs});
   return r;
 }
 
@@ -344,7 +371,16 @@ std::unique_ptr<Controller> Registry::make_controller(const YamlNode& node,
   const ControllerType& type = find_type(controllers_, node, "controller");
   node.accept("name");
   node.accept("model");  // read by the scenario loader for the nominal model
-  auto controller = type.make(node, context);
+  ControllerContext ctx = context;
+  ctx.make_nested = [this, context](const YamlNode& nested) {
+    // the nominal model is the enclosing entry's; a name would name nothing
+    for (const char* key : {"name", "model"})
+      if (nested.has(key))
+        nested.fail(key, std::string("not in a nested controller (give the ") + key +
+                             " on the enclosing entry)");
+    return make_controller(nested, context);
+  };
+  auto controller = type.make(node, ctx);
   node.reject_unknown_keys();
   return controller;
 }

@@ -13,6 +13,7 @@
 #include "robosmc/model/mujoco_model.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/controller_nodes.hpp"
 
 namespace robosmc {
 namespace {
@@ -96,8 +97,7 @@ TEST(ControllerAllocation, DetectorCatchesAnAllocatingUpdate) {
 // The type's defaults, and each word of each of its enumeration keys ("one of a, b" in the key
 // table), e.g. every discretization.
 std::vector<YAML::Node> variants(const app::ControllerType& type) {
-  YAML::Node base;
-  base["type"] = type.type;
+  YAML::Node base = test::controller_node(type.type);
   if (type.type == "pd") base["gravity_compensation"] = true;
   std::vector<YAML::Node> nodes{base};
   for (const app::KeyDoc& k : type.keys()) {

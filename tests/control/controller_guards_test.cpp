@@ -20,6 +20,7 @@
 #include "app/papers/registry.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/controller_nodes.hpp"
 
 namespace robosmc {
 namespace {
@@ -30,8 +31,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::unique_ptr<Controller> make(const std::string& type) {
-  YAML::Node node;
-  node["type"] = type;
+  YAML::Node node = test::controller_node(type);
   auto model = [] { return std::make_unique<PlanarArm>(PlanarArmParams::uniform(3, 0.5, 2.0)); };
   return app::registry().make_controller(app::YamlNode(node, "", "guards"),
                                          app::ControllerContext{kDof, kH, model});

@@ -30,6 +30,7 @@
 #include "app/papers/registry.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/controller_nodes.hpp"
 
 namespace robosmc {
 namespace {
@@ -147,8 +148,7 @@ TEST(ControllerProperty, EveryTypeAndOptionKeepsTheRealTimeContract) {
       const bool long_case = c % 10 == 9;
       const bool wild = c % 2 == 0;  // huge and non-finite inputs too (never in a long case)
       const double h = sample_times[c % 3];
-      YAML::Node node;
-      node["type"] = type.type;
+      YAML::Node node = test::controller_node(type.type);
       std::vector<std::string> set_keys;
       for (std::size_t j = 0; j < options.size(); ++j) {
         const auto& o = options[j];

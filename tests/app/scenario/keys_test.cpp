@@ -12,6 +12,7 @@
 #include "app/papers/registry.hpp"
 #include "app/scenario/keys.hpp"
 #include "robosmc/model/planar_arm.hpp"
+#include "support/controller_nodes.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -136,11 +137,7 @@ std::vector<Vector> torques(const YAML::Node& node) {
   return out;
 }
 
-YAML::Node controller_node(const std::string& type) {
-  YAML::Node node;
-  node["type"] = type;
-  return node;
-}
+using test::controller_node;
 
 // Writing a key with the default `robosmc list TYPE` prints must change nothing: the same
 // torques, bit for bit, as leaving the key out.
