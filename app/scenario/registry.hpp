@@ -52,7 +52,7 @@ struct ControllerContext {
   std::function<std::unique_ptr<RobotModel>()> nominal_model;
   /// Builds a controller nested in this one's node (`type: switch`'s first and then) with the
   /// same context; set by Registry::make_controller.
-  std::function<std::unique_ptr<Controller>(const YamlNode& node)> make_nested;
+  std::function<std::unique_ptr<Controller>(const YamlNode& node)> make_nested = {};
 };
 
 /// A gain `robosmc tune` may change (app/tune/tuner.hpp), and its search range: `low`..`high`

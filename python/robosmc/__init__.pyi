@@ -55,6 +55,12 @@ class AdaptiveSmc:
     def __new__(cls, model: Union[Model, dict[str, Any]], sample_time: float = 1e-3,
                 base_dir: Optional[Union[str, PathLike[str]]] = None, **params: Any) -> Controller: ...
 
+class Switch:
+    """The 'switch' controller (robosmc list switch): Switch(model, sample_time, base_dir, first={...}, then={...}, at=...)."""
+    type_name: str
+    def __new__(cls, model: Union[Model, dict[str, Any]], sample_time: float = 1e-3,
+                base_dir: Optional[Union[str, PathLike[str]]] = None, **params: Any) -> Controller: ...
+
 class FfotsmcSpo:
     """The 'ffotsmc_spo' controller (robosmc list ffotsmc_spo): FfotsmcSpo(model, sample_time, base_dir, **keys)."""
     type_name: str

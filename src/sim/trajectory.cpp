@@ -11,8 +11,6 @@
 namespace robosmc {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
 // monotonicity limit of v/d for the septic Hermite basis (see the header)
 constexpr double kMonotoneRatio = 35.0 / 19.0;
 
@@ -29,10 +27,12 @@ void size_reference(Reference& ref, Eigen::Index n) noexcept {
 }
 
 void fill_nan(Reference& ref) noexcept {
-  ref.q.setConstant(kNan);
-  ref.qdot.setConstant(kNan);
-  ref.qddot.setConstant(kNan);
-  ref.qdddot.setConstant(kNan);
+  // (no file-level NaN constant: metrics.cpp has one, and the unity build may batch the two)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ref.q.setConstant(nan);
+  ref.qdot.setConstant(nan);
+  ref.qddot.setConstant(nan);
+  ref.qdddot.setConstant(nan);
 }
 
 void hold(const double* q, Reference& ref) noexcept {

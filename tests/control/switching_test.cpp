@@ -87,14 +87,14 @@ TEST(Switching, OnRequestAtTheNextSampleWithoutAllocating) {
   Reference r(2);
   Vector tau(2);
   sw.reset(x, 0.0);
-  test::AllocationScope scope;
   for (int k = 0; k < 200; ++k) {
+    input(k, x, r);  // (allocates: outside the scope)
+    test::AllocationScope scope;
     if (k == 120) sw.request_switch();
-    input(k, x, r);
     ASSERT_EQ(sw.update({k * kH, x, r}, tau), Status::ok);
+    ASSERT_EQ(scope.count(), 0u) << "sample " << k;
     ASSERT_EQ(sw.switched(), k >= 120) << k;
   }
-  EXPECT_EQ(scope.count(), 0u);
   EXPECT_DOUBLE_EQ(sw.switch_time(), 0.12);
 }
 
