@@ -13,6 +13,7 @@
 #include "app/output/table.hpp"
 #include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
+#include "support/one_link.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -97,20 +98,11 @@ TEST(CompareCommand, TunedRedoesTheMatrixOnHeldOutDraws) {
   const test::ScratchDir scratch("compare_tuned");
   const fs::path scenarios = scratch.path() / "scenarios";
   fs::create_directories(scenarios);
-  std::ofstream(scenarios / "one_link.yaml") << R"(name: compare_one_link
-plant: {type: planar_arm, lengths: [1.0], masses: [1.0], gravity: 0.0}
-initial_state: {q: [0.0]}
-trajectory: {type: cubic, q1: [1.0], duration: 1.0}
-sensors: {position_noise_std: 1.0e-4, velocity: backward_difference}
-sample_time: 0.01
-duration: 2.0
-seed: 1
-controllers:
-  - {name: soft, type: pd, kp: 30.0, kd: 3.0}
+  std::ofstream(scenarios / "one_link.yaml") << test::one_link_scenario("compare_one_link", R"(  - {name: soft, type: pd, kp: 30.0, kd: 3.0}
   - {name: stiff, type: pd, kp: 300.0, kd: 8.0}
   - {name: relay, type: zero_torque}
   - {name: no_kd, type: pd, kp: 30.0, kd: 0.0}
-)";
+)");
   CompareOptions options;
   options.out_dir = (scratch.path() / "out").string();
   options.scenario_dir = scenarios.string();

@@ -22,6 +22,7 @@
 #include "app/report/report.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
+#include "support/one_link.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -71,19 +72,10 @@ TEST(FairGains, WangsStudyScenarioKeepsTheTable2Setup) {
 }
 
 // a one-link arm (no gravity, 10 ms sample, encoder noise): two PDs, cheap enough to tune
-const char* kScenario = R"(name: fair_one_link
-plant: {type: planar_arm, lengths: [1.0], masses: [1.0], gravity: 0.0}
-initial_state: {q: [0.0]}
-trajectory: {type: cubic, q1: [1.0], duration: 1.0}
-sensors: {position_noise_std: 1.0e-4, velocity: backward_difference}
-sample_time: 0.01
-duration: 2.0
-seed: 1
-controllers:
-  - {name: soft, type: pd, kp: 30.0, kd: 3.0}
+const std::string kScenario = test::one_link_scenario("fair_one_link", R"(  - {name: soft, type: pd, kp: 30.0, kd: 3.0}
   - {name: stiff, type: pd, kp: 300.0, kd: 8.0}
   - {name: relay, type: zero_torque}
-)";
+)");
 
 const char* kObjective = R"(weights: {rms: 1.0, chattering: 0.0, saturation: 0.0}
 scales: {rms: 0.01}

@@ -8,6 +8,7 @@
 
 #include "app/papers/registry.hpp"
 #include "app/tune/tuner.hpp"
+#include "support/one_link.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
@@ -17,17 +18,8 @@ TEST(TuneThreads, TwoThreadsGiveTheOneThreadSearch) {
   test::ScratchDir dir("tune_threads");
   const std::string scenario = (dir / "one_link.yaml").string();
   const std::string objective = (dir / "objective.yaml").string();
-  std::ofstream(scenario) << R"(name: tune_threads
-plant: {type: planar_arm, lengths: [1.0], masses: [1.0], gravity: 0.0}
-initial_state: {q: [0.0]}
-trajectory: {type: cubic, q1: [1.0], duration: 0.5}
-sensors: {position_noise_std: 1.0e-4}
-sample_time: 0.01
-duration: 0.5
-seed: 1
-controllers:
-  - {name: pd, type: pd, kp: 100.0, kd: 10.0}
-)";
+  std::ofstream(scenario) << test::one_link_scenario(
+      "tune_threads", "  - {name: pd, type: pd, kp: 100.0, kd: 10.0}\n", 0.5, 0.5);
   std::ofstream(objective) << "training: {draws: 3, seed: 1}\nheld_out: {draws: 3, seed: 2}\n";
   TuneOptions o;
   o.scenario = scenario;

@@ -18,26 +18,16 @@
 #include "app/campaign/campaign_file.hpp"
 #include "app/scenario/exit_status.hpp"
 #include "app/scenario/scenario.hpp"
+#include "support/one_link.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace robosmc::app {
 namespace {
 
-// a double integrator with inertia m l²/3 = 1/3 kg·m²: one link, no gravity, no friction; a
-// rest-to-rest cubic of 1 rad in 1 s, held to 2 s; encoder noise, a backward-difference velocity
-// and a 10 ms sample, so that gains past a few hundred meet the sampled loop's stability limit
-// and a high kd pays in chattering: the optimum is inside the ranges (near kp 300-400, kd 4-5)
-const char* kScenario = R"(name: tune_one_link
-plant: {type: planar_arm, lengths: [1.0], masses: [1.0], gravity: 0.0}
-initial_state: {q: [0.0]}
-trajectory: {type: cubic, q1: [1.0], duration: 1.0}
-sensors: {position_noise_std: 1.0e-4, velocity: backward_difference}
-sample_time: 0.01
-duration: 2.0
-seed: 1
-controllers:
-  - {name: pd, type: pd, kp: 100.0, kd: 10.0}
-)";
+// the one-link arm (support/one_link.hpp): the optimum is inside the ranges (near kp 300-400,
+// kd 4-5)
+const std::string kScenario =
+    test::one_link_scenario("tune_one_link", "  - {name: pd, type: pd, kp: 100.0, kd: 10.0}\n");
 
 // ||e||_RMS and the chattering index weighted 1 : 1 (each relative to the start's), one draw
 const char* kObjective = R"(weights: {rms: 1.0, chattering: 1.0, saturation: 0.0, failure: 10.0}
