@@ -11,6 +11,7 @@
 #include "app/papers/registry.hpp"
 #include "app/scenario/scenario.hpp"
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/switching.hpp"
 #include "robosmc/core/status.hpp"
 
 struct robosmc_controller {
@@ -98,6 +99,9 @@ int make_handle(robosmc::app::Scenario scenario, const char* name, const char* f
   handle->tau = robosmc::Vector::Zero(n);
   handle->signals =
       robosmc::Vector::Zero(static_cast<Eigen::Index>(handle->controller->signal_names().size()));
+  // the scenario's guards and sample period, as `robosmc run` sets them
+  if (auto err = handle->scenario.simulator.prepare(*handle->controller))
+    return fail(nullptr, ROBOSMC_ERROR_BAD_SCENARIO, std::string(function) + ": " + err->message);
   handle->controller->reset(handle->scenario.simulator.initial_state(), 0.0);
   *out = handle.release();
   return ROBOSMC_OK;
@@ -225,6 +229,31 @@ int robosmc_status(const robosmc_controller* controller) {
   return controller ? static_cast<int>(controller->status) : ROBOSMC_STATUS_NOT_CONFIGURED;
 }
 
+int robosmc_status_count(const robosmc_controller* controller, int status, long* count,
+                         double* first_t) {
+  if (!controller) return null_argument(nullptr, "robosmc_status_count", "controller");
+  if (status < 0 || status >= robosmc::kStatusCount)
+    return fail(controller, ROBOSMC_ERROR_BAD_ARGUMENT,
+                "robosmc_status_count: status = " + std::to_string(status) + " must be in [0, " +
+                    std::to_string(robosmc::kStatusCount) + ")");
+  const robosmc::StatusCount& c =
+      controller->controller->status_counts()[static_cast<std::size_t>(status)];
+  if (count) *count = c.count;
+  if (first_t) *first_t = c.first_t;
+  return ROBOSMC_OK;
+}
+
+int robosmc_request_switch(robosmc_controller* controller) {
+  if (!controller) return null_argument(nullptr, "robosmc_request_switch", "controller");
+  auto* sw = dynamic_cast<robosmc::SwitchingController*>(controller->controller);
+  if (!sw)
+    return fail(controller, ROBOSMC_ERROR_BAD_ARGUMENT,
+                "robosmc_request_switch: '" + controller->name + "' is a " +
+                    std::string(controller->controller->type()) + ", not a switch");
+  sw->request_switch();
+  return ROBOSMC_OK;
+}
+
 const char* robosmc_status_string(int status) {
   if (status < 0 || status >= robosmc::kStatusCount) return "unknown";
   // the names are string literals: their views end in a NUL
@@ -243,6 +272,8 @@ const char* robosmc_result_string(int result) {
       return "unknown_controller";
     case ROBOSMC_ERROR_SIZE_MISMATCH:
       return "size_mismatch";
+    case ROBOSMC_ERROR_BAD_ARGUMENT:
+      return "bad_argument";
     case ROBOSMC_ERROR_INTERNAL:
       return "internal";
     default:

@@ -3,7 +3,7 @@
  * writing every torque (as C99 hex floats, exact) to the file argv[2] for capi_crosscheck_test.cpp
  * to recompute with the controllers called directly; then every error path: bad YAML, an unknown
  * controller, a missing file, wrong sizes, NULL pointers, NaN input (the last torque held),
- * signals. Usage: capi_test SCENARIO_FILE TORQUES_OUT. Exit status 0 when every check held. */
+ * signals; the guards' counts and a switch of controller on request. Usage: capi_test SCENARIO_FILE TORQUES_OUT. Exit status 0 when every check held. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -122,6 +122,56 @@ static void error_paths(robosmc_controller* c) {
   CHECK(robosmc_signals(c, NULL, count) == ROBOSMC_ERROR_NULL_ARGUMENT);
 }
 
+/* the guards' counts since the last reset: the NaN at t = 0.001 and the inf at 0.002 above */
+static void status_counts(robosmc_controller* c) {
+  long count = -1;
+  double first_t = 0.0;
+  CHECK(robosmc_status_count(c, ROBOSMC_STATUS_INPUT_NOT_FINITE, &count, &first_t) == ROBOSMC_OK);
+  CHECK(count == 2);
+  CHECK(first_t == 0.001);
+  CHECK(robosmc_status_count(c, ROBOSMC_STATUS_SAMPLE_TIME_BACKWARDS, &count, &first_t) ==
+        ROBOSMC_OK);
+  CHECK(count == 0 && isnan(first_t));
+  CHECK(robosmc_status_count(c, ROBOSMC_STATUS_OK, NULL, NULL) == ROBOSMC_OK);
+  CHECK(robosmc_status_count(c, 14, &count, NULL) == ROBOSMC_ERROR_BAD_ARGUMENT);
+  CHECK(strcmp(robosmc_last_error(c), "robosmc_status_count: status = 14 must be in [0, 14)") == 0);
+  CHECK(robosmc_status_count(NULL, 0, &count, NULL) == ROBOSMC_ERROR_NULL_ARGUMENT);
+  CHECK(strcmp(robosmc_result_string(ROBOSMC_ERROR_BAD_ARGUMENT), "bad_argument") == 0);
+  /* not a switch */
+  CHECK(robosmc_request_switch(c) == ROBOSMC_ERROR_BAD_ARGUMENT);
+  CHECK(strstr(robosmc_last_error(c), "not a switch") != NULL);
+}
+
+/* a `type: switch` (PD, then computed torque) switched on request: at the next update */
+static void switch_on_request(void) {
+  static const char yaml[] =
+      "name: capi_switch\n"
+      "plant: {type: planar_arm, lengths: [1.0, 0.8], masses: [2.0, 1.5]}\n"
+      "trajectory: {type: constant, q: [0.0, 0.0]}\n"
+      "sample_time: 0.001\n"
+      "duration: 0.1\n"
+      "controllers:\n"
+      "  - {name: homing, type: switch, at: .inf, first: {type: pd}, then: {type: computed_torque}}\n";
+  double q[2] = {0.1, 0.2}, zero[2] = {0, 0}, tau[2], switched;
+  robosmc_controller* c = NULL;
+  int k;
+  CHECK(robosmc_create_from_yaml(yaml, NULL, &c) == ROBOSMC_OK);
+  if (!c) {
+    fprintf(stderr, "capi_test: %s\n", robosmc_last_error(NULL));
+    return;
+  }
+  CHECK(robosmc_signal_count(c) == 1);
+  CHECK(strcmp(robosmc_signal_name(c, 0), "switched") == 0);
+  for (k = 0; k < 10; ++k) {
+    if (k == 5) CHECK(robosmc_request_switch(c) == ROBOSMC_OK);
+    CHECK(robosmc_update(c, 0.001 * (double)k, q, zero, zero, zero, zero, zero, 2, tau) ==
+          ROBOSMC_OK);
+    CHECK(robosmc_signals(c, &switched, 1) == ROBOSMC_OK);  /* PD and CT have no signals */
+    CHECK(switched == (k >= 5 ? 1.0 : 0.0));
+  }
+  robosmc_destroy(c);
+}
+
 /* the bytes of the file at `path`, NUL-terminated, in a malloc'd buffer (NULL when unreadable) */
 static char* read_text(const char* path) {
   FILE* in = fopen(path, "rb");
@@ -182,6 +232,8 @@ int main(int argc, char** argv) {
   fclose(out);
 
   error_paths(first);
+  status_counts(first);
+  switch_on_request();
 
   robosmc_destroy(first);
   robosmc_destroy(pd);

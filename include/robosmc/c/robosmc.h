@@ -48,7 +48,8 @@ enum robosmc_result {
   ROBOSMC_ERROR_BAD_SCENARIO = 2,       /* the YAML or file does not load (message: key, line) */
   ROBOSMC_ERROR_UNKNOWN_CONTROLLER = 3, /* no controller of that name in the scenario */
   ROBOSMC_ERROR_SIZE_MISMATCH = 4,      /* an array length is not robosmc_dof() (or the count) */
-  ROBOSMC_ERROR_INTERNAL = 5            /* anything else (e.g. out of memory); see the message */
+  ROBOSMC_ERROR_INTERNAL = 5,           /* anything else (e.g. out of memory); see the message */
+  ROBOSMC_ERROR_BAD_ARGUMENT = 6        /* a value out of its range (the message names it) */
 };
 
 /* The controller's status after an update (robosmc::Status, core/status.hpp; same values). */
@@ -108,6 +109,19 @@ ROBOSMC_C_API int robosmc_status(const robosmc_controller* controller);
 ROBOSMC_C_API const char* robosmc_status_string(int status);
 /* A result's name ("ok", "null_argument", ...; "unknown" for another value). */
 ROBOSMC_C_API const char* robosmc_result_string(int result);
+
+/* How many updates since create or reset returned (or, for late_sample, also saw) `status`, and
+ * the sample time of the first (NaN when none): the guards' counts, e.g. how many samples came
+ * late or held the command on a corrupt reading. The scenario's `guards:` and sample time are
+ * the controller's from create on. `count` and `first_t` may be NULL; a status out of range is
+ * ROBOSMC_ERROR_BAD_ARGUMENT. Real-time safe. */
+ROBOSMC_C_API int robosmc_status_count(const robosmc_controller* controller, int status,
+                                       long* count, double* first_t);
+
+/* A `type: switch` controller: its second controller takes over at the next update (without a
+ * jump in torque). ROBOSMC_ERROR_BAD_ARGUMENT for a controller of another type. Any thread;
+ * real-time safe. */
+ROBOSMC_C_API int robosmc_request_switch(robosmc_controller* controller);
 
 /* The controller's internal signals (e.g. "s_1"): how many, the i-th name (NULL when i is out
  * of range), and their current values into `values` (n = robosmc_signal_count() entries).
