@@ -16,6 +16,15 @@ option(ROBOSMC_FUZZ "Build the libFuzzer targets (fuzz/; Clang; implies ROBOSMC_
 # build says so); OFF for quick rebuilds of one file.
 option(ROBOSMC_UNITY_BUILD "Compile the library and app files in batches (faster from scratch)" ON)
 
+# The controller layer's scalar (include/robosmc/core/scalar.hpp, docs/float.md): double, or
+# float for embedded targets. The public interface (states, references, torques, parameters)
+# stays double either way.
+set(ROBOSMC_SCALAR double CACHE STRING "Scalar of the controllers' arithmetic: double or float")
+set_property(CACHE ROBOSMC_SCALAR PROPERTY STRINGS double float)
+if(NOT ROBOSMC_SCALAR STREQUAL "double" AND NOT ROBOSMC_SCALAR STREQUAL "float")
+  message(FATAL_ERROR "ROBOSMC_SCALAR = '${ROBOSMC_SCALAR}' must be double or float")
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -46,10 +55,19 @@ endif()
 
 # warnings for project targets only (never for third-party headers). -Wno-restrict: GCC 12 reports
 # false positives inside std::string's operator+ at -O2 (GCC bug 105329).
+# In the float build the code around the library (app, tests, bindings) hands doubles to the
+# operators' Real arguments on purpose (a float target's readings are floats): there the
+# double->float narrowing is not reported; the library itself keeps -Wconversion.
+set(robosmc_boundary_warnings)
+if(ROBOSMC_SCALAR STREQUAL "float")
+  set(robosmc_boundary_warnings
+      $<$<NOT:$<STREQUAL:$<TARGET_PROPERTY:NAME>,robosmc_lib>>:-Wno-float-conversion>)
+endif()
 add_library(robosmc_warnings INTERFACE)
 target_compile_options(robosmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
-                       $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>)
+                       $<$<BOOL:${ROBOSMC_WARNINGS_AS_ERRORS}>:-Werror>
+                       ${robosmc_boundary_warnings})
 # Sanitizers: every report is an error that stops the test (-fno-sanitize-recover). GCC's
 # -Wmaybe-uninitialized is off there: the instrumentation makes it fire inside the standard
 # library (std::regex under -Werror), where the same code is clean in every other build.
@@ -95,6 +113,12 @@ target_include_directories(robosmc_lib PUBLIC
 target_link_libraries(robosmc_lib PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco
                       $<BUILD_INTERFACE:robosmc_warnings>)
 target_compile_features(robosmc_lib PUBLIC cxx_std_20)
+if(ROBOSMC_SCALAR STREQUAL "float")
+  # users see the same Real; inside the library a float silently promoted to double (x * 0.5)
+  # is an error like a double narrowed to float (-Wconversion)
+  target_compile_definitions(robosmc_lib PUBLIC ROBOSMC_SCALAR_FLOAT)
+  target_compile_options(robosmc_lib PRIVATE -Wdouble-promotion)
+endif()
 set_target_properties(robosmc_lib PROPERTIES UNITY_BUILD ${ROBOSMC_UNITY_BUILD})
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/robosmc/version.hpp @ONLY)
 foreach(layer core stats fractional model estimation control sim)

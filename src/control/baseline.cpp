@@ -27,16 +27,21 @@ MaybeError PdController::configure(const PdParams& params, std::unique_ptr<Robot
   params_ = params;
   model_ = std::move(model);
   g_ = Vector::Zero(params.kp.size());
+  kp_ = params.kp.cast<Real>();
+  kd_ = params.kd.cast<Real>();
+  tau_ = RealVector::Zero(params.kp.size());
+  in_.resize(params.kp.size());
   set_dof(params.kp.size());
   return std::nullopt;
 }
 
 Status PdController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
-  const auto& x = in.measured;
-  const auto& r = in.reference;
-  tau = params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
+  in_.assign(in);
+  const RealInput& x = in_;
+  tau_ = kp_.cwiseProduct(x.q_d - x.q) + kd_.cwiseProduct(x.qdot_d - x.qdot);
+  tau = tau_.cast<double>();
   if (params_.gravity_compensation) {
-    model_->gravity(x.q, g_);
+    model_->gravity(in.measured.q, g_);
     tau += g_;
   }
   return Status::ok;
@@ -54,16 +59,22 @@ MaybeError ComputedTorqueController::configure(const ComputedTorqueParams& param
   params_ = params;
   model_ = std::move(model);
   a_ = Vector::Zero(model_->dof());
+  kp_ = params.kp.cast<Real>();
+  kd_ = params.kd.cast<Real>();
+  a_real_ = RealVector::Zero(model_->dof());
+  in_.resize(model_->dof());
   set_dof(model_->dof());
   return std::nullopt;
 }
 
 Status ComputedTorqueController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
-  const auto& x = in.measured;
-  const auto& r = in.reference;
-  // commanded acceleration: feedforward plus PD on the error
-  a_ = r.qddot + params_.kp.cwiseProduct(r.q - x.q) + params_.kd.cwiseProduct(r.qdot - x.qdot);
-  model_->inverse_dynamics(x.q, x.qdot, a_, tau);
+  in_.assign(in);
+  const RealInput& x = in_;
+  // commanded acceleration: feedforward plus PD on the error; the model's inverse dynamics in
+  // double
+  a_real_ = x.qddot_d + kp_.cwiseProduct(x.q_d - x.q) + kd_.cwiseProduct(x.qdot_d - x.qdot);
+  a_ = a_real_.cast<double>();
+  model_->inverse_dynamics(in.measured.q, in.measured.qdot, a_, tau);
   return Status::ok;
 }
 

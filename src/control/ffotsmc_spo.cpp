@@ -14,8 +14,8 @@ namespace {
 using control_detail::sgn;
 
 // sig(x)^r = sign(x)|x|^r, real branch (Wang 2020, after eq. (18))
-inline double sig(double x, double r) noexcept {
-  if (x == 0.0) return 0.0;
+inline Real sig(Real x, Real r) noexcept {
+  if (x == 0) return 0;
   return std::copysign(std::pow(std::abs(x), r), x);
 }
 
@@ -145,6 +145,7 @@ MaybeError FfotsmcSpoController::Operators::configure(const std::vector<GlParams
           static_cast<std::size_t>(std::lround(p.memory.max_duration / p.sample_time)) + 1;
       channels[j].caputo = p.caputo;
     }
+    soe_in = soe_out = Vector::Zero(static_cast<Eigen::Index>(joints.size()));
     return soe.configure(channels, std::nullopt, "joint");
   }
   gl.assign(joints.size(), GrunwaldLetnikov{});
@@ -154,26 +155,30 @@ MaybeError FfotsmcSpoController::Operators::configure(const std::vector<GlParams
   return std::nullopt;
 }
 
-void FfotsmcSpoController::Operators::reset(const Vector& initial) noexcept {
+void FfotsmcSpoController::Operators::reset(const RealVector& initial) noexcept {
   if (fast) {
-    soe.reset(std::span<const double>(initial.data(), static_cast<std::size_t>(initial.size())));
+    soe_in = initial.cast<double>();
+    soe.reset(std::span<const double>(soe_in.data(), static_cast<std::size_t>(soe_in.size())));
     return;
   }
   for (std::size_t j = 0; j < gl.size(); ++j) gl[j].reset(initial[static_cast<Eigen::Index>(j)]);
 }
 
-void FfotsmcSpoController::Operators::reset(double initial) noexcept {
+void FfotsmcSpoController::Operators::reset(Real initial) noexcept {
   if (fast) {
-    soe.reset(initial);
+    soe.reset(static_cast<double>(initial));
     return;
   }
   for (auto& op : gl) op.reset(initial);
 }
 
-void FfotsmcSpoController::Operators::update(const Vector& samples, Vector& out) noexcept {
+void FfotsmcSpoController::Operators::update(const RealVector& samples,
+                                             RealVector& out) noexcept {
   if (fast) {
-    soe.update(std::span<const double>(samples.data(), static_cast<std::size_t>(samples.size())),
-               std::span<double>(out.data(), static_cast<std::size_t>(out.size())));
+    soe_in = samples.cast<double>();
+    soe.update(std::span<const double>(soe_in.data(), static_cast<std::size_t>(soe_in.size())),
+               std::span<double>(soe_out.data(), static_cast<std::size_t>(soe_out.size())));
+    out = soe_out.cast<Real>();
     return;
   }
   for (std::size_t j = 0; j < gl.size(); ++j) {
@@ -224,16 +229,27 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params,
   surface_ = std::move(surface);
   reaching_ = std::move(reaching);
   composite_ = std::move(composite);
-  s_ = Vector::Zero(n);
-  psi_hat_ = Vector::Zero(n);
-  ubar_ = Vector::Zero(n);
+  lambda1_ = params.lambda1.cast<Real>();
+  r1_ = params.r1.cast<Real>();
+  r2_ = params.r2.cast<Real>();
+  k1_ = params.k1.cast<Real>();
+  k2_ = params.k2.cast<Real>();
+  k3_ = params.k3.cast<Real>();
+  eta_ = params.eta.cast<Real>();
+  m_o_ = params.m_o.cast<Real>();
+  c_o_ = params.c_o.cast<Real>();
+  torque_limit_ = params.torque_limit.cast<Real>();
+  in_.resize(n);
+  s_ = RealVector::Zero(n);
+  psi_hat_ = RealVector::Zero(n);
+  ubar_ = RealVector::Zero(n);
   std::vector<std::string> names;
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("s_" + std::to_string(j));
   for (Eigen::Index j = 1; j <= n; ++j) names.push_back("psi_hat_" + std::to_string(j));
   set_dof(n, std::move(names));
-  for (Vector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_, &accel_, &tau_ff_, &reach_held_,
-                    &sat_dir_})
-    *v = Vector::Zero(n);
+  for (RealVector* v : {&e_, &f_, &reach_in_, &reach_, &composite_out_, &reach_held_, &sat_dir_})
+    *v = RealVector::Zero(n);
+  accel_ = tau_ff_ = Vector::Zero(n);
   model_ = params.model_feedforward ? std::move(model) : nullptr;
   std::vector<std::string> truth;
   for (Eigen::Index j = 1; j <= n; ++j) truth.push_back("psi_" + std::to_string(j));
@@ -243,7 +259,8 @@ MaybeError FfotsmcSpoController::configure(const FfotsmcSpoParams& params,
 }
 
 void FfotsmcSpoController::do_reset(const JointState& x0, double) noexcept {
-  for (Eigen::Index j = 0; j < dof(); ++j) spo_[static_cast<std::size_t>(j)].reset(x0.q[j], x0.qdot[j], 0.0);
+  for (Eigen::Index j = 0; j < dof(); ++j)
+    spo_[static_cast<std::size_t>(j)].reset(real(x0.q[j]), real(x0.qdot[j]), 0);
   s_.setZero();
   psi_hat_.setZero();
   ubar_.setZero();
@@ -254,33 +271,33 @@ void FfotsmcSpoController::do_reset(const JointState& x0, double) noexcept {
 
 void FfotsmcSpoController::signals(Eigen::Ref<Vector> out) const noexcept {
   const Eigen::Index n = dof();
-  out.head(n) = s_;
-  out.segment(n, n) = psi_hat_;
+  out.head(n) = s_.cast<double>();
+  out.segment(n, n) = psi_hat_.cast<double>();
 }
 
 void FfotsmcSpoController::truth_signals(const JointState& x, const Vector& qddot,
                                          const Vector& tau, Eigen::Ref<Vector> out) const noexcept {
   // Wang 2020, eq. (2)/(4): ẍ = M_o⁻¹(τ − C_o ẋ) + Ψ; with the feed-forward, ẍ = η ū + Ψ
   if (model_) {
-    out = qddot - params_.eta.cwiseProduct(ubar_);
+    out = qddot - params_.eta.cwiseProduct(ubar_.cast<double>());
     return;
   }
   out = qddot - (tau - params_.c_o.cwiseProduct(x.qdot)).cwiseQuotient(params_.m_o);
 }
 
 Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
-  const auto& x = in.measured;
-  const auto& r = in.reference;
+  in_.assign(in);
+  const RealInput& x = in_;
   const FfotsmcSpoParams& p = params_;
   const Eigen::Index n = dof();
   // the operators of all joints advance together (one SoeBank call each with fast memory)
   for (Eigen::Index j = 0; j < n; ++j) {
-    e_[j] = x.q[j] - r.q[j];  // eq. (5)
-    f_[j] = p.lambda1[j] * sig(e_[j], p.r1[j]);
+    e_[j] = x.q[j] - x.q_d[j];  // eq. (5)
+    f_[j] = lambda1_[j] * sig(e_[j], r1_[j]);
   }
   if (first_) {
     surface_.reset(e_);
-    reaching_.reset(0.0);
+    reaching_.reset(Real(0));
     composite_.reset(f_);
   } else {
     // the observer advances over the last sample with the ū it was given; its status is not
@@ -296,12 +313,12 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   s_ += f_;
   // eq. (27)
   for (Eigen::Index j = 0; j < n; ++j)
-    reach_in_[j] = -p.k1[j] * s_[j] - p.k2[j] * sig(s_[j], p.r2[j]);
+    reach_in_[j] = -k1_[j] * s_[j] - k2_[j] * sig(s_[j], r2_[j]);
   if (p.anti_windup == AntiWindup::clamp) {
     // the memory operator D^{2−β−α} of (27): while the last command was clipped, its input may
     // not move further towards the limit (ū, so τ, grows with it: M_o η > 0)
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (sat_dir_[j] != 0.0 && sat_dir_[j] * (reach_in_[j] - reach_held_[j]) > 0.0)
+      if (sat_dir_[j] != 0 && sat_dir_[j] * (reach_in_[j] - reach_held_[j]) > 0)
         reach_in_[j] = reach_held_[j];
       reach_held_[j] = reach_in_[j];
     }
@@ -312,20 +329,20 @@ Status FfotsmcSpoController::compute(const ControlInput& in, Eigen::Ref<Vector> 
   if (model_) return feedforward_torque(in, tau);
   Status status = Status::ok;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double s = s_[j];
-    double ubar = (reach_[j] - composite_out_[j] - psi_hat_[j] + r.qddot[j] - p.k3[j] * sgn(s)) /
-                  p.eta[j];
+    const Real s = s_[j];
+    Real ubar =
+        (reach_[j] - composite_out_[j] - psi_hat_[j] + x.qddot_d[j] - k3_[j] * sgn(s)) / eta_[j];
     // eq. (14): τ = M_o η ū + C_o ẋ
-    double t = p.m_o[j] * p.eta[j] * ubar + p.c_o[j] * x.qdot[j];
-    if (p.torque_limit.size()) sat_dir_[j] = 0.0;
-    if (p.torque_limit.size() && std::abs(t) > p.torque_limit[j]) {
-      sat_dir_[j] = t > 0.0 ? 1.0 : -1.0;
-      t = std::copysign(p.torque_limit[j], t);
-      ubar = (t - p.c_o[j] * x.qdot[j]) / (p.m_o[j] * p.eta[j]);  // what the SPO must be told
+    Real t = m_o_[j] * eta_[j] * ubar + c_o_[j] * x.qdot[j];
+    if (p.torque_limit.size()) sat_dir_[j] = 0;
+    if (p.torque_limit.size() && std::abs(t) > torque_limit_[j]) {
+      sat_dir_[j] = t > 0 ? Real(1) : Real(-1);
+      t = std::copysign(torque_limit_[j], t);
+      ubar = (t - c_o_[j] * x.qdot[j]) / (m_o_[j] * eta_[j]);  // what the SPO must be told
       status = Status::saturated;
     }
-    tau[j] = t;
-    ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
+    tau[j] = static_cast<double>(t);
+    ubar_[j] = std::isfinite(ubar) ? ubar : Real(0);
   }
   return status;
 }
@@ -335,21 +352,22 @@ Status FfotsmcSpoController::feedforward_torque(const ControlInput& in,
   const auto& x = in.measured;
   const FfotsmcSpoParams& p = params_;
   const Eigen::Index n = dof();
-  // ū of eq. (27) (the same as with (14)), then τ = M̂(q) η ū + ĥ(q, q̇) (NOT IN THE PAPER)
+  // ū of eq. (27) (the same as with (14)), then τ = M̂(q) η ū + ĥ(q, q̇) (NOT IN THE PAPER); the
+  // model computes in double
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double ubar = (reach_[j] - composite_out_[j] - psi_hat_[j] + in.reference.qddot[j] -
-                         p.k3[j] * sgn(s_[j])) /
-                        p.eta[j];
-    accel_[j] = p.eta[j] * ubar;
+    const Real ubar = (reach_[j] - composite_out_[j] - psi_hat_[j] + in_.qddot_d[j] -
+                       k3_[j] * sgn(s_[j])) /
+                      eta_[j];
+    accel_[j] = static_cast<double>(eta_[j] * ubar);
   }
   model_->inverse_dynamics(x.q, x.qdot, accel_, tau_ff_);
   Status status = Status::ok;
   if (p.torque_limit.size()) {
     bool clipped = false;
     for (Eigen::Index j = 0; j < n; ++j) {
-      sat_dir_[j] = 0.0;
+      sat_dir_[j] = 0;
       if (std::abs(tau_ff_[j]) > p.torque_limit[j]) {
-        sat_dir_[j] = tau_ff_[j] > 0.0 ? 1.0 : -1.0;
+        sat_dir_[j] = tau_ff_[j] > 0.0 ? Real(1) : Real(-1);
         tau_ff_[j] = std::copysign(p.torque_limit[j], tau_ff_[j]);
         clipped = true;
       }
@@ -361,8 +379,8 @@ Status FfotsmcSpoController::feedforward_torque(const ControlInput& in,
   }
   tau = tau_ff_;
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double ubar = accel_[j] / p.eta[j];
-    ubar_[j] = std::isfinite(ubar) ? ubar : 0.0;
+    const Real ubar = real(accel_[j]) / eta_[j];
+    ubar_[j] = std::isfinite(ubar) ? ubar : Real(0);
   }
   return status;
 }

@@ -14,7 +14,11 @@ MaybeError FirstOrderSmcController::configure(const FirstOrderSmcParams& params,
   const Eigen::Index n = model->dof();
   params_ = params;
   model_ = std::move(model);
-  s_ = a_ = h_ = Vector::Zero(n);
+  s_ = a_real_ = RealVector::Zero(n);
+  a_ = h_ = Vector::Zero(n);
+  lambda_ = real(params.Lambda);
+  k_ = real(params.K);
+  in_.resize(n);
   M_ = Matrix::Zero(n, n);
   std::vector<std::string> names;
   for (Eigen::Index i = 1; i <= n; ++i) names.push_back("s_" + std::to_string(i));
@@ -23,19 +27,20 @@ MaybeError FirstOrderSmcController::configure(const FirstOrderSmcParams& params,
 }
 
 Status FirstOrderSmcController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
-  const auto& x = in.measured;
-  const auto& r = in.reference;
-  const double lam = params_.Lambda;
+  in_.assign(in);
+  const RealInput& x = in_;
+  const Real lam = lambda_;
   // s = ė + Λ e
-  s_ = (x.qdot - r.qdot) + lam * (x.q - r.q);
-  // equivalent control M̂(q̈_d − Λ ė) + ĥ, then the switching term
-  a_ = r.qddot - lam * (x.qdot - r.qdot);
-  model_->mass_matrix(x.q, M_);
-  model_->bias(x.q, x.qdot, h_);
+  s_ = (x.qdot - x.qdot_d) + lam * (x.q - x.q_d);
+  // equivalent control M̂(q̈_d − Λ ė) + ĥ (the model in double), then the switching term
+  a_real_ = x.qddot_d - lam * (x.qdot - x.qdot_d);
+  a_ = a_real_.cast<double>();
+  model_->mass_matrix(in.measured.q, M_);
+  model_->bias(in.measured.q, in.measured.qdot, h_);
   tau.noalias() = M_ * a_;
   tau += h_;
   for (Eigen::Index i = 0; i < s_.size(); ++i)
-    tau[i] -= params_.K * (s_[i] > 0.0 ? 1.0 : (s_[i] < 0.0 ? -1.0 : 0.0));
+    tau[i] -= static_cast<double>(k_ * (s_[i] > 0 ? Real(1) : (s_[i] < 0 ? Real(-1) : Real(0))));
   return Status::ok;
 }
 

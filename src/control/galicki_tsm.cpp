@@ -11,7 +11,7 @@ namespace robosmc {
 namespace {
 
 // the real branch x^p = sign(x)|x|^p (Galicki 2015, Section 1)
-inline double rpow(double x, double p) noexcept { return std::copysign(std::pow(std::abs(x), p), x); }
+inline Real rpow(Real x, Real p) noexcept { return std::copysign(std::pow(std::abs(x), p), x); }
 
 MaybeError require_greater(std::string_view name, double v, double lo, std::string_view why) {
   if (std::isfinite(v) && v > lo) return std::nullopt;
@@ -107,13 +107,41 @@ MaybeError GalickiTsmController::configure(const GalickiTsmParams& params,
   }
 
   params_ = params;
+  g_.lambda2 = real(params.lambda2);
+  g_.Lambda = real(params.Lambda);
+  g_.beta = real(params.beta);
+  g_.kappa = real(params.kappa);
+  g_.c1 = real(params.c1);
+  g_.c2 = real(params.c2);
+  g_.c3 = real(params.c3);
+  g_.c4 = real(params.c4);
+  g_.c5 = real(params.c5);
+  g_.l1 = real(std::pow(params.lambda1, 0.6));  // λ1^{3/5} and λ0^{9/7} of (12)
+  g_.l0 = real(std::pow(params.lambda0, 9.0 / 7.0));
+  g_.alpha0_const = real(params.alpha0_const);
+  g_.alpha0_position = real(params.alpha0_position);
+  g_.alpha0_velocity = real(params.alpha0_velocity);
+  g_.alpha1_const = real(params.alpha1_const);
+  g_.alpha1_velocity = real(params.alpha1_velocity);
+  g_.alpha1_acceleration = real(params.alpha1_acceleration);
+  g_.h = real(params.sample_time);
+  g_.gamma = real(params.gamma);
+  g_.anti_windup_gain = real(params.anti_windup_gain);
+  g_.m_inv_min = real(m_inv_min_);
+  g_.m_inv_max = real(m_inv_max_);
+  g_.m_hat = real(m_hat_);
+  g_.rho = real(rho_);
+  torque_limit_ = params.torque_limit.cast<Real>();
   model_ = std::move(model);
   llt_ = Eigen::LLT<Matrix>(n);
-  for (Vector* x : {&v_, &integral_, &q0_, &q_prev_, &qdot_prev_, &qd_, &qdd_, &e_, &ed_, &edd_,
-                    &w_, &s_, &un_, &ur_, &vdot_, &F_, &a_now_, &a_prev_, &tmp_, &tmp2_, &qp_,
-                    &qm_, &vp_, &vm_, &hp_, &hm_, &applied_})
+  in_.resize(n);
+  for (RealVector* x : {&v_, &integral_, &q0_, &qd_, &qdd_, &e_, &ed_, &edd_, &w_, &s_, &un_, &ur_,
+                        &vdot_, &F_real_, &tu_, &dq_})
+    *x = RealVector::Zero(n);
+  for (Vector* x : {&q_prev_, &qdot_prev_, &qd_model_, &qdd_model_, &F_, &a_now_, &a_prev_, &tmp_,
+                    &qp_, &qm_, &vp_, &vm_, &hp_, &hm_, &applied_})
     *x = Vector::Zero(n);
-  diff_init_ = {Vector::Zero(n), Vector::Zero(n)};
+  diff_init_ = {RealVector::Zero(n), RealVector::Zero(n)};
   std::vector<std::string> names;
   for (Eigen::Index i = 1; i <= n; ++i) names.push_back("s_" + std::to_string(i));
   names.push_back("K");
@@ -160,99 +188,106 @@ void GalickiTsmController::model_rate(const Vector& q, const Vector& qdot,
 void GalickiTsmController::do_reset(const JointState& x0, double t0) noexcept {
   t0_ = t0;
   first_ = true;
-  q0_ = x0.q;
+  q0_ = x0.q.cast<Real>();
   q_prev_ = x0.q;
   qdot_prev_ = x0.qdot;
   integral_.setZero();
   if (params_.initial_torque.size())
-    v_ = params_.initial_torque;
+    v_ = params_.initial_torque.cast<Real>();
   else
     v_.setZero();
-  applied_ = v_;
-  (void)saturate(params_.torque_limit, applied_);
-  gain_ = ur_norm_ = 0.0;
+  applied_ = v_.cast<double>();
+  gain_ = ur_norm_ = 0;
   limited_ = false;
   s_.setZero();
-  qd_ = x0.qdot;
+  qd_ = x0.qdot.cast<Real>();
   // the "good initial guess" of the paper: the nominal q̈ at the initial state and torque
   if (params_.initial_acceleration.size())
-    qdd_ = params_.initial_acceleration;
+    qdd_model_ = params_.initial_acceleration;
   else
-    model_acceleration(x0.q, x0.qdot, v_, qdd_);
-  L_ = std::isnan(params_.lipschitz) ? 1.0 : params_.lipschitz;
+    model_acceleration(x0.q, x0.qdot, applied_, qdd_model_);
+  qdd_ = qdd_model_.cast<Real>();
+  (void)saturate(params_.torque_limit, applied_);
+  L_ = std::isnan(params_.lipschitz) ? Real(1) : real(params_.lipschitz);
   if (params_.source == DerivativeSource::differentiator) {
-    diff_init_[0] = x0.qdot;
+    diff_init_[0] = qd_;
     diff_init_[1] = qdd_;
-    diff_.reset(x0.q, std::span<const Vector>(diff_init_.data(), 2));
+    diff_.reset(q0_, std::span<const RealVector>(diff_init_.data(), 2));
   }
 }
 
 Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> tau) noexcept {
   const auto& x = in.measured;
-  const auto& r = in.reference;
+  in_.assign(in);
+  const RealInput& xr = in_;
   const GalickiTsmParams& p = params_;
-  const double h = p.sample_time;
+  const Gains& g = g_;
+  const Real h = g.h;
 
-  // ---- q̇, q̈: exact (Theorem 1) or the differentiator (Theorem 2, eq. (25))
+  // ---- q̇, q̈: exact (Theorem 1) or the differentiator (Theorem 2, eq. (25)); the nominal
+  // model (F̂, q̈) computes in double
   if (p.source == DerivativeSource::differentiator) {
     // the differentiator's status is not the command's: q is finite and of size dof() here,
     // and it holds a finite state whatever happens
-    if (!first_) (void)diff_.update(x.q, L_);
+    if (!first_) (void)diff_.update(xr.q, L_);
     qd_ = diff_.z(1);
     qdd_ = diff_.z(2);
+    qd_model_ = qd_.cast<double>();
+    qdd_model_ = qdd_.cast<double>();
   } else {
-    qd_ = x.qdot;
+    qd_model_ = x.qdot;
     if (!first_) {
       // model q̈ with the held command, plus the unknown part's mean over the last sample
       // the command the plant got: v, or sat(v) with torque limits
-      const Vector& held = params_.torque_limit.size() ? applied_ : v_;
-      model_acceleration(x.q, x.qdot, held, a_now_);
-      model_acceleration(q_prev_, qdot_prev_, held, a_prev_);
-      qdd_ = (x.qdot - qdot_prev_) / h + 0.5 * (a_now_ - a_prev_);
+      model_acceleration(x.q, x.qdot, applied_, a_now_);
+      model_acceleration(q_prev_, qdot_prev_, applied_, a_prev_);
+      qdd_model_ = (x.qdot - qdot_prev_) / p.sample_time + 0.5 * (a_now_ - a_prev_);
     }
     q_prev_ = x.q;
     qdot_prev_ = x.qdot;
+    qd_ = qd_model_.cast<Real>();
+    qdd_ = qdd_model_.cast<Real>();
   }
   first_ = false;
 
   // ---- manifold (12) and nominal law (15)
-  e_ = x.q - r.q;
-  ed_ = qd_ - r.qdot;
-  edd_ = qdd_ - r.qddot;
-  const double l1 = std::pow(p.lambda1, 0.6), l0 = std::pow(p.lambda0, 9.0 / 7.0);
+  e_ = xr.q - xr.q_d;
+  ed_ = qd_ - xr.qdot_d;
+  edd_ = qdd_ - xr.qddot_d;
   for (Eigen::Index i = 0; i < e_.size(); ++i)
-    w_[i] = p.lambda2 * rpow(edd_[i], 0.6) +
-            p.lambda2 * l1 * rpow(rpow(ed_[i], 9.0 / 7.0) + l0 * e_[i], 1.0 / 3.0);
+    w_[i] = g.lambda2 * rpow(edd_[i], Real(0.6)) +
+            g.lambda2 * g.l1 *
+                rpow(rpow(ed_[i], Real(9.0 / 7.0)) + g.l0 * e_[i], Real(1.0 / 3.0));
   s_ = edd_ + integral_;
   for (Eigen::Index i = 0; i < e_.size(); ++i)
-    un_[i] = r.qdddot[i] - w_[i] - p.Lambda * rpow(s_[i], p.beta);  // eq. (15)
+    un_[i] = xr.qdddot_d[i] - w_[i] - g.Lambda * rpow(s_[i], g.beta);  // eq. (15)
 
   // ---- bounds: F̂, E (5), W (10), α0, α1 (Section 4)
-  model_rate(x.q, qd_, qdd_);
-  const double nqd = qd_.norm(), nqdd = qdd_.norm();
-  tmp2_ = x.q - q0_;
-  const double alpha0 = p.alpha0_const + p.alpha0_position * tmp2_.norm() + p.alpha0_velocity * nqd;
-  const double alpha1 =
-      p.alpha1_const + p.alpha1_velocity * nqd + p.alpha1_acceleration * nqdd;
-  const double E = p.c3 * nqd * nqdd + p.c4 * nqd * nqd * nqd + p.c5 * nqd + alpha1;
-  const double nF = F_.norm();
-  const double W = m_inv_max_ * (nF + E);
-  const double nun = un_.norm();
+  model_rate(x.q, qd_model_, qdd_model_);
+  F_real_ = F_.cast<Real>();
+  const Real nqd = qd_.norm(), nqdd = qdd_.norm();
+  dq_ = xr.q - q0_;
+  const Real alpha0 = g.alpha0_const + g.alpha0_position * dq_.norm() + g.alpha0_velocity * nqd;
+  const Real alpha1 = g.alpha1_const + g.alpha1_velocity * nqd + g.alpha1_acceleration * nqdd;
+  const Real E = g.c3 * nqd * nqdd + g.c4 * nqd * nqd * nqd + g.c5 * nqd + alpha1;
+  const Real nF = F_real_.norm();
+  const Real W = g.m_inv_max * (nF + E);
+  const Real nun = un_.norm();
 
   // ---- robust term (16): literal unit vector or its implicit discretization
-  const double amp = p.kappa / (1.0 - rho_);
-  gain_ = amp * (rho_ * nun + W);
-  const double ns = s_.norm();
-  const double denom =
-      p.robust_term == RobustTermDiscretization::literal ? ns : std::max(ns, p.gamma * h * gain_);
-  if (denom > 0.0)
+  const Real amp = g.kappa / (1 - g.rho);
+  gain_ = amp * (g.rho * nun + W);
+  const Real ns = s_.norm();
+  const Real denom =
+      p.robust_term == RobustTermDiscretization::literal ? ns : std::max(ns, g.gamma * h * gain_);
+  if (denom > 0)
     ur_ = (-gain_ / denom) * s_;
   else
     ur_.setZero();
   ur_norm_ = ur_.norm();
 
   // ---- dynamic computed torque (17), concatenated with v′ for t − t0 < T′ (26)
-  vdot_ = m_hat_ * (un_ + ur_) + F_;
+  vdot_ = g.m_hat * (un_ + ur_) + F_real_;
   if (in.t - t0_ >= p.switch_time) {
     if (p.torque_limit.size()) {
       protected_step(h);
@@ -264,29 +299,29 @@ Status GalickiTsmController::compute(const ControlInput& in, Eigen::Ref<Vector> 
 
   // ---- the differentiator's gain for the next step: L = L′ + L″ (Section 3)
   if (std::isnan(p.lipschitz)) {
-    const double Lp = m_inv_max_ * ((nun * (1.0 + amp) + W) / m_inv_min_ + nF);
-    const double Lpp =
-        m_inv_max_ * (p.c3 * nqd * m_inv_max_ * (v_.norm() + p.c1 * nqd * nqd + p.c2 + alpha0) +
-                      p.c4 * nqd * nqd * nqd + p.c5 * nqd + alpha1);
+    const Real Lp = g.m_inv_max * ((nun * (1 + amp) + W) / g.m_inv_min + nF);
+    const Real Lpp =
+        g.m_inv_max * (g.c3 * nqd * g.m_inv_max * (v_.norm() + g.c1 * nqd * nqd + g.c2 + alpha0) +
+                       g.c4 * nqd * nqd * nqd + g.c5 * nqd + alpha1);
     L_ = Lp + Lpp;
   }
+  applied_ = v_.cast<double>();
   if (!p.torque_limit.size()) {
-    tau = v_;
+    tau = applied_;
     return Status::ok;
   }
   // saturated: the command was clipped, or the law's own τ_u was beyond a limit
-  applied_ = v_;
   const bool clipped = saturate(p.torque_limit, applied_);
   tau = applied_;
   return clipped || limited_ ? Status::saturated : Status::ok;
 }
 
-void GalickiTsmController::protected_step(double h) noexcept {
+void GalickiTsmController::protected_step(Real h) noexcept {
   const GalickiTsmParams& p = params_;
-  tmp_ = v_ + h * vdot_;  // the unsaturated command τ_u of eq. (17)
+  tu_ = v_ + h * vdot_;  // the unsaturated command τ_u of eq. (17)
   limited_ = false;
   for (Eigen::Index i = 0; i < v_.size(); ++i) {
-    const double lim = p.torque_limit[i], tu = tmp_[i];
+    const Real lim = torque_limit_[i], tu = tu_[i];
     limited_ = limited_ || std::abs(tu) > lim;
     switch (p.anti_windup) {
       case AntiWindup::none:
@@ -300,9 +335,10 @@ void GalickiTsmController::protected_step(double h) noexcept {
         if (!clamp_holds(tu, lim, -w_[i])) integral_[i] += h * w_[i];
         break;
       case AntiWindup::back_calculation: {
-        const double excess = std::clamp(tu, -lim, lim) - tu;  // τ − τ_u
-        v_[i] = tu + h * p.anti_windup_gain * excess;                          // eq. (17)
-        integral_[i] += h * (w_[i] - p.anti_windup_gain * excess / m_hat_);  // eq. (12)
+        const Real k_aw = g_.anti_windup_gain;
+        const Real excess = std::clamp(tu, -lim, lim) - tu;  // τ − τ_u
+        v_[i] = tu + h * k_aw * excess;                              // eq. (17)
+        integral_[i] += h * (w_[i] - k_aw * excess / g_.m_hat);      // eq. (12)
         break;
       }
     }
@@ -318,12 +354,12 @@ void GalickiTsmController::truth_signals(const JointState& x, const Vector& qddo
 
 void GalickiTsmController::signals(Eigen::Ref<Vector> out) const noexcept {
   const Eigen::Index n = dof();
-  out.head(n) = s_;
-  out[n] = gain_;
-  out[n + 1] = ur_norm_;
-  out.segment(n + 2, n) = qd_;
-  out.segment(2 * n + 2, n) = qdd_;
-  out[3 * n + 2] = L_;
+  out.head(n) = s_.cast<double>();
+  out[n] = static_cast<double>(gain_);
+  out[n + 1] = static_cast<double>(ur_norm_);
+  out.segment(n + 2, n) = qd_.cast<double>();
+  out.segment(2 * n + 2, n) = qdd_.cast<double>();
+  out[3 * n + 2] = static_cast<double>(L_);
 }
 
 }  // namespace robosmc

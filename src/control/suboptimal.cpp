@@ -62,21 +62,24 @@ MaybeError SuboptimalAlgorithmParams::validate() const {
 MaybeError SuboptimalAlgorithm::configure(const SuboptimalAlgorithmParams& params) {
   if (auto err = params.validate()) return err;
   p_ = params;
-  reset(0.0);
+  alpha_star_ = real(params.alpha_star);
+  u_max_ = real(params.u_max);
+  dead_band_ = real(params.dead_band);
+  reset(0);
   return std::nullopt;
 }
 
-void SuboptimalAlgorithm::reset(double xi1_t0) noexcept {
+void SuboptimalAlgorithm::reset(Real xi1_t0) noexcept {
   xi_max_ = xi1_t0;  // step 3
   extremum_ = xi1_t0;
   direction_ = 0;
-  alpha_ = 1.0;
+  alpha_ = 1;
   latched_ = false;
 }
 
-double SuboptimalAlgorithm::update(double xi1, double xi2_estimate) noexcept {
+Real SuboptimalAlgorithm::update(Real xi1, Real xi2_estimate) noexcept {
   // step 4: α* between ½ξ_max and ξ_max, else 1
-  alpha_ = (xi1 - 0.5 * xi_max_) * (xi_max_ - xi1) > 0.0 ? p_.alpha_star : 1.0;
+  alpha_ = (xi1 - Real(0.5) * xi_max_) * (xi_max_ - xi1) > 0 ? alpha_star_ : Real(1);
   // step 5: latch ξ_max at an extremum of ξ1
   latched_ = false;
   if (p_.peak_detection == PeakDetection::derivative_sign) {
@@ -93,8 +96,8 @@ double SuboptimalAlgorithm::update(double xi1, double xi2_estimate) noexcept {
     if (direction_ >= 0 && xi1 > extremum_) extremum_ = xi1;
     if (direction_ <= 0 && xi1 < extremum_) extremum_ = xi1;
     if (direction_ == 0) {
-      if (std::abs(xi1 - xi_max_) > p_.dead_band) direction_ = xi1 > xi_max_ ? 1 : -1;
-    } else if (direction_ * (extremum_ - xi1) > p_.dead_band) {
+      if (std::abs(xi1 - xi_max_) > dead_band_) direction_ = xi1 > xi_max_ ? 1 : -1;
+    } else if (static_cast<Real>(direction_) * (extremum_ - xi1) > dead_band_) {
       xi_max_ = extremum_;
       latched_ = true;
       direction_ = -direction_;
@@ -102,7 +105,7 @@ double SuboptimalAlgorithm::update(double xi1, double xi2_estimate) noexcept {
     }
   }
   // step 6: eq. (12)
-  return -alpha_ * p_.u_max * sgn(xi1 - 0.5 * xi_max_);
+  return -alpha_ * u_max_ * sgn(xi1 - Real(0.5) * xi_max_);
 }
 
 // ---- the transient function --------------------------------------------------------------------
@@ -224,7 +227,11 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
     if (auto err = differentiator_[size_t(i)].configure(d))
       return with_context(err, "differentiator " + std::to_string(i));
   }
-  s_ = s_prev_ = xi1_ = sdot_hat_ = u_ = s_t0_ = sdot_t0_ = ref_qdot_ = ref_qddot_ = Vector::Zero(n);
+  s_t0_ = sdot_t0_ = ref_qdot_ = ref_qddot_ = Vector::Zero(n);
+  s_ = s_prev_ = xi1_ = sdot_hat_ = u_ = RealVector::Zero(n);
+  m_real_ = params.m.cast<Real>();
+  h_real_ = real(sample_time);
+  in_.resize(n);
   margin_ = Vector::Constant(n, kNaN);
   std::vector<std::string> names;
   for (const char* base : {"s_", "xi1_", "xi_max_", "sdot_hat_", "u_"})
@@ -232,7 +239,8 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
   std::vector<std::string> truth;
   for (Eigen::Index i = 0; i < n; ++i) truth.push_back("sdot_" + std::to_string(i + 1));
   set_truth_signal_names(std::move(truth));
-  du_ = u_prev_ = push_ = excess_ = Vector::Zero(n);
+  du_ = u_prev_ = RealVector::Zero(n);
+  push_ = excess_ = Vector::Zero(n);
   llt_ = Eigen::LLT<Matrix>(n);
   if (auto err = configure_inner_loop(params.inner_loop, std::move(model), std::move(names)))
     return err;
@@ -253,26 +261,28 @@ void SuboptimalController::do_reset(const JointState&, double) noexcept {
   s_t0_.setZero();
   sdot_t0_.setZero();
   margin_.setConstant(kNaN);
-  for (auto& a : algorithm_) a.reset(0.0);
+  for (auto& a : algorithm_) a.reset(0);
 }
 
 void SuboptimalController::start(double t) noexcept {
   const bool integral = variant_ == SuboptimalVariant::integral;
   for (size_t i = 0; i < algorithm_.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    double sdot0 = sdot_hat_[k];
+    Real sdot0 = sdot_hat_[k];
     if (params_.sdot_start != SlidingRateAtStart::differentiator) {
       // Remark 2: restart the differentiator at t0 from s(t0) and the chosen ṡ(t0)
-      sdot0 = params_.sdot_start == SlidingRateAtStart::zero ? 0.0 : (s_[k] - s_prev_[k]) / h_;
-      const std::array<double, 1> z1{sdot0};
+      sdot0 = params_.sdot_start == SlidingRateAtStart::zero ? Real(0)
+                                                             : (s_[k] - s_prev_[k]) / h_real_;
+      const std::array<Real, 1> z1{sdot0};
       differentiator_[i].reset(s_[k], z1);
       sdot_hat_[k] = sdot0;
     }
-    s_t0_[k] = s_[k];
-    sdot_t0_[k] = sdot0;
-    // φ(t0) = s(t0), φ̇(t0) = ṡ(t0): Σ(t0) = 0 (ISSOSM); SSOSM has φ ≡ 0
-    phi_[i].design(integral ? s_[k] : 0.0, integral ? sdot0 : 0.0, t, params_.tf);
-    algorithm_[i].reset(s_[k] - phi_[i].value(t));
+    s_t0_[k] = static_cast<double>(s_[k]);
+    sdot_t0_[k] = static_cast<double>(sdot0);
+    // φ(t0) = s(t0), φ̇(t0) = ṡ(t0): Σ(t0) = 0 (ISSOSM); SSOSM has φ ≡ 0. φ is a function of
+    // the time t, designed and evaluated in double
+    phi_[i].design(integral ? s_t0_[k] : 0.0, integral ? sdot_t0_[k] : 0.0, t, params_.tf);
+    algorithm_[i].reset(s_[k] - real(phi_[i].value(t)));
     const double f0 = params_.perturbation_bound.size() ? params_.perturbation_bound[k] : 0.0;
     const double bound = f0 + (integral ? phi_[i].max_abs_second_derivative() : 0.0);
     margin_[k] = params_.u_max[k] -
@@ -282,12 +292,12 @@ void SuboptimalController::start(double t) noexcept {
 }
 
 Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vector> u) noexcept {
-  const auto& x = in.measured;
-  const auto& r = in.reference;
+  in_.assign(in);
+  const RealInput& x = in_;
   // s = m e + ė, e = q_d − q (36)
-  s_ = params_.m.cwiseProduct(r.q - x.q) + (r.qdot - x.qdot);
-  ref_qdot_ = r.qdot;
-  ref_qddot_ = r.qddot;
+  s_ = m_real_.cwiseProduct(x.q_d - x.q) + (x.qdot_d - x.qdot);
+  ref_qdot_ = in.reference.qdot;
+  ref_qddot_ = in.reference.qddot;
   for (size_t i = 0; i < differentiator_.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     // the differentiator's status is not the command's: s is finite here, and it holds a
@@ -306,17 +316,17 @@ Status SuboptimalController::acceleration(const ControlInput& in, Eigen::Ref<Vec
     for (size_t i = 0; i < algorithm_.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
       // ξ1 = Σ = s − φ, its rate from the estimate of ṡ (Remark 1)
-      xi1_[k] = s_[k] - phi_[i].value(in.t);
-      const double xi2 = sdot_hat_[k] - phi_[i].derivative(in.t);
+      xi1_[k] = s_[k] - real(phi_[i].value(in.t));
+      const Real xi2 = sdot_hat_[k] - real(phi_[i].derivative(in.t));
       // s̈ = … − w (38): the plant's g is −1, so u̇ is the algorithm's w with the sign flipped
-      du_[k] = -h_ * algorithm_[i].update(xi1_[k], xi2);
+      du_[k] = -h_real_ * algorithm_[i].update(xi1_[k], xi2);
       u_[k] += du_[k];  // u = ∫ w dt (39)
     }
   } else {
     xi1_ = s_;
   }
   s_prev_ = s_;
-  u = u_;
+  u = u_.cast<double>();
   return Status::ok;
 }
 
@@ -328,7 +338,7 @@ void SuboptimalController::on_saturation(const Matrix& B, const Vector& tau_u,
     case AntiWindup::clamp:
       // eq. (39): u_i holds while this sample's increment pushes τ_i further past its limit;
       // its effect on the torque through (33) is (B Δu)_i
-      push_.noalias() = B * du_;
+      push_.noalias() = B * du_.cast<double>();
       for (Eigen::Index i = 0; i < u_.size(); ++i)
         if (clamp_holds(tau_u[i], params_.torque_limit[i], push_[i])) u_[i] = u_prev_[i];
       return;
@@ -337,7 +347,7 @@ void SuboptimalController::on_saturation(const Matrix& B, const Vector& tau_u,
       push_ = tau - tau_u;
       llt_.compute(B);
       excess_ = llt_.solve(push_);
-      u_ += (h_ * params_.anti_windup_gain) * excess_;
+      u_ += real(h_ * params_.anti_windup_gain) * excess_.cast<Real>();
       return;
   }
 }
@@ -349,11 +359,11 @@ void SuboptimalController::truth_signals(const JointState& x, const Vector& qddo
 
 void SuboptimalController::signals(Eigen::Ref<Vector> out) const noexcept {
   const Eigen::Index n = dof();
-  out.segment(0, n) = s_;
-  out.segment(n, n) = xi1_;
-  for (Eigen::Index i = 0; i < n; ++i) out[2 * n + i] = algorithm_[size_t(i)].xi_max();
-  out.segment(3 * n, n) = sdot_hat_;
-  out.segment(4 * n, n) = u_;
+  out.segment(0, n) = s_.cast<double>();
+  out.segment(n, n) = xi1_.cast<double>();
+  for (Eigen::Index i = 0; i < n; ++i) out[2 * n + i] = static_cast<double>(algorithm_[size_t(i)].xi_max());
+  out.segment(3 * n, n) = sdot_hat_.cast<double>();
+  out.segment(4 * n, n) = u_.cast<double>();
 }
 
 }  // namespace robosmc

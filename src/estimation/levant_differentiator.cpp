@@ -85,119 +85,128 @@ MaybeError LevantDifferentiator::configure(const LevantParams& params) {
   if (auto e = params.validate()) return e;
   params_ = params;
   const auto n = std::size_t(params.order);
-  lambda_ = params.lambda.empty() ? levant_nonrecursive_coefficients(params.order) : params.lambda;
-  params_.lambda = lambda_;
+  params_.lambda =
+      params.lambda.empty() ? levant_nonrecursive_coefficients(params.order) : params.lambda;
   const double tau = params.sample_time;
-  tau_pow_.assign(n + 2, 1.0);
-  for (std::size_t m = 1; m < tau_pow_.size(); ++m) tau_pow_[m] = tau_pow_[m - 1] * tau;
+  // the coefficients in double, rounded to Real once
+  std::vector<double> tau_pow(n + 2, 1.0), predict(n + 1, 0.0), bdf((n + 1) * (n + 1), 0.0);
+  for (std::size_t m = 1; m < tau_pow.size(); ++m) tau_pow[m] = tau_pow[m - 1] * tau;
   const bool implicit = params.discretization == DifferentiatorDiscretization::implicit_euler;
   const bool proper = params.proper_discretization;
   // the prediction (Φx)_i = Σ_m predict_[m] x_{i+m}: implicit (I − τA)^{-1}; explicit the Taylor
   // map (proper) or I + τA (literal)
-  predict_.assign(n + 1, 0.0);
-  predict_[0] = 1.0;
+  predict[0] = 1.0;
   for (std::size_t m = 1; m <= n; ++m)
-    predict_[m] = implicit ? tau_pow_[m]
-                  : proper ? predict_[m - 1] * tau / double(m)
-                           : (m == 1 ? tau : 0.0);
+    predict[m] = implicit ? tau_pow[m]
+                 : proper ? predict[m - 1] * tau / double(m)
+                          : (m == 1 ? tau : 0.0);
   // outputs: t_{ij} = coefficient of ∇^j in (−ln(1 − ∇))^i, truncated at ∇^n (identity if the
   // outputs are the state)
-  bdf_.assign((n + 1) * (n + 1), 0.0);
-  bdf_[0] = 1.0;
+  bdf[0] = 1.0;
   for (std::size_t i = 1; i <= n; ++i) {
     if (!(implicit && proper)) {
-      bdf_[i * (n + 1) + i] = 1.0;
+      bdf[i * (n + 1) + i] = 1.0;
       continue;
     }
     for (std::size_t j = 0; j < n; ++j)  // row i = row i−1 times Σ_m ∇^m / m
       for (std::size_t m = 1; j + m <= n; ++m)
-        bdf_[i * (n + 1) + j + m] += bdf_[(i - 1) * (n + 1) + j] / double(m);
+        bdf[i * (n + 1) + j + m] += bdf[(i - 1) * (n + 1) + j] / double(m);
   }
-  x_.assign(n + 1, 0.0);
-  z_.assign(n + 1, 0.0);
-  work_.assign(n + 1, 0.0);
-  out_.assign(n + 1, 0.0);
+  const auto to_real = [](const std::vector<double>& v, std::vector<Real>& out) {
+    out.resize(v.size());
+    std::transform(v.begin(), v.end(), out.begin(), real);
+  };
+  to_real(params_.lambda, lambda_);
+  to_real(tau_pow, tau_pow_);
+  to_real(predict, predict_);
+  to_real(bdf, bdf_);
+  lipschitz_ = real(params.lipschitz);
+  tau_ = real(tau);
+  x_.assign(n + 1, Real(0));
+  z_.assign(n + 1, Real(0));
+  work_.assign(n + 1, Real(0));
+  out_.assign(n + 1, Real(0));
   configured_ = true;
-  reset(0.0);
+  reset(0);
   return std::nullopt;
 }
 
-void LevantDifferentiator::output(std::span<const double> x, std::span<double> z) const noexcept {
+void LevantDifferentiator::output(std::span<const Real> x, std::span<Real> z) const noexcept {
   // z_i = Σ_{j>=i} t_{ij} τ^{j−i} x_j
   const std::size_t n = x.size() - 1;
   for (std::size_t i = 0; i <= n; ++i) {
-    double s = 0.0;
+    Real s = 0;
     for (std::size_t j = i; j <= n; ++j) s += bdf_[i * (n + 1) + j] * tau_pow_[j - i] * x[j];
     z[i] = s;
   }
 }
 
-void LevantDifferentiator::reset(double f0, std::span<const double> z_initial) noexcept {
+void LevantDifferentiator::reset(Real f0, std::span<const Real> z_initial) noexcept {
   if (!configured_) return;
-  if (!std::isfinite(f0)) f0 = 0.0;
-  std::fill(z_.begin(), z_.end(), 0.0);
+  if (!std::isfinite(f0)) f0 = 0;
+  std::fill(z_.begin(), z_.end(), Real(0));
   z_[0] = f0;
   for (std::size_t i = 1; i < z_.size() && i <= z_initial.size(); ++i)
-    z_[i] = std::isfinite(z_initial[i - 1]) ? z_initial[i - 1] : 0.0;
+    z_[i] = std::isfinite(z_initial[i - 1]) ? z_initial[i - 1] : Real(0);
   // the state whose outputs are z: x_i = z_i − Σ_{j>i} t_{ij} τ^{j−i} x_j, from the top down
   const std::size_t n = z_.size() - 1;
   for (std::size_t i = n + 1; i-- > 0;) {
-    double s = z_[i];
+    Real s = z_[i];
     for (std::size_t j = i + 1; j <= n; ++j) s -= bdf_[i * (n + 1) + j] * tau_pow_[j - i] * x_[j];
     x_[i] = s;
   }
   last_f_ = f0;
-  sigma_ = 0.0;
+  sigma_ = 0;
   sliding_ = false;
   status_ = Status::ok;
   steps_ = non_finite_inputs_ = non_finite_outputs_ = invalid_lipschitz_ = 0;
   max_iterations_ = 0;
 }
 
-double LevantDifferentiator::z(int i) const noexcept {
-  if (!configured_ || i < 0 || i > params_.order) return 0.0;
+Real LevantDifferentiator::z(int i) const noexcept {
+  if (!configured_ || i < 0 || i > params_.order) return 0;
   return z_[std::size_t(i)];
 }
 
-double LevantDifferentiator::solve(double big_p) noexcept {
+Real LevantDifferentiator::solve(Real big_p) noexcept {
   const auto n = std::size_t(params_.order);
-  const double excess = big_p - lambda_[0];  // > 0
+  const Real excess = big_p - lambda_[0];  // > 0
   if (n == 1) {
     // v² + λ_1 v + λ_0 = P, the root without cancellation
-    return 2.0 * excess / (lambda_[1] + std::sqrt(lambda_[1] * lambda_[1] + 4.0 * excess));
+    return 2 * excess / (lambda_[1] + std::sqrt(lambda_[1] * lambda_[1] + 4 * excess));
   }
   // g(v) = v^{n+1} + Σ_{m>=1} λ_m v^m − (P − λ_0) is increasing and convex on v >= 0, so Newton
   // from an upper bound decreases monotonically to the root; both starts bound it from above
-  double v = std::min(excess / lambda_[1], std::pow(excess, 1.0 / double(n + 1)));
+  Real v = std::min(excess / lambda_[1], std::pow(excess, 1 / Real(n + 1)));
   int it = 0;
   for (; it < 64; ++it) {
-    double g = 1.0, dg = double(n + 1);
+    Real g = 1, dg = Real(n + 1);
     for (std::size_t m = n; m >= 1; --m) {
       g = g * v + lambda_[m];
-      dg = dg * v + double(m) * lambda_[m];
+      dg = dg * v + Real(m) * lambda_[m];
     }
     g = g * v - excess;  // Horner: ((v + λ_n) v + …) v − excess
-    if (!(g > 0.0) || !(dg > 0.0)) break;
-    const double next = v - g / dg;
+    if (!(g > 0) || !(dg > 0)) break;
+    const Real next = v - g / dg;
     if (!(next < v)) break;  // round-off floor reached
-    const bool done = v - next <= 4.0 * std::numeric_limits<double>::epsilon() * v;
-    v = std::max(next, 0.0);
+    const bool done = v - next <= 4 * std::numeric_limits<Real>::epsilon() * v;
+    v = std::max(next, Real(0));
     if (done) break;
   }
   max_iterations_ = std::max(max_iterations_, it + 1);
   return v;
 }
 
-Status LevantDifferentiator::update(double f, double lipschitz) noexcept {
+Status LevantDifferentiator::update(Real f, Real lipschitz) noexcept {
   if (!configured_) return status_ = Status::not_configured;
   if (!std::isfinite(f)) {
     ++non_finite_inputs_;
     return status_ = Status::input_not_finite;
   }
   Status status = Status::ok;
-  double L = params_.lipschitz;
+  Real L = lipschitz_;
   if (!std::isnan(lipschitz)) {
-    if (lipschitz > 0.0 && std::isfinite(lipschitz)) {
+    if (lipschitz > 0 && std::isfinite(lipschitz)) {
       L = lipschitz;
     } else {
       ++invalid_lipschitz_;
@@ -205,23 +214,23 @@ Status LevantDifferentiator::update(double f, double lipschitz) noexcept {
     }
   }
   const auto n = std::size_t(params_.order);
-  const double tau = params_.sample_time;
+  const Real tau = tau_;
 
   // prediction Φ x_k
   for (std::size_t i = 0; i <= n; ++i) {
-    double s = 0.0;
+    Real s = 0;
     for (std::size_t m = 0; i + m <= n; ++m) s += predict_[m] * x_[i + m];
     work_[i] = s;
   }
 
   bool sliding = false;
-  double sigma = 0.0;
+  Real sigma = 0;
   if (params_.discretization == DifferentiatorDiscretization::explicit_euler) {
     // x_{k+1} = Φ x_k + τ c(σ_k): τ c_i = −sign σ λ_{n−i} τ L r^{n−i}, r = (|σ|/L)^{1/(n+1)}
-    const double s = x_[0] - last_f_;
-    const double sign = s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0);
-    const double r = std::pow(std::abs(s) / L, 1.0 / double(n + 1));
-    double rp = 1.0;  // r^{n−i}, built from i = n down
+    const Real s = x_[0] - last_f_;
+    const Real sign = s > 0 ? Real(1) : (s < 0 ? Real(-1) : Real(0));
+    const Real r = std::pow(std::abs(s) / L, 1 / Real(n + 1));
+    Real rp = 1;  // r^{n−i}, built from i = n down
     for (std::size_t i = n + 1; i-- > 0;) {
       work_[i] -= sign * lambda_[n - i] * tau * L * rp;  // Galicki 2015, eq. (25)
       rp *= r;
@@ -230,18 +239,18 @@ Status LevantDifferentiator::update(double f, double lipschitz) noexcept {
   } else {
     // x_{k+1} = Φ x_k + d, d = τ(I − τA)^{-1} c(σ_{k+1}): d_i = L τ^{n+1−i} Σ_{j>=i} q_j with
     // q_j = −sign(p) λ_{n−j} v^{n−j}, v the root of the scalar equation (header)
-    const double scale = L * tau_pow_[n + 1];
-    const double p = work_[0] - f;
-    const double big_p = std::abs(p) / scale;
+    const Real scale = L * tau_pow_[n + 1];
+    const Real p = work_[0] - f;
+    const Real big_p = std::abs(p) / scale;
     if (big_p <= lambda_[0]) {
       // sliding: the sign term takes the value p / (λ_0 L τ^{n+1}) in [−1, 1], σ = 0
       sliding = true;
       for (std::size_t i = 1; i <= n; ++i) work_[i] -= p / tau_pow_[i];
       work_[0] = f;
     } else {
-      const double sign = p > 0.0 ? 1.0 : -1.0;
-      const double v = solve(big_p);
-      double sum = 0.0, vp = 1.0;  // Σ_{j>=i} q_j and v^{n−i}, from i = n down
+      const Real sign = p > 0 ? Real(1) : Real(-1);
+      const Real v = solve(big_p);
+      Real sum = 0, vp = 1;  // Σ_{j>=i} q_j and v^{n−i}, from i = n down
       for (std::size_t i = n + 1; i-- > 1;) {
         sum -= sign * lambda_[n - i] * vp;
         work_[i] += scale / tau_pow_[i] * sum;
@@ -279,8 +288,8 @@ MaybeError JointDifferentiators::configure(const LevantParams& params, Eigen::In
   joints_.resize(std::size_t(dof));
   for (auto& d : joints_)
     if (auto e = d.configure(params)) return e;
-  estimates_.assign(std::size_t(params.order) + 1, Vector::Zero(dof));
-  zero_ = Vector::Zero(dof);
+  estimates_.assign(std::size_t(params.order) + 1, RealVector::Zero(dof));
+  zero_ = RealVector::Zero(dof);
   status_ = Status::ok;
   return std::nullopt;
 }
@@ -294,21 +303,22 @@ void JointDifferentiators::gather() noexcept {
   }
 }
 
-void JointDifferentiators::reset(const Vector& q0, std::span<const Vector> derivatives) noexcept {
+void JointDifferentiators::reset(const RealVector& q0,
+                                 std::span<const RealVector> derivatives) noexcept {
   if (joints_.empty()) return;
-  std::array<double, kMaxLevantOrder> init{};
+  std::array<Real, kMaxLevantOrder> init{};
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const auto jj = Eigen::Index(j);
     for (std::size_t i = 0; i < derivatives.size() && i < init.size(); ++i)
-      init[i] = derivatives[i].size() == dof() ? derivatives[i][jj] : 0.0;
+      init[i] = derivatives[i].size() == dof() ? derivatives[i][jj] : Real(0);
     joints_[j].reset(
-        q0.size() == dof() ? q0[jj] : 0.0,
-        std::span<const double>(init.data(), std::min(derivatives.size(), init.size())));
+        q0.size() == dof() ? q0[jj] : Real(0),
+        std::span<const Real>(init.data(), std::min(derivatives.size(), init.size())));
   }
   gather();
 }
 
-Status JointDifferentiators::update(const Vector& q, double lipschitz) noexcept {
+Status JointDifferentiators::update(const RealVector& q, Real lipschitz) noexcept {
   if (joints_.empty()) return status_ = Status::not_configured;
   if (q.size() != dof()) return status_ = Status::size_mismatch;
   // each joint's status is gathered into status_ below
@@ -318,7 +328,7 @@ Status JointDifferentiators::update(const Vector& q, double lipschitz) noexcept 
   return status_;
 }
 
-const Vector& JointDifferentiators::z(int i) const noexcept {
+const RealVector& JointDifferentiators::z(int i) const noexcept {
   if (i < 0 || std::size_t(i) >= estimates_.size()) return zero_;
   return estimates_[std::size_t(i)];
 }

@@ -9,22 +9,23 @@
 namespace robosmc {
 namespace {
 
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Matrix6 = Eigen::Matrix<Real, 6, 6>;
+using Vector3r = Eigen::Matrix<Real, 3, 1>;
 
 // e^A by scaling and squaring with a 14-term Taylor series; fixed size, no allocation
 Matrix6 expm(const Matrix6& a) noexcept {
-  const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+  const Real norm = a.cwiseAbs().rowwise().sum().maxCoeff();
   int squarings = 0;
-  if (norm > 0.25) {
+  if (norm > Real(0.25)) {
     // capped before the conversion: an infinite norm (a huge input) would not fit an int
-    const double needed = std::ceil(std::log2(norm / 0.25));
-    squarings = needed >= 60.0 ? 60 : static_cast<int>(needed);
+    const Real needed = std::ceil(std::log2(norm / Real(0.25)));
+    squarings = needed >= Real(60) ? 60 : static_cast<int>(needed);
   }
-  const Matrix6 x = a / std::ldexp(1.0, squarings);
+  const Matrix6 x = a / std::ldexp(Real(1), squarings);
   Matrix6 term = Matrix6::Identity();
   Matrix6 sum = Matrix6::Identity();
   for (int k = 1; k <= 14; ++k) {
-    term = (term * x) / static_cast<double>(k);
+    term = (term * x) / static_cast<Real>(k);
     sum += term;
   }
   for (int i = 0; i < squarings; ++i) sum = (sum * sum).eval();
@@ -32,11 +33,11 @@ Matrix6 expm(const Matrix6& a) noexcept {
 }
 
 // configure()'s arithmetic: quadruple precision where the compiler has it (113-bit significand),
-// so Φ and γ are their exact values rounded once to double
+// so Φ and γ are their exact values rounded once to Real
 #if defined(__SIZEOF_FLOAT128__)
 __extension__ typedef __float128 Precise;
 #else
-typedef long double Precise;
+typedef long Real Precise;
 #endif
 struct Precise6 {
   Precise v[6][6] = {};
@@ -84,36 +85,36 @@ Precise6 precise_expm(Precise6 a) {
 // products by a structural zero left out and those by a structural one kept: bit for bit the
 // same numbers, since adding a ±0 to a sum changes at most the sign of a zero. A non-finite
 // result is recomputed by expm(), where the zeros times inf make NaN.
-Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) noexcept {
-  const double norm = a.cwiseAbs().rowwise().sum().maxCoeff();
+Vector3r layer_exponential(const Matrix6& a, const Vector3r& z) noexcept {
+  const Real norm = a.cwiseAbs().rowwise().sum().maxCoeff();
   int squarings = 0;
-  if (norm > 0.25) {
+  if (norm > Real(0.25)) {
     // capped before the conversion: an infinite norm (a huge input) would not fit an int
-    const double needed = std::ceil(std::log2(norm / 0.25));
-    squarings = needed >= 60.0 ? 60 : static_cast<int>(needed);
+    const Real needed = std::ceil(std::log2(norm / Real(0.25)));
+    squarings = needed >= Real(60) ? 60 : static_cast<int>(needed);
   }
   // a / 2^s as a product by 2^-s: the same number
-  const double scale = std::ldexp(1.0, -squarings);
-  const double a00 = a(0, 0) * scale, a01 = a(0, 1) * scale, a10 = a(1, 0) * scale,
+  const Real scale = std::ldexp(Real(1), -squarings);
+  const Real a00 = a(0, 0) * scale, a01 = a(0, 1) * scale, a10 = a(1, 0) * scale,
                a12 = a(1, 2) * scale, a20 = a(2, 0) * scale;
-  const double b10 = a(1, 3) * scale, b01 = a(0, 4) * scale, b11 = a(1, 4) * scale,
+  const Real b10 = a(1, 3) * scale, b01 = a(0, 4) * scale, b11 = a(1, 4) * scale,
                b21 = a(2, 4) * scale, b02 = a(0, 5) * scale, b12 = a(1, 5) * scale,
                b22 = a(2, 5) * scale;
-  const double n10 = a(4, 3) * scale, n21 = a(5, 4) * scale;
+  const Real n10 = a(4, 3) * scale, n21 = a(5, 4) * scale;
   // the Taylor term t and the sum s in blocks: P upper-left, Q upper-right; the lower-right
   // block of the sum is I + N + N²/2 (N³ = 0), r10, r20, r21 below its unit diagonal
-  const double r10 = n10, r21 = n21, r20 = n21 * n10 * 0.5;
+  const Real r10 = n10, r21 = n21, r20 = n21 * n10 * Real(0.5);
   // k = 1: t = x
-  double tp[3][3] = {{a00, a01, 0.0}, {a10, 0.0, a12}, {a20, 0.0, 0.0}};
-  double tq[3][3] = {{0.0, b01, b02}, {b10, b11, b12}, {0.0, b21, b22}};
-  double sp[3][3], sq[3][3];
+  Real tp[3][3] = {{a00, a01, 0.0}, {a10, 0.0, a12}, {a20, 0.0, 0.0}};
+  Real tq[3][3] = {{0.0, b01, b02}, {b10, b11, b12}, {0.0, b21, b22}};
+  Real sp[3][3], sq[3][3];
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      sp[i][j] = (i == j ? 1.0 : 0.0) + tp[i][j];
+      sp[i][j] = (i == j ? Real(1) : Real(0)) + tp[i][j];
       sq[i][j] = tq[i][j];
     }
   for (int k = 2; k <= 14; ++k) {
-    double cp[3][3], cq[3][3];
+    Real cp[3][3], cq[3][3];
     for (int i = 0; i < 3; ++i) {
       cp[i][0] = tp[i][0] * a00 + tp[i][1] * a10 + tp[i][2] * a20;
       cp[i][1] = tp[i][0] * a01;
@@ -124,14 +125,14 @@ Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) no
     }
     // / k, as a product where k is a power of two (the same number)
     if ((k & (k - 1)) == 0) {
-      const double inv = 1.0 / static_cast<double>(k);
+      const Real inv = 1 / static_cast<Real>(k);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           tp[i][j] = cp[i][j] * inv;
           tq[i][j] = cq[i][j] * inv;
         }
     } else {
-      const double kd = static_cast<double>(k);
+      const Real kd = static_cast<Real>(k);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           tp[i][j] = cp[i][j] / kd;
@@ -144,9 +145,9 @@ Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) no
         sq[i][j] += tq[i][j];
       }
   }
-  double s10 = r10, s20 = r20, s21 = r21;
+  Real s10 = r10, s20 = r20, s21 = r21;
   for (int it = 0; it < squarings; ++it) {
-    double np[3][3], nq[3][3];
+    Real np[3][3], nq[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         np[i][j] = sp[i][0] * sp[0][j] + sp[i][1] * sp[1][j] + sp[i][2] * sp[2][j];
@@ -159,7 +160,7 @@ Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) no
       nq[i][2] = nq[i][2] + sq[i][2];
     }
     // R² below the diagonal
-    const double n20 = s20 + s21 * s10 + s20;
+    const Real n20 = s20 + s21 * s10 + s20;
     s10 = s10 + s10;
     s21 = s21 + s21;
     s20 = n20;
@@ -169,7 +170,7 @@ Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) no
         sq[i][j] = nq[i][j];
       }
   }
-  Eigen::Vector3d next;
+  Vector3r next;
   bool finite = std::isfinite(s10) && std::isfinite(s20) && std::isfinite(s21);
   for (int i = 0; i < 3; ++i) {
     next[i] = sp[i][0] * z[0] + sp[i][1] * z[1] + sp[i][2] * z[2] + sq[i][0];
@@ -177,8 +178,8 @@ Eigen::Vector3d layer_exponential(const Matrix6& a, const Eigen::Vector3d& z) no
       finite = finite && std::isfinite(sp[i][j]) && std::isfinite(sq[i][j]);
   }
   if (finite) return next;
-  Eigen::Matrix<double, 6, 1> full;
-  full << z[0], z[1], z[2], 1.0, 0.0, 0.0;
+  Eigen::Matrix<Real, 6, 1> full;
+  full << z[0], z[1], z[2], 1, 0, 0;
   return (expm(a) * full).head<3>();
 }
 
@@ -244,11 +245,16 @@ MaybeError SlidingPerturbationObserver::configure(const SpoParams& params) {
   configured_ = false;
   if (auto err = params.validate()) return err;
   params_ = params;
-  step_ = params.sample_time / params.substeps;
+  eta_ = real(params.eta);
+  g1_ = real(params.g1);
+  g2_ = real(params.g2);
+  epsilon0_ = real(params.epsilon0);
+  h_ = real(params.sample_time);
+  step_ = h_ / static_cast<Real>(params.substeps);  // as update() forms it: r == step_ there
   if (params.method == SpoMethod::exact)
     if (auto err = configure_layer_step()) return err;
   configured_ = true;
-  reset(0.0);
+  reset(0);
   return std::nullopt;
 }
 
@@ -278,10 +284,10 @@ MaybeError SlidingPerturbationObserver::configure_layer_step() {
   driven_u.v[1][3] = static_cast<Precise>(params.eta) / a * r;
   const Precise6 eq = precise_expm(driven_q), eu = precise_expm(driven_u);
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) phi_[i][j] = static_cast<double>(eq.v[i][j]);
-    gamma_q_[i] = static_cast<double>(eq.v[i][3]);
-    gamma_v_[i] = static_cast<double>(eq.v[i][4] / 2);
-    gamma_u_[i] = static_cast<double>(eu.v[i][3]);
+    for (int j = 0; j < 3; ++j) phi_[i][j] = static_cast<Real>(eq.v[i][j]);
+    gamma_q_[i] = static_cast<Real>(eq.v[i][3]);
+    gamma_v_[i] = static_cast<Real>(eq.v[i][4] / 2);
+    gamma_u_[i] = static_cast<Real>(eu.v[i][3]);
   }
   bool finite = true;
   for (int i = 0; i < 3; ++i) {
@@ -295,11 +301,11 @@ MaybeError SlidingPerturbationObserver::configure_layer_step() {
   return std::nullopt;
 }
 
-void SlidingPerturbationObserver::reset(double x1, double x2, double psi) noexcept {
+void SlidingPerturbationObserver::reset(Real x1, Real x2, Real psi) noexcept {
   x1h_ = x1;
   x2h_ = x2;
   psi_ = psi;
-  x3h_ = params_.eta * x2 - psi / params_.eta;
+  x3h_ = eta_ * x2 - psi / eta_;
   x1_last_ = x1;
   v_last_ = x2;
   outside_ = 0;
@@ -307,39 +313,39 @@ void SlidingPerturbationObserver::reset(double x1, double x2, double psi) noexce
   status_ = configured_ ? Status::ok : Status::not_configured;
 }
 
-double SlidingPerturbationObserver::sat(double e) const noexcept {
-  if (std::abs(e) >= params_.epsilon0) return e > 0.0 ? 1.0 : -1.0;
-  return e / params_.epsilon0;
+Real SlidingPerturbationObserver::sat(Real e) const noexcept {
+  if (std::abs(e) >= epsilon0_) return e > 0 ? Real(1) : Real(-1);
+  return e / epsilon0_;
 }
 
-void SlidingPerturbationObserver::euler_step(double dt, double x1, double ubar) noexcept {
+void SlidingPerturbationObserver::euler_step(Real dt, Real x1, Real ubar) noexcept {
   // Wang 2020, eq. (16), one forward-Euler step in the paper's coordinates
-  const double eta = params_.eta;
-  const double s = sat(x1h_ - x1);
-  const double psi = eta * (eta * x2h_ - x3h_);
-  const double d1 = x2h_ - params_.g1 * s;
-  const double d2 = eta * ubar - params_.g2 * s + psi;
-  const double d3 = eta * eta * (ubar + eta * x2h_ - x3h_);
+  const Real eta = eta_;
+  const Real s = sat(x1h_ - x1);
+  const Real psi = eta * (eta * x2h_ - x3h_);
+  const Real d1 = x2h_ - g1_ * s;
+  const Real d2 = eta * ubar - g2_ * s + psi;
+  const Real d3 = eta * eta * (ubar + eta * x2h_ - x3h_);
   x1h_ += dt * d1;
   x2h_ += dt * d2;
   x3h_ += dt * d3;
   psi_ = eta * (eta * x2h_ - x3h_);
 }
 
-void SlidingPerturbationObserver::layer_step(double tau0, double r, const Feed& f,
-                                             double ubar) noexcept {
+void SlidingPerturbationObserver::layer_step(Real tau0, Real r, const Feed& f,
+                                             Real ubar) noexcept {
   // inside the layer (16) is linear: ẋ = A x + B_u ū + B_x x1(σ), solved by the exponential of
   // the system augmented with 1, σ and σ² (x1 is a polynomial of degree 2 over the sample);
   // state scaled to (w1, x̂2/a, Ψ̂/a²), w1 = x̂1 − x1(τ0), so every entry of A is of order η²
-  const double eta = params_.eta;
-  const double a = params_.g1 / params_.epsilon0, b = params_.g2 / params_.epsilon0;
-  const double c = eta * eta * b / (a * a);
+  const Real eta = eta_;
+  const Real a = g1_ / epsilon0_, b = g2_ / epsilon0_;
+  const Real c = eta * eta * b / (a * a);
   // x1(τ0 + σ) = x1s + v σ + q σ²
-  const double x1s = f.x1a + tau0 * (f.slope + tau0 * f.curvature);
-  const double v = f.slope + 2.0 * f.curvature * tau0, q = f.curvature;
-  const double z[3] = {x1h_ - x1s, x2h_ / a, psi_ / (a * a)};
+  const Real x1s = f.x1a + tau0 * (f.slope + tau0 * f.curvature);
+  const Real v = f.slope + 2 * f.curvature * tau0, q = f.curvature;
+  const Real z[3] = {x1h_ - x1s, x2h_ / a, psi_ / (a * a)};
   if (r == step_) {  // a whole (sub)step: update() passes exactly h/m
-    double next[3];
+    Real next[3];
     for (int i = 0; i < 3; ++i)
       next[i] = phi_[i][0] * z[0] + phi_[i][1] * z[1] + phi_[i][2] * z[2] + gamma_u_[i] * ubar +
                 gamma_v_[i] * v + gamma_q_[i] * q;
@@ -361,79 +367,79 @@ void SlidingPerturbationObserver::layer_step(double tau0, double r, const Feed& 
   m(2, 0) = -c;
   m(2, 4) = c * v;
   m(2, 5) = c * q;
-  m(4, 3) = 1.0;
-  m(5, 4) = 2.0;
-  const Eigen::Vector3d next = layer_exponential(m * r, Eigen::Vector3d(z[0], z[1], z[2]));
+  m(4, 3) = 1;
+  m(5, 4) = 2;
+  const Vector3r next = layer_exponential(m * r, Vector3r(z[0], z[1], z[2]));
   x1h_ = next[0] + x1s;
   x2h_ = next[1] * a;
   psi_ = next[2] * a * a;
 }
 
-void SlidingPerturbationObserver::exact_step(double tau0, double r, const Feed& f,
-                                             double ubar) noexcept {
-  const double eta = params_.eta, g1 = params_.g1, g2 = params_.g2, eps = params_.epsilon0;
-  const double e0 = x1h_ - (f.x1a + tau0 * (f.slope + tau0 * f.curvature));
+void SlidingPerturbationObserver::exact_step(Real tau0, Real r, const Feed& f,
+                                             Real ubar) noexcept {
+  const Real eta = eta_, g1 = g1_, g2 = g2_, eps = epsilon0_;
+  const Real e0 = x1h_ - (f.x1a + tau0 * (f.slope + tau0 * f.curvature));
   if (std::abs(e0) < eps) {
     layer_step(tau0, r, f, ubar);
     return;
   }
   // outside the layer sat = s is constant and (x̂1, x̂2, Ψ̂) are polynomials in time:
   // x̃1(σ) = e0 + c1 σ + c2 σ² + c3 σ³ until it enters the layer
-  const double s = e0 > 0.0 ? 1.0 : -1.0;
-  const double acc = eta * ubar + psi_ - g2 * s;
-  const double v = f.slope + 2.0 * f.curvature * tau0;
-  const double c1 = x2h_ - g1 * s - v, c2 = acc / 2.0 - f.curvature;
-  const double c3 = -eta * eta * g2 * s / 6.0;
-  auto inside = [&](double t) { return s * (e0 + t * (c1 + t * (c2 + t * c3))) <= eps; };
-  double enter = r;
+  const Real s = e0 > 0 ? Real(1) : Real(-1);
+  const Real acc = eta * ubar + psi_ - g2 * s;
+  const Real v = f.slope + 2 * f.curvature * tau0;
+  const Real c1 = x2h_ - g1 * s - v, c2 = acc / 2 - f.curvature;
+  const Real c3 = -eta * eta * g2 * s / 6;
+  auto inside = [&](Real t) { return s * (e0 + t * (c1 + t * (c2 + t * c3))) <= eps; };
+  Real enter = r;
   bool enters = false;
   constexpr int kScan = 32;
   for (int i = 1; i <= kScan && !enters; ++i) {
-    const double t = r * i / kScan;
+    const Real t = r * static_cast<Real>(i) / kScan;
     if (inside(t)) {
-      double lo = r * (i - 1) / kScan, hi = t;
+      Real lo = r * static_cast<Real>(i - 1) / kScan, hi = t;
       for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi);
+        const Real mid = Real(0.5) * (lo + hi);
         (inside(mid) ? hi : lo) = mid;
       }
       enter = hi;
       enters = true;
     }
   }
-  const double t = enter;
-  x1h_ += (x2h_ - g1 * s) * t + acc * t * t / 2.0 - eta * eta * g2 * s * t * t * t / 6.0;
-  x2h_ += acc * t - eta * eta * g2 * s * t * t / 2.0;
+  const Real t = enter;
+  x1h_ += (x2h_ - g1 * s) * t + acc * t * t / 2 - eta * eta * g2 * s * t * t * t / 6;
+  x2h_ += acc * t - eta * eta * g2 * s * t * t / 2;
   psi_ += -eta * eta * g2 * s * t;
-  if (enters && r - t > 0.0) layer_step(tau0 + t, r - t, f, ubar);
+  if (enters && r - t > 0) layer_step(tau0 + t, r - t, f, ubar);
 }
 
-Status SlidingPerturbationObserver::update(double x1, double ubar, double x1dot) noexcept {
+Status SlidingPerturbationObserver::update(Real x1, Real ubar, Real x1dot) noexcept {
   if (!configured_) return status_ = Status::not_configured;
   const bool quadratic = params_.feed == SpoFeed::quadratic;
   if (!std::isfinite(x1) || !std::isfinite(ubar) || (quadratic && !std::isfinite(x1dot))) {
     ++non_finite_;
     return status_ = Status::input_not_finite;
   }
-  const double saved[4] = {x1h_, x2h_, x3h_, psi_};
-  const double h = params_.sample_time;
+  const Real saved[4] = {x1h_, x2h_, x3h_, psi_};
+  const Real h = h_;
   const int m = params_.substeps;
-  const double dt = h / m;
+  const Real dt = h / static_cast<Real>(m);
   // what the observer is fed between the samples
-  Feed f{x1_last_, 0.0, 0.0};
+  Feed f{x1_last_, 0, 0};
   if (params_.feed == SpoFeed::linear) f.slope = (x1 - x1_last_) / h;
   if (quadratic) {
     f.slope = v_last_;
     f.curvature = (x1 - x1_last_ - v_last_ * h) / (h * h);
   }
   for (int i = 0; i < m; ++i) {
-    const double tau0 = dt * i;
+    const Real tau0 = dt * static_cast<Real>(i);
     if (params_.method == SpoMethod::explicit_euler)
       euler_step(dt, f.x1a + tau0 * (f.slope + tau0 * f.curvature), ubar);
     else
       exact_step(tau0, dt, f, ubar);
   }
   v_last_ = x1dot;
-  if (params_.method == SpoMethod::exact) x3h_ = params_.eta * x2h_ - psi_ / params_.eta;
+  if (params_.method == SpoMethod::exact) x3h_ = eta_ * x2h_ - psi_ / eta_;
   if (!std::isfinite(x1h_) || !std::isfinite(x2h_) || !std::isfinite(x3h_) ||
       !std::isfinite(psi_)) {
     x1h_ = saved[0];
@@ -445,7 +451,7 @@ Status SlidingPerturbationObserver::update(double x1, double ubar, double x1dot)
     return status_ = Status::output_not_finite;
   }
   x1_last_ = x1;
-  if (std::abs(x1h_ - x1) >= params_.epsilon0) {
+  if (std::abs(x1h_ - x1) >= epsilon0_) {
     ++outside_;
     return status_ = Status::outside_layer;
   }

@@ -33,19 +33,19 @@ MaybeError GlChain::configure(double alpha, double sample_time, GlMemory memory)
   if (auto e = middle_.configure(p)) return with_context(e, "GlChain D^-alpha: ");
   p.order = 1.0;
   if (auto e = last_.configure(p)) return with_context(e, "GlChain D^1: ");
-  reset(0.0);
+  reset(0);
   return std::nullopt;
 }
 
-void GlChain::reset(double initial_value) noexcept {
+void GlChain::reset(Real initial_value) noexcept {
   first_.reset(initial_value);
-  middle_.reset(0.0);
-  last_.reset(0.0);
-  value_ = 0.0;
+  middle_.reset(0);
+  last_.reset(0);
+  value_ = 0;
   status_ = first_.configured() && last_.configured() ? Status::ok : Status::not_configured;
 }
 
-double GlChain::update(double sample) noexcept {
+Real GlChain::update(Real sample) noexcept {
   value_ = last_.update(middle_.update(first_.update(sample)));
   status_ = worst(worst(first_.status(), middle_.status()), last_.status());
   return value_;

@@ -56,31 +56,33 @@ MaybeError GrunwaldLetnikov::configure(const GlParams& params) {
                   ? params.memory.terms
                   : static_cast<std::size_t>(std::round(params.memory.max_duration /
                                                         params.sample_time)) + 1;
-  weights_.assign(capacity_, 0.0);
-  gl_weights(params.order, weights_);
-  buffer_.assign(2 * capacity_, 0.0);
+  // the weights and h^q in double (configure), rounded to Real once
+  const std::vector<double> w = gl_weights(params.order, capacity_);
+  weights_.resize(capacity_);
+  std::transform(w.begin(), w.end(), weights_.begin(), real);
+  buffer_.assign(2 * capacity_, Real(0));
   divide_ = params.order > 0.0;
-  scale_ = std::pow(params.sample_time, divide_ ? params.order : -params.order);
+  scale_ = real(std::pow(params.sample_time, divide_ ? params.order : -params.order));
   configured_ = true;
   reset(0.0);
   return std::nullopt;
 }
 
-void GrunwaldLetnikov::reset(double initial_value) noexcept {
+void GrunwaldLetnikov::reset(Real initial_value) noexcept {
   if (!configured_) return;
-  std::fill(buffer_.begin(), buffer_.end(), 0.0);
+  std::fill(buffer_.begin(), buffer_.end(), Real(0));
   pos_ = 0;
-  initial_ = std::isfinite(initial_value) ? initial_value : 0.0;
+  initial_ = std::isfinite(initial_value) ? initial_value : Real(0);
   last_input_ = initial_;
-  value_ = 0.0;
+  value_ = 0;
   status_ = Status::ok;
   steps_ = beyond_ = non_finite_ = 0;
 }
 
-double GrunwaldLetnikov::update(double sample) noexcept {
+Real GrunwaldLetnikov::update(Real sample) noexcept {
   if (!configured_) {
     status_ = Status::not_configured;
-    return value_ = 0.0;
+    return value_ = 0;
   }
   Status status = Status::ok;
   // gate the input: a non-finite sample is replaced by the last finite one
@@ -90,7 +92,7 @@ double GrunwaldLetnikov::update(double sample) noexcept {
     ++non_finite_;
   }
   last_input_ = sample;
-  const double x = params_.caputo ? sample - initial_ : sample;
+  const Real x = params_.caputo ? sample - initial_ : sample;
 
   // push into the ring (newest first) and its mirror
   pos_ = pos_ == 0 ? capacity_ - 1 : pos_ - 1;
@@ -105,8 +107,8 @@ double GrunwaldLetnikov::update(double sample) noexcept {
 
   // eq. (32)/(35): h^{-q} Σ_{j < min(k+1, N)} w_j f_{k-j}
   const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(steps_, capacity_));
-  const double sum = detail::dot(weights_.data(), buffer_.data() + pos_, n);
-  const double y = detail::scale_by_step(sum, scale_, divide_);
+  const Real sum = detail::dot(weights_.data(), buffer_.data() + pos_, n);
+  const Real y = detail::scale_by_step(sum, scale_, divide_);
   if (!std::isfinite(y)) {
     status_ = Status::output_not_finite;
     return value_;
@@ -115,15 +117,15 @@ double GrunwaldLetnikov::update(double sample) noexcept {
   return value_ = y;
 }
 
-double GrunwaldLetnikov::peek(double sample) const noexcept {
-  if (!configured_) return 0.0;
+Real GrunwaldLetnikov::peek(Real sample) const noexcept {
+  if (!configured_) return 0;
   if (!std::isfinite(sample)) sample = last_input_;
-  const double x = params_.caputo ? sample - initial_ : sample;
+  const Real x = params_.caputo ? sample - initial_ : sample;
   // the sum as update() would form it: x at j = 0, then the history (newest first from pos_)
   const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(steps_ + 1, capacity_));
-  const double sum = x + (n > 1 ? detail::dot(weights_.data() + 1, buffer_.data() + pos_, n - 1)
-                                : 0.0);
-  const double y = detail::scale_by_step(sum, scale_, divide_);
+  const Real sum = x + (n > 1 ? detail::dot(weights_.data() + 1, buffer_.data() + pos_, n - 1)
+                              : Real(0));
+  const Real y = detail::scale_by_step(sum, scale_, divide_);
   return std::isfinite(y) ? y : value_;
 }
 

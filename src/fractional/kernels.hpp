@@ -9,8 +9,9 @@
 namespace robosmc::detail {
 
 // Σ a[i] b[i] with four partial sums (breaks the add chain without -ffast-math).
-inline double dot(const double* a, const double* b, std::size_t n) noexcept {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+template <class T>
+inline T dot(const T* a, const T* b, std::size_t n) noexcept {
+  T s0 = 0, s1 = 0, s2 = 0, s3 = 0;
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
     s0 += a[i] * b[i];
@@ -24,7 +25,8 @@ inline double dot(const double* a, const double* b, std::size_t n) noexcept {
 
 // h^{-q} · sum, written so that integer orders give the integer operators bit for bit:
 // q > 0 divides by h^q (q = 1: sum / h), q <= 0 multiplies by h^{-q} (q = 0: sum · 1).
-inline double scale_by_step(double sum, double scale, bool divide) noexcept {
+template <class T>
+inline T scale_by_step(T sum, T scale, bool divide) noexcept {
   return divide ? sum / scale : sum * scale;
 }
 

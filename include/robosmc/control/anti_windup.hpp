@@ -75,8 +75,9 @@ inline bool saturate(const Vector& limit, Eigen::Ref<Vector> tau) noexcept {
 /// The clamp rule: hold the integrator of a joint whose unsaturated command `tau_u` is beyond
 /// `limit` when the integrator's increment moves the command by `push` (its sign is what
 /// matters) further out.
-inline bool clamp_holds(double tau_u, double limit, double push) noexcept {
-  return std::abs(tau_u) > limit && push * tau_u > 0.0;
+template <class T>  // double or Real (core/scalar.hpp)
+inline bool clamp_holds(T tau_u, T limit, T push) noexcept {
+  return std::abs(tau_u) > limit && push * tau_u > T(0);
 }
 
 }  // namespace robosmc

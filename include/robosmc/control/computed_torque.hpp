@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/model/robot_model.hpp"
 
@@ -41,7 +42,9 @@ class ComputedTorqueController final : public Controller {
  private:
   ComputedTorqueParams params_;
   std::unique_ptr<RobotModel> model_;
-  Vector a_;
+  Vector a_;                  // the commanded acceleration, to the model (double)
+  RealVector kp_, kd_, a_real_;  // the gains and the law's acceleration in Real
+  RealInput in_;
 };
 
 }  // namespace robosmc

@@ -47,6 +47,7 @@
 
 #include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/sliding_perturbation_observer.hpp"
@@ -153,18 +154,22 @@ class FfotsmcSpoController final : public Controller, public TruthSignalSource {
     SoeBank soe;
     bool fast = false;
     MaybeError configure(const std::vector<GlParams>& joints, bool use_fast, double tolerance);
-    void reset(const Vector& initial) noexcept;
-    void reset(double initial) noexcept;
-    void update(const Vector& samples, Vector& out) noexcept;
+    void reset(const RealVector& initial) noexcept;
+    void reset(Real initial) noexcept;
+    void update(const RealVector& samples, RealVector& out) noexcept;
+    Vector soe_in, soe_out;  // fast: the SoeBank computes in double (docs/float.md)
   };
   FfotsmcSpoParams params_;
   std::vector<SlidingPerturbationObserver> spo_;
   Operators surface_, reaching_, composite_;  // D^α, D^{2−β−α}, D¹D^{−α}D¹
-  Vector s_, psi_hat_, ubar_;
-  Vector e_, f_, reach_in_, reach_, composite_out_;  // per-sample scratch, sized by configure()
-  std::unique_ptr<RobotModel> model_;                // model_feedforward's nominal model
-  Vector accel_, tau_ff_;                            // η ū and the feed-forward torque
-  Vector reach_held_, sat_dir_;  // clamp: D^{2−β−α}'s last input, the last clip's sign (±1, 0)
+  // the gains of params_ in Real
+  RealVector lambda1_, r1_, r2_, k1_, k2_, k3_, eta_, m_o_, c_o_, torque_limit_;
+  RealInput in_;  // the sample's inputs in Real
+  RealVector s_, psi_hat_, ubar_;
+  RealVector e_, f_, reach_in_, reach_, composite_out_;  // per-sample scratch, sized by configure()
+  std::unique_ptr<RobotModel> model_;                    // model_feedforward's nominal model
+  Vector accel_, tau_ff_;  // η ū and the feed-forward torque: the model's double interface
+  RealVector reach_held_, sat_dir_;  // clamp: D^{2−β−α}'s last input, the last clip's sign (±1, 0)
   bool first_ = true;
 };
 

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/model/robot_model.hpp"
 
@@ -35,9 +36,9 @@ class FirstOrderSmcController final : public Controller {
   /// `model` (required): the nominal model. Not real-time safe.
   MaybeError configure(const FirstOrderSmcParams& params, std::unique_ptr<RobotModel> model);
   std::string_view type() const noexcept override { return "first_order_smc"; }
-  const Vector& s() const noexcept { return s_; }
+  const RealVector& s() const noexcept { return s_; }
   /// s_i.
-  void signals(Eigen::Ref<Vector> out) const noexcept override { out = s_; }
+  void signals(Eigen::Ref<Vector> out) const noexcept override { out = s_.cast<double>(); }
 
  protected:
   void do_reset(const JointState&, double) noexcept override { s_.setZero(); }
@@ -46,7 +47,10 @@ class FirstOrderSmcController final : public Controller {
  private:
   FirstOrderSmcParams params_;
   std::unique_ptr<RobotModel> model_;
-  Vector s_, a_, h_;
+  RealVector s_, a_real_;  // s and the equivalent control's acceleration in Real
+  RealInput in_;
+  Real lambda_ = 0, k_ = 0;  // Λ, K
+  Vector a_, h_;  // the model's interface (double)
   Matrix M_;
 };
 

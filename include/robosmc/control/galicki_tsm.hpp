@@ -60,6 +60,7 @@
 
 #include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
@@ -144,13 +145,13 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
   double rho() const noexcept { return rho_; }      ///< ρ of eq. (9)
   double m_inv_min() const noexcept { return m_inv_min_; }
   double m_inv_max() const noexcept { return m_inv_max_; }
-  const Vector& s() const noexcept { return s_; }  ///< the last sliding vector (12)
-  const Vector& v() const noexcept { return v_; }  ///< v = ∫v̇ of (17) for the next sample
-  const Vector& integral() const noexcept { return integral_; }  ///< I = ∫w of (12)
-  double robust_gain() const noexcept { return gain_; }  ///< the last K of (16)
-  const Vector& qdot_estimate() const noexcept { return qd_; }
-  const Vector& qddot_estimate() const noexcept { return qdd_; }
-  double lipschitz() const noexcept { return L_; }  ///< the last L(t) [rad/s³]
+  const RealVector& s() const noexcept { return s_; }  ///< the last sliding vector (12)
+  const RealVector& v() const noexcept { return v_; }  ///< v = ∫v̇ of (17) for the next sample
+  const RealVector& integral() const noexcept { return integral_; }  ///< I = ∫w of (12)
+  Real robust_gain() const noexcept { return gain_; }  ///< the last K of (16)
+  const RealVector& qdot_estimate() const noexcept { return qd_; }
+  const RealVector& qddot_estimate() const noexcept { return qdd_; }
+  Real lipschitz() const noexcept { return L_; }  ///< the last L(t) [rad/s³]
 
   /// s_i, the robust gain K, ‖u_r‖, the estimates q̇_i, q̈_i and L.
   void signals(Eigen::Ref<Vector> out) const noexcept override;
@@ -167,25 +168,38 @@ class GalickiTsmController final : public Controller, public TruthSignalSource {
                           Vector& qddot) noexcept;
   void model_rate(const Vector& q, const Vector& qdot, const Vector& qddot) noexcept;  // F̂
   // v += h v̇, I += h w with the torque limits and the anti-windup mode
-  void protected_step(double h) noexcept;
+  void protected_step(Real h) noexcept;
+
+  // params_ and the bounds in Real (the law's arithmetic)
+  struct Gains {
+    Real lambda2, Lambda, beta, kappa, c1, c2, c3, c4, c5, l1, l0;
+    Real alpha0_const, alpha0_position, alpha0_velocity;
+    Real alpha1_const, alpha1_velocity, alpha1_acceleration;
+    Real h, gamma, anti_windup_gain, m_inv_min, m_inv_max, m_hat, rho;
+  };
 
   GalickiTsmParams params_;
+  Gains g_{};
   std::unique_ptr<RobotModel> model_;
   JointDifferentiators diff_;
   double m_inv_min_ = 0.0, m_inv_max_ = 0.0, m_hat_ = 0.0, rho_ = 0.0;
+  RealInput in_;  // the sample's inputs in Real
+  RealVector torque_limit_;
   // state
-  Vector v_, integral_, q0_, q_prev_, qdot_prev_;
-  Vector applied_;        // sat(v), the command the plant got (with torque limits)
+  RealVector v_, integral_, q0_;
+  Vector q_prev_, qdot_prev_;
+  Vector applied_;        // sat(v), the command the plant got (v without torque limits)
   bool limited_ = false;  // this sample's τ_u = v + h v̇ was beyond a limit
   double t0_ = 0.0;
   bool first_ = true;
-  double L_ = 0.0, gain_ = 0.0, ur_norm_ = 0.0;
-  // workspace
-  Vector qd_, qdd_, e_, ed_, edd_, w_, s_, un_, ur_, vdot_, F_, a_now_, a_prev_, tmp_, tmp2_;
+  Real L_ = 0, gain_ = 0, ur_norm_ = 0;
+  // workspace: the law's in Real, the nominal model's (double interface) in Vector
+  RealVector qd_, qdd_, e_, ed_, edd_, w_, s_, un_, ur_, vdot_, F_real_, tu_, dq_;
+  Vector qd_model_, qdd_model_, F_, a_now_, a_prev_, tmp_;
   Vector qp_, qm_, vp_, vm_, hp_, hm_;
   Matrix M_, Mp_, Mm_;
   Eigen::LLT<Matrix> llt_;
-  std::array<Vector, 2> diff_init_;
+  std::array<RealVector, 2> diff_init_;
 };
 
 }  // namespace robosmc

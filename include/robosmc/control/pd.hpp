@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/model/robot_model.hpp"
 
@@ -49,7 +50,9 @@ class PdController final : public Controller {
  private:
   PdParams params_;
   std::unique_ptr<RobotModel> model_;
-  Vector g_;
+  Vector g_;                  // the model's gravity (double)
+  RealVector kp_, kd_, tau_;  // the gains and the law's torque in Real
+  RealInput in_;
 };
 
 }  // namespace robosmc

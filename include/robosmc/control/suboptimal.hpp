@@ -46,6 +46,7 @@
 
 #include "robosmc/control/anti_windup.hpp"
 #include "robosmc/control/inner_loop.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/control/truth_signals.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/estimation/levant_differentiator.hpp"
@@ -80,22 +81,23 @@ class SuboptimalAlgorithm {
  public:
   MaybeError configure(const SuboptimalAlgorithmParams& params);
   /// Step 3: ξ_max = ξ1(t0).
-  void reset(double xi1_t0) noexcept;
+  void reset(Real xi1_t0) noexcept;
   /// One sample: steps 4 (α), 5 (latch ξ_max if ξ1 is extremal) and 6; returns w of (12).
   /// `xi2_estimate` is used only by derivative_sign detection.
-  double update(double xi1, double xi2_estimate) noexcept;
+  Real update(Real xi1, Real xi2_estimate) noexcept;
 
-  double xi_max() const noexcept { return xi_max_; }
+  Real xi_max() const noexcept { return xi_max_; }
   bool latched() const noexcept { return latched_; }  ///< this sample latched a new ξ_max
-  double alpha() const noexcept { return alpha_; }
+  Real alpha() const noexcept { return alpha_; }
   const SuboptimalAlgorithmParams& params() const noexcept { return p_; }
 
  private:
   SuboptimalAlgorithmParams p_;
-  double xi_max_ = 0.0, alpha_ = 1.0;
+  Real alpha_star_ = 0, u_max_ = 0, dead_band_ = 0;  // p_ in Real
+  Real xi_max_ = 0, alpha_ = 1;
   bool latched_ = false;
-  int direction_ = 0;       // sign of the last ξ2 estimate, or of the last ξ1 motion
-  double extremum_ = 0.0;   // sample_difference: running extremum since the last reversal
+  int direction_ = 0;     // sign of the last ξ2 estimate, or of the last ξ1 motion
+  Real extremum_ = 0;     // sample_difference: running extremum since the last reversal
 };
 
 /// φ of (18)–(20). Real-time safe.
@@ -204,14 +206,17 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
 
   SuboptimalVariant variant_;
   SuboptimalParams params_;
-  double h_ = 0.0;
+  double h_ = 0.0;  // the sample time, double like t
+  Real h_real_ = 0;  // h in Real
   std::vector<SuboptimalAlgorithm> algorithm_;
   std::vector<LevantDifferentiator> differentiator_;
   std::vector<TransientFunction> phi_;
-  Vector lipschitz_, s_, s_prev_, xi1_, sdot_hat_, u_, margin_, s_t0_, sdot_t0_;
+  Vector lipschitz_, margin_, s_t0_, sdot_t0_;
+  RealInput in_;  // the sample's inputs in Real
+  RealVector m_real_, s_, s_prev_, xi1_, sdot_hat_, u_;
   Vector ref_qdot_, ref_qddot_;  // the last sample's reference, for truth_signals
-  Vector du_, u_prev_;           // this sample's increment of u, and u before it
-  Vector push_, excess_;         // B Δu, B⁻¹(τ − τ_u)
+  RealVector du_, u_prev_;       // this sample's increment of u, and u before it
+  Vector push_, excess_;         // B Δu, B⁻¹(τ − τ_u): the model's double interface
   Eigen::LLT<Matrix> llt_;
   bool first_sample_ = true, started_ = false;
 };

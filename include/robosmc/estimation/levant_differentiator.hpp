@@ -80,6 +80,7 @@
 #include <vector>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/core/scalar.hpp"
 #include "robosmc/core/status.hpp"
 #include "robosmc/core/types.hpp"
 
@@ -127,30 +128,30 @@ class LevantDifferentiator {
 
   /// Sets the state at t0: z_0 = f0, z_i = z_initial[i − 1] for i = 1 … min(n, size), others 0
   /// (non-finite entries become 0). Clears the counters. Real-time safe.
-  void reset(double f0, std::span<const double> z_initial = {}) noexcept;
+  void reset(Real f0, std::span<const Real> z_initial = {}) noexcept;
 
   /// One step τ with the sample f at the new instant. `lipschitz` = L(t) for this step (frozen
   /// within it); NaN means the configured L. Returns the step's status (also kept in status()):
   /// ok, lipschitz_invalid, input_not_finite, output_not_finite or not_configured; the estimates
   /// are read with z(). Real-time safe: noexcept, no allocation.
-  [[nodiscard]] Status update(double f,
-                              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  [[nodiscard]] Status update(Real f,
+                              Real lipschitz = std::numeric_limits<Real>::quiet_NaN()) noexcept;
 
   /// Estimate of f^(i), 0 <= i <= order() (0 outside that range or before configure()).
-  double z(int i) const noexcept;
+  Real z(int i) const noexcept;
   /// z_0 … z_n.
-  std::span<const double> state() const noexcept { return {z_.data(), z_.size()}; }
+  std::span<const Real> state() const noexcept { return {z_.data(), z_.size()}; }
   int order() const noexcept { return configured_ ? params_.order : 0; }
   bool configured() const noexcept { return configured_; }
   const LevantParams& params() const noexcept { return params_; }
   /// The coefficients in use, λ_0 … λ_n.
-  std::span<const double> lambda() const noexcept { return {lambda_.data(), lambda_.size()}; }
+  std::span<const Real> lambda() const noexcept { return {lambda_.data(), lambda_.size()}; }
 
   Status status() const noexcept { return status_; }
   /// Implicit form: the last step ended in the sliding set (σ = 0, z_0 = f exactly).
   bool sliding() const noexcept { return sliding_; }
   /// z_0 − f of the last accepted sample (implicit: σ_{k+1}; explicit: z_{0,k+1} − f_{k+1}).
-  double sigma() const noexcept { return sigma_; }
+  Real sigma() const noexcept { return sigma_; }
   std::uint64_t steps() const noexcept { return steps_; }  ///< accepted updates since reset
   std::uint64_t non_finite_inputs() const noexcept { return non_finite_inputs_; }
   std::uint64_t non_finite_outputs() const noexcept { return non_finite_outputs_; }
@@ -159,21 +160,23 @@ class LevantDifferentiator {
   int max_iterations() const noexcept { return max_iterations_; }
 
  private:
-  double solve(double big_p) noexcept;  // v >= 0 with v^{n+1} + Σ λ_m v^m = P (P > λ_0)
-  void output(std::span<const double> x, std::span<double> z) const noexcept;  // z = T x
+  Real solve(Real big_p) noexcept;  // v >= 0 with v^{n+1} + Σ λ_m v^m = P (P > λ_0)
+  void output(std::span<const Real> x, std::span<Real> z) const noexcept;  // z = T x
 
   LevantParams params_{};
   bool configured_ = false;
-  std::vector<double> lambda_;   // λ_0 … λ_n
-  std::vector<double> predict_;  // coefficients of the prediction: predict_[m] multiplies x_{i+m}
-  std::vector<double> tau_pow_;  // τ^0 … τ^{n+1}
-  std::vector<double> bdf_;      // t_{ij} at i (n+1) + j (implicit, proper): z from x
-  std::vector<double> x_;        // the integrated state
-  std::vector<double> z_;        // the outputs
-  std::vector<double> work_;     // the candidate state
-  std::vector<double> out_;      // the candidate outputs
-  double last_f_ = 0.0;
-  double sigma_ = 0.0;
+  // the coefficients are computed in double by configure() and rounded once
+  std::vector<Real> lambda_;   // λ_0 … λ_n
+  std::vector<Real> predict_;  // coefficients of the prediction: predict_[m] multiplies x_{i+m}
+  std::vector<Real> tau_pow_;  // τ^0 … τ^{n+1}
+  std::vector<Real> bdf_;      // t_{ij} at i (n+1) + j (implicit, proper): z from x
+  std::vector<Real> x_;        // the integrated state
+  std::vector<Real> z_;        // the outputs
+  std::vector<Real> work_;     // the candidate state
+  std::vector<Real> out_;      // the candidate outputs
+  Real lipschitz_ = 0, tau_ = 0;  // params_'s L and τ
+  Real last_f_ = 0;
+  Real sigma_ = 0;
   bool sliding_ = false;
   Status status_ = Status::not_configured;
   std::uint64_t steps_ = 0;
@@ -191,17 +194,17 @@ class JointDifferentiators {
   MaybeError configure(const LevantParams& params, Eigen::Index dof);
 
   /// z_0 = q0; z_i = derivatives[i − 1] (each of size dof(); missing or wrongly sized: 0).
-  void reset(const Vector& q0, std::span<const Vector> derivatives = {}) noexcept;
+  void reset(const RealVector& q0, std::span<const RealVector> derivatives = {}) noexcept;
 
   /// One step with the sample q (size dof()); `lipschitz` as in LevantDifferentiator::update.
   /// A non-finite q[j] holds joint j only. Returns the most severe joint status (also kept in
   /// status()); a q whose size is not dof() returns size_mismatch and holds every joint, reading
   /// nothing from q. Real-time safe.
-  [[nodiscard]] Status update(const Vector& q,
-                              double lipschitz = std::numeric_limits<double>::quiet_NaN()) noexcept;
+  [[nodiscard]] Status update(const RealVector& q,
+                              Real lipschitz = std::numeric_limits<Real>::quiet_NaN()) noexcept;
 
   /// Estimates of the i-th derivative of every joint, 0 <= i <= order() (zero vector otherwise).
-  const Vector& z(int i) const noexcept;
+  const RealVector& z(int i) const noexcept;
   int order() const noexcept { return joints_.empty() ? 0 : joints_.front().order(); }
   Eigen::Index dof() const noexcept { return static_cast<Eigen::Index>(joints_.size()); }
   const LevantDifferentiator& joint(Eigen::Index j) const { return joints_[std::size_t(j)]; }
@@ -212,8 +215,8 @@ class JointDifferentiators {
   void gather() noexcept;
 
   std::vector<LevantDifferentiator> joints_;
-  std::vector<Vector> estimates_;  // estimates_[i][j] = z_i of joint j
-  Vector zero_;
+  std::vector<RealVector> estimates_;  // estimates_[i][j] = z_i of joint j
+  RealVector zero_;
   Status status_ = Status::not_configured;
 };
 

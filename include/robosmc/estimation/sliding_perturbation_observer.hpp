@@ -71,6 +71,7 @@
 #include <string_view>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/core/scalar.hpp"
 #include "robosmc/core/status.hpp"
 
 namespace robosmc {
@@ -112,7 +113,7 @@ class SlidingPerturbationObserver {
   MaybeError configure(const SpoParams& params);
 
   /// x̂1 = x1, x̂2 = x2, Ψ̂ = psi at t0. Real-time safe.
-  void reset(double x1, double x2 = 0.0, double psi = 0.0) noexcept;
+  void reset(Real x1, Real x2 = 0, Real psi = 0) noexcept;
 
   /// Advances one sample with ū held since the previous sample; x1 (and, for the quadratic feed,
   /// its velocity x1dot) is the measurement at the new sample. Returns the sample's status (also
@@ -120,14 +121,14 @@ class SlidingPerturbationObserver {
   /// output_not_finite (the integration blew up: the last finite state is held) or
   /// not_configured. Ψ̂ at the new sample is psi_hat(). Real-time safe: noexcept, no allocation.
   /// (The update() shape shared by the estimators: levant_differentiator.hpp.)
-  [[nodiscard]] Status update(double x1, double ubar, double x1dot = 0.0) noexcept;
+  [[nodiscard]] Status update(Real x1, Real ubar, Real x1dot = 0) noexcept;
 
-  double psi_hat() const noexcept { return psi_; }
-  double x1_hat() const noexcept { return x1h_; }
-  double x2_hat() const noexcept { return x2h_; }
-  double x3_hat() const noexcept { return params_.eta * x2h_ - psi_ / params_.eta; }
+  Real psi_hat() const noexcept { return psi_; }
+  Real x1_hat() const noexcept { return x1h_; }
+  Real x2_hat() const noexcept { return x2h_; }
+  Real x3_hat() const noexcept { return eta_ * x2h_ - psi_ / eta_; }
   /// x̃1 = x̂1 − x1 at the last sample.
-  double x1_error() const noexcept { return x1h_ - x1_last_; }
+  Real x1_error() const noexcept { return x1h_ - x1_last_; }
   Status status() const noexcept { return status_; }
   const SpoParams& params() const noexcept { return params_; }
   bool configured() const noexcept { return configured_; }
@@ -135,26 +136,27 @@ class SlidingPerturbationObserver {
   std::uint64_t non_finite_events() const noexcept { return non_finite_; }
 
  private:
-  double sat(double e) const noexcept;
+  Real sat(Real e) const noexcept;
   // x1 over the sample: x1a + slope τ + curvature τ², τ from the previous sample
   struct Feed {
-    double x1a, slope, curvature;
+    Real x1a, slope, curvature;
   };
-  void euler_step(double dt, double x1, double ubar) noexcept;
+  void euler_step(Real dt, Real x1, Real ubar) noexcept;
   // exact solution over [tau0, tau0 + r] of the sample
-  void exact_step(double tau0, double r, const Feed& feed, double ubar) noexcept;
-  void layer_step(double tau0, double r, const Feed& feed, double ubar) noexcept;
+  void exact_step(Real tau0, Real r, const Feed& feed, Real ubar) noexcept;
+  void layer_step(Real tau0, Real r, const Feed& feed, Real ubar) noexcept;
 
   // the layer step over a whole (sub)step r = h/m: z(r) = Φ z + γ_u ū + γ_v v + γ_q q
   MaybeError configure_layer_step();
-  double phi_[3][3] = {};
-  double gamma_u_[3] = {}, gamma_v_[3] = {}, gamma_q_[3] = {};
-  double step_ = 0.0;  // h/m [s]
+  Real phi_[3][3] = {};  // computed in quadruple precision, rounded once
+  Real gamma_u_[3] = {}, gamma_v_[3] = {}, gamma_q_[3] = {};
+  Real step_ = 0;  // h/m [s]
+  Real eta_ = 0, g1_ = 0, g2_ = 0, epsilon0_ = 0, h_ = 0;  // params_ in Real
 
   SpoParams params_{};
   bool configured_ = false;
-  double x1h_ = 0.0, x2h_ = 0.0, x3h_ = 0.0, psi_ = 0.0;  // x3h_ only for explicit Euler
-  double x1_last_ = 0.0, v_last_ = 0.0;
+  Real x1h_ = 0, x2h_ = 0, x3h_ = 0, psi_ = 0;  // x3h_ only for explicit Euler
+  Real x1_last_ = 0, v_last_ = 0;
   Status status_ = Status::not_configured;
   std::uint64_t outside_ = 0;
   std::uint64_t non_finite_ = 0;

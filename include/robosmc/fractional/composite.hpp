@@ -31,15 +31,15 @@ class GlChain {
  public:
   /// Configures D¹, D^{−α} and D¹, each with `memory`. Not real-time safe.
   MaybeError configure(double alpha, double sample_time, GlMemory memory);
-  void reset(double initial_value = 0.0) noexcept;  ///< real-time safe
+  void reset(Real initial_value = 0) noexcept;  ///< real-time safe
   /// D¹(D^{−α}(D¹ f))_k. Real-time safe. The status is the worst of the three operators'.
-  double update(double sample) noexcept;
-  double value() const noexcept { return value_; }
+  Real update(Real sample) noexcept;
+  Real value() const noexcept { return value_; }
   Status status() const noexcept { return status_; }
 
  private:
   GrunwaldLetnikov first_, middle_, last_;
-  double value_ = 0.0;
+  Real value_ = 0;
   Status status_ = Status::not_configured;
 };
 

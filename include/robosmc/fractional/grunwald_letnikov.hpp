@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "robosmc/core/error.hpp"
+#include "robosmc/core/scalar.hpp"
 #include "robosmc/core/status.hpp"
 
 namespace robosmc {
@@ -101,18 +102,18 @@ class GrunwaldLetnikov {
 
   /// Clears the history. `initial_value` is f(t0): subtracted from every sample when caputo,
   /// and the fallback for a non-finite first sample. Real-time safe.
-  void reset(double initial_value = 0.0) noexcept;
+  void reset(Real initial_value = 0) noexcept;
 
   /// Pushes the sample f_k and returns y_k. Real-time safe: noexcept, no allocation.
-  double update(double sample) noexcept;
+  Real update(Real sample) noexcept;
 
   /// The value update(sample) would return, without changing the state: for implicit schemes,
   /// which solve for the new sample (the operator is affine in it, with slope h^{−q} w_0 = h^{−q}).
   /// Real-time safe.
-  double peek(double sample) const noexcept;
+  Real peek(Real sample) const noexcept;
 
   /// y_k of the last update() (0 after reset).
-  double value() const noexcept { return value_; }
+  Real value() const noexcept { return value_; }
   Status status() const noexcept { return status_; }
   bool configured() const noexcept { return configured_; }
   const GlParams& params() const noexcept { return params_; }
@@ -120,7 +121,7 @@ class GrunwaldLetnikov {
   /// Samples the operator holds: N (terms), or round(T/h) + 1 (full memory for T seconds).
   std::size_t capacity() const noexcept { return capacity_; }
   /// The weights w_0 … w_{capacity−1}, unscaled (without h^{−q}).
-  std::span<const double> weights() const noexcept { return {weights_.data(), capacity_}; }
+  std::span<const Real> weights() const noexcept { return {weights_.data(), capacity_}; }
 
   std::uint64_t steps() const noexcept { return steps_; }  ///< updates since reset
   std::uint64_t steps_beyond_memory() const noexcept { return beyond_; }
@@ -130,14 +131,14 @@ class GrunwaldLetnikov {
   GlParams params_{};
   bool configured_ = false;
   std::size_t capacity_ = 0;
-  std::vector<double> weights_;  // w_j, j < capacity
-  std::vector<double> buffer_;   // 2 × capacity: the ring and its mirror, newest first from pos_
+  std::vector<Real> weights_;  // w_j, j < capacity (computed in double by gl_weights)
+  std::vector<Real> buffer_;     // 2 × capacity: the ring and its mirror, newest first from pos_
   std::size_t pos_ = 0;
-  double scale_ = 1.0;           // h^q (q > 0: divide) or h^{−q} (q ≤ 0: multiply)
+  Real scale_ = 1;               // h^q (q > 0: divide) or h^{−q} (q ≤ 0: multiply)
   bool divide_ = false;
-  double initial_ = 0.0;
-  double last_input_ = 0.0;
-  double value_ = 0.0;
+  Real initial_ = 0;
+  Real last_input_ = 0;
+  Real value_ = 0;
   Status status_ = Status::not_configured;
   std::uint64_t steps_ = 0;
   std::uint64_t beyond_ = 0;
