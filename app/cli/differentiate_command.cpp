@@ -77,13 +77,14 @@ int run_differentiate(const DifferentiateOptions& options, std::istream& in, std
     return kExitBadInput;
   }
 
+  const std::vector<Real> initial(options.initial.begin(), options.initial.end());  // in Real
   out << 't';
   for (int i = 0; i <= options.order; ++i) out << ",z" << i;
   out << '\n';
   char buf[40];
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (k == 0)
-      d.reset(rows[0].value, options.initial);
+      d.reset(rows[0].value, initial);
     else  // the row shows the state whatever the status (held on a non-finite sample)
       (void)d.update(rows[k].value);
     out << rows[k].t_text;

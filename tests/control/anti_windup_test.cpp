@@ -259,7 +259,7 @@ TEST(GalickiAntiWindup, EachModeIntegratesAsDefinedOnAnOpenLoopSaturation) {
   for (AntiWindup mode : {AntiWindup::none, AntiWindup::clamp, AntiWindup::back_calculation}) {
     auto c = galicki(mode, limit, 1e4);  // back_calculation with k_aw h = 1
     c->reset(x, 0.0);
-    Vector v_prev = c->v();
+    robosmc::RealVector v_prev = c->v();  // the law's state is Real
     int held = 0, saturated = 0;
     for (int k = 0; k < 300; ++k) {
       saturated += c->update({k * 1e-4, x, r}, tau) == Status::saturated;

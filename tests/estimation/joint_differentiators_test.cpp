@@ -15,7 +15,7 @@ using robosmc::JointDifferentiators;
 using robosmc::LevantDifferentiator;
 using robosmc::LevantParams;
 using robosmc::Status;
-using robosmc::Vector;
+using Vector = robosmc::RealVector;  // JointDifferentiators computes in Real (docs/float.md)
 
 constexpr auto kImplicit = DifferentiatorDiscretization::implicit_euler;
 
@@ -48,7 +48,7 @@ TEST(JointDifferentiators, EachJointIsTheScalarDifferentiator) {
   const std::vector<Vector> init = {qd0, qdd0};
   joints.reset(q0, init);
   for (int j = 0; j < 2; ++j)
-    scalar[std::size_t(j)].reset(q0[j], std::vector<double>{0.0, qdd0[j]});
+    scalar[std::size_t(j)].reset(q0[j], std::vector<robosmc::Real>{0, qdd0[j]});
   EXPECT_EQ(joints.z(2), qdd0);
   Vector q(2);
   for (int k = 1; k <= 500; ++k) {

@@ -149,7 +149,7 @@ TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
         auto p = params(n, 2.0, 1e-2, kImplicit);
         p.proper_discretization = false;
         auto d = make(p);
-        std::vector<double> x0(std::size_t(n), 0.0);
+        std::vector<robosmc::Real> x0(std::size_t(n), 0);  // the state is Real
         for (int i = 0; i < n; ++i) x0[std::size_t(i)] = 0.3 * (i + 1) * (i % 2 ? -1 : 1);
         d.reset(0.5, x0);
         const std::vector<double> before(d.state().begin(), d.state().end());
@@ -307,7 +307,7 @@ TEST(LevantDifferentiator, ErrorWithBoundedNoiseScalesAsEpsToTheNPlusOneMinusIOv
     std::vector<std::vector<double>> errors;
     for (double e : eps) {
       auto d = make(params(n, 1.1, 1e-4, disc));
-      d.reset(0.0, std::vector<double>{1.0, 0.0});
+      d.reset(0.0, std::vector<robosmc::Real>{1.0, 0.0});
       errors.push_back(max_errors(d, dsin, 10.0, 20.0, e, 7));
     }
     for (int i = 0; i <= n; ++i) {
@@ -415,8 +415,8 @@ TEST(LevantDifferentiator, ExplicitErrorGrowsWithLWhileImplicitDoesNot) {
   for (double L : Ls) {
     auto imp = make(params(2, L, 1e-3, kImplicit));
     auto exp = make(params(2, L, 1e-3, kExplicit));
-    imp.reset(0.0, std::vector<double>{1.0, 0.0});
-    exp.reset(0.0, std::vector<double>{1.0, 0.0});
+    imp.reset(0.0, std::vector<robosmc::Real>{1.0, 0.0});
+    exp.reset(0.0, std::vector<robosmc::Real>{1.0, 0.0});
     e_imp.push_back(max_errors(imp, dsin, 5.0, 10.0)[2]);
     e_exp.push_back(max_errors(exp, dsin, 5.0, 10.0)[2]);
     std::printf("L = %g: max |z2 - f''| explicit %.3g (= %.2f L tau), implicit %.3g\n", L,
@@ -486,7 +486,7 @@ TEST(LevantDifferentiator, HigherOrdersStayFiniteAndConverge) {
 TEST(LevantDifferentiator, NonFiniteSampleHoldsTheStateAndIsCounted) {
   for (auto disc : {kImplicit, kExplicit}) {
     auto d = make(params(2, 1.1, 1e-3, disc));
-    d.reset(0.0, std::vector<double>{1.0, 0.0});
+    d.reset(0.0, std::vector<robosmc::Real>{1.0, 0.0});
     for (int k = 1; k <= 100; ++k) (void)d.update(std::sin(k * 1e-3));
     const std::vector<double> held(d.state().begin(), d.state().end());
     EXPECT_EQ(d.update(std::numeric_limits<double>::quiet_NaN()), Status::input_not_finite);
@@ -507,7 +507,7 @@ TEST(LevantDifferentiator, ResetSetsTheOutputsAndClearsTheCounters) {
       p.proper_discretization = proper;
       auto d = make(p);
       EXPECT_EQ(d.update(std::numeric_limits<double>::quiet_NaN()), Status::input_not_finite);
-      d.reset(1.5, std::vector<double>{-0.5, 2.0});  // z_3 missing: 0
+      d.reset(1.5, std::vector<robosmc::Real>{-0.5, 2.0});  // z_3 missing: 0
       EXPECT_EQ(d.non_finite_inputs(), 0u);
       EXPECT_TRUE(near(d.z(0), 1.5, {1e-15, 0}));
       EXPECT_TRUE(near(d.z(1), -0.5, {1e-15, 0}));
@@ -525,10 +525,10 @@ TEST(LevantDifferentiator, ResetAndUpdateDoNotAllocate) {
       auto d = make(params(n, 1.1, 1e-3, disc));
       robosmc::JointDifferentiators joints;
       ASSERT_FALSE(joints.configure(params(n, 1.1, 1e-3, disc), 7));
-      const robosmc::Vector q0 = robosmc::Vector::Constant(7, 0.1);
-      robosmc::Vector q = q0;
-      const std::vector<robosmc::Vector> init(2, robosmc::Vector::Constant(7, 0.5));
-      const std::vector<double> z0 = {0.5, 0.5};
+      const robosmc::RealVector q0 = robosmc::RealVector::Constant(7, 0.1);
+      robosmc::RealVector q = q0;
+      const std::vector<robosmc::RealVector> init(2, robosmc::RealVector::Constant(7, 0.5));
+      const std::vector<robosmc::Real> z0 = {0.5, 0.5};
       robosmc::test::AllocationScope scope;
       d.reset(0.1, z0);
       joints.reset(q0, init);
