@@ -240,7 +240,7 @@ MaybeError SuboptimalController::configure(const SuboptimalParams& params,
   for (Eigen::Index i = 0; i < n; ++i) truth.push_back("sdot_" + std::to_string(i + 1));
   set_truth_signal_names(std::move(truth));
   du_ = u_prev_ = RealVector::Zero(n);
-  push_ = excess_ = Vector::Zero(n);
+  du_model_ = push_ = excess_ = Vector::Zero(n);
   llt_ = Eigen::LLT<Matrix>(n);
   if (auto err = configure_inner_loop(params.inner_loop, std::move(model), std::move(names)))
     return err;
@@ -338,7 +338,8 @@ void SuboptimalController::on_saturation(const Matrix& B, const Vector& tau_u,
     case AntiWindup::clamp:
       // eq. (39): u_i holds while this sample's increment pushes τ_i further past its limit;
       // its effect on the torque through (33) is (B Δu)_i
-      push_.noalias() = B * du_.cast<double>();
+      du_model_ = du_.cast<double>();  // a product with a cast would allocate its temporary
+      push_.noalias() = B * du_model_;
       for (Eigen::Index i = 0; i < u_.size(); ++i)
         if (clamp_holds(tau_u[i], params_.torque_limit[i], push_[i])) u_[i] = u_prev_[i];
       return;

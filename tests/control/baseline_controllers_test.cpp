@@ -9,6 +9,7 @@
 #include "robosmc/control/zero_torque.hpp"
 #include "robosmc/model/planar_arm.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -32,6 +33,18 @@ struct Sample {
   }
 };
 
+// The PD law's rounding in the float build (docs/float.md), to first order in u = 2^-24: the
+// gains and the four inputs rounded on entry (u each), then the two differences, the two products
+// and the sum (u of each result): u (kp (|q_d| + |q|) + kd (|q̇_d| + |q̇|)) + 4 u (kp |e| + kd |ė|),
+// the largest over the joints. The double build keeps its 1e-12.
+double pd_tolerance(const Sample& s, double kp, double kd) {
+  if (!test::kFloatBuild) return 1e-12;
+  const Vector in = kp * (s.r.q.cwiseAbs() + s.x.q.cwiseAbs()) +
+                    kd * (s.r.qdot.cwiseAbs() + s.x.qdot.cwiseAbs());
+  const Vector law = kp * (s.r.q - s.x.q).cwiseAbs() + kd * (s.r.qdot - s.x.qdot).cwiseAbs();
+  return test::kRealRoundoff * (in + 4.0 * law).maxCoeff();
+}
+
 TEST(PdController, MatchesTheClosedForm) {
   PdParams p;
   p.kp = Vector::Constant(2, 100.0);
@@ -43,7 +56,7 @@ TEST(PdController, MatchesTheClosedForm) {
   Vector tau(2);
   EXPECT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   Vector expected = 100.0 * (s.r.q - s.x.q) + 10.0 * (s.r.qdot - s.x.qdot);
-  EXPECT_TRUE(near(tau, expected, {1e-12}));
+  EXPECT_TRUE(near(tau, expected, {pd_tolerance(s, 100.0, 10.0)}));
 }
 
 TEST(PdController, GravityCompensationAddsTheModelsGravity) {
@@ -59,7 +72,8 @@ TEST(PdController, GravityCompensationAddsTheModelsGravity) {
   ASSERT_EQ(pd.update({0.0, s.x, s.r}, tau), Status::ok);
   arm()->gravity(s.x.q, g);
   Vector expected = 100.0 * (s.r.q - s.x.q) + 10.0 * (s.r.qdot - s.x.qdot) + g;
-  EXPECT_TRUE(near(tau, expected, {1e-12}));
+  // g(q) is the model's, in double in both builds; its sum with the law's float torque is double
+  EXPECT_TRUE(near(tau, expected, {pd_tolerance(s, 100.0, 10.0)}));
 }
 
 TEST(PdController, ValidationNamesTheGainAndIndex) {
@@ -80,6 +94,7 @@ TEST(PdController, ValidationNamesTheGainAndIndex) {
 }
 
 TEST(ComputedTorque, EqualsTheInverseDynamicsOfTheCommandedAcceleration) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the commanded acceleration is float; the test checks it through the model's inverse and forward dynamics to 1e-10");
   ComputedTorqueParams p;
   p.kp = Vector::Constant(2, 400.0);
   p.kd = Vector::Constant(2, 40.0);
@@ -142,7 +157,7 @@ TEST(Controller, NonFiniteMeasurementHoldsTheLastFiniteCommand) {
 TEST(Controller, NonFiniteLawHoldsTheLastCommand) {
   // a huge gain times a huge error overflows to inf: the law's output is rejected
   PdParams p;
-  p.kp = Vector::Constant(2, 1e300);
+  p.kp = Vector::Constant(2, std::numeric_limits<Real>::max());  // a gain that fits Real
   p.kd = Vector::Constant(2, 0.0);
   PdController pd;
   ASSERT_FALSE(pd.configure(p));

@@ -15,6 +15,7 @@
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
 #include "support/sim_fixtures.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -169,6 +170,7 @@ double compare_with_direct(const std::string& preset, FractionalMemory memory) {
 }
 
 TEST(FfotsmcSpo, SmcPresetIsTheClassicSmcWithSpo) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the law by hand is evaluated in double and compared to 1e-12");
   // β = α = 1, r1 = r2 = 1: D^0 is the identity and D^1 the backward difference exactly, with
   // every memory (the 50-term window, full, fast)
   for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast})
@@ -176,6 +178,7 @@ TEST(FfotsmcSpo, SmcPresetIsTheClassicSmcWithSpo) {
 }
 
 TEST(FfotsmcSpo, TsmcPresetIsTheClassicTsmcWithSpo) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the law by hand is evaluated in double and compared to 1e-12");
   for (auto m : {FractionalMemory::window, FractionalMemory::full, FractionalMemory::fast})
     EXPECT_LT(compare_with_classic("TSMCSPO", m), 1e-12) << to_string(m);
 }
@@ -184,6 +187,7 @@ TEST(FfotsmcSpo, TsmcPresetIsTheClassicTsmcWithSpo) {
 // exact sums agree to rounding (measured ≤ 3e-12 of τ); the fast operator, 1e-6 of each
 // operator's output, to ≤ 6e-5 of τ (the terms are large and cancel)
 TEST(FfotsmcSpo, FractionalPresetsAreLaw27SummedDirectly) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the law by hand is evaluated in double and compared at a double tolerance");
   for (std::string preset : {"FOSMCSPO", "FOTSMCSPO", "FFOTSMCSPO"}) {
     SCOPED_TRACE(preset);
     EXPECT_LT(compare_with_direct(preset, FractionalMemory::full), 1e-9);
@@ -351,6 +355,7 @@ namespace {
 // C_o = c up to the association of m η ū; fed the same measurements, both laws command the same
 // torque to rounding at every sample (and the same saturation).
 TEST(FfotsmcSpo, ModelFeedforwardOnADiagonalModelIsEquation14) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the two paths agree to double rounding only");
   SisoAxisParams axis;
   for (bool limited : {false, true}) {
     FfotsmcSpoParams p14 = table1("FFOTSMCSPO", 1);

@@ -8,6 +8,7 @@
 #include "robosmc/model/edda.hpp"
 #include "support/sim_fixtures.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 using test::near;
 
 TEST(FirstOrderSmc, LawByHand) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the law by hand is evaluated in double and compared to 1e-15");
   FirstOrderSmcController c;
   FirstOrderSmcParams p;
   p.Lambda = 5.0;

@@ -11,6 +11,7 @@
 #include "robosmc/model/edda.hpp"
 #include "support/sim_fixtures.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -80,6 +81,7 @@ TEST(GalickiTsm, MhatAndRhoFromTheModelBounds) {
 
 // the first sample at the paper's initial state, by hand: q̇ = 0 makes F̂ = 0 and E = α1
 TEST(GalickiTsm, FirstStepMatchesTheLawByHand) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the law by hand is evaluated in double and compared at a double tolerance");
   for (auto term : {RobustTermDiscretization::literal, RobustTermDiscretization::implicit}) {
     GalickiTsmParams p;
     p.sample_time = 1e-4;
@@ -119,6 +121,7 @@ TEST(GalickiTsm, FirstStepMatchesTheLawByHand) {
 }
 
 TEST(GalickiTsm, ImplicitTermIsBoundedInsideTheLayer) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the bound is checked at a double tolerance");
   // near the reference with a tiny s, the literal term has norm K, the implicit one K‖s‖/(γhK)
   for (auto term : {RobustTermDiscretization::literal, RobustTermDiscretization::implicit}) {
     GalickiTsmParams p;

@@ -13,6 +13,7 @@
 
 #include "robosmc/control/suboptimal.hpp"
 #include "robosmc/model/comau_smart3.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -175,6 +176,7 @@ Loop run(SuboptimalVariant variant, bool coulomb) {
 }
 
 TEST(SuboptimalClosedLoop, IssosmIsTheMinimalImplementationAndSlidesFromT0) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the minimal implementation is double: the two agree to double rounding only");
   const Loop loop = run(SuboptimalVariant::integral, false);
   EXPECT_LT(loop.worst_torque_difference, 1e-12);
   // Σ in the band from t0 (measured: 0.31 of it), s in it after t_f (0.30)
@@ -184,6 +186,7 @@ TEST(SuboptimalClosedLoop, IssosmIsTheMinimalImplementationAndSlidesFromT0) {
 }
 
 TEST(SuboptimalClosedLoop, SsosmIsTheMinimalImplementationAndReachesTheBandInFiniteTime) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the minimal implementation is double: the two agree to double rounding only");
   const Loop loop = run(SuboptimalVariant::plain, false);
   EXPECT_LT(loop.worst_torque_difference, 1e-12);
   EXPECT_GT(loop.max_abs_sigma, 10.0);        // no φ: s(t0) is far outside the band at first
@@ -192,6 +195,7 @@ TEST(SuboptimalClosedLoop, SsosmIsTheMinimalImplementationAndReachesTheBandInFin
 }
 
 TEST(SuboptimalClosedLoop, CoulombFrictionKicksSigmaOutOfTheBandAtVelocityReversals) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the minimal implementation is double: the two agree to double rounding only");
   for (SuboptimalVariant v : {SuboptimalVariant::integral, SuboptimalVariant::plain}) {
     SCOPED_TRACE(v == SuboptimalVariant::integral ? "issosm" : "ssosm");
     const Loop loop = run(v, true);

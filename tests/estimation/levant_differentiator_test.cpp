@@ -13,6 +13,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -141,6 +142,7 @@ TEST(LevantParams, ValidationMessagesNameValueIndexAndRule) {
 // ---- the implicit step solves its defining equation ---------------------------------------------
 
 TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the step's equation is checked to double rounding, with jumps down to 1e-12");
   // literal form (outputs = state): x1 − x0 = τ (A x1 + c(σ1)), σ1 = x1_0 − f1, with the
   // set-valued sign; far from the sliding set (P up to 1e12) and near it, n = 1 … 7
   for (int n = 1; n <= 7; ++n) {
@@ -192,6 +194,7 @@ TEST(LevantImplicit, OneStepSolvesTheBackwardEulerEquation) {
 // --------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ImplicitIsExactOnPolynomialsOfDegreeUpToN) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("exactness on polynomials is checked at a double tolerance");
   // after convergence z_i equals f^(i) to round-off. In sliding the state holds the backward
   // differences of the samples, so the error left is the rounding of values of size max|f|
   // amplified by the i-th difference (2^i) and the 1/τ^i: bound 1e-14 max|f| (2/τ)^i, far below
@@ -218,6 +221,7 @@ TEST(LevantDifferentiator, ImplicitIsExactOnPolynomialsOfDegreeUpToN) {
 
 TEST(LevantDifferentiator,
      ExplicitIsExactOnPolynomialsUpToAChatteringThatVanishesAsTauToTheNPlusOneMinusI) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the chattering's scaling in tau is measured below float resolution");
   // the explicit form cannot slide: after convergence it chatters in a band around f^(i).
   // On a polynomial of degree n (f^(n+1) = 0) the error dynamics do not depend on f and are
   // homogeneous, so every limit cycle has the size c_i L τ^{n+1−i}; which cycle a run lands on
@@ -248,6 +252,7 @@ TEST(LevantDifferentiator,
 }
 
 TEST(LevantDifferentiator, LiteralImplicitEulerIsBiasedByHalfTauFSecond) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the bias is measured at a double tolerance");
   // without the output combination the sliding state is the backward differences:
   // on f = t²/2 · c, x_1 = f' − τ c/2 exactly (closed form); the proper form removes it
   const double c = 3.0, tau = 0.01;
@@ -269,6 +274,7 @@ TEST(LevantDifferentiator, LiteralImplicitEulerIsBiasedByHalfTauFSecond) {
 // ---------------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ErrorOnSinScalesAsTauToTheNPlusOneMinusI) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the error's scaling in tau is measured below float resolution");
   // n = 2, L = 1.1 >= |f'''|; max error over [20, 40] s at τ = 4, 2, 1, 0.5 ms
   const int n = 2;
   for (auto disc : {kImplicit, kExplicit}) {
@@ -299,6 +305,7 @@ TEST(LevantDifferentiator, ErrorOnSinScalesAsTauToTheNPlusOneMinusI) {
 }
 
 TEST(LevantDifferentiator, ErrorWithBoundedNoiseScalesAsEpsToTheNPlusOneMinusIOverNPlusOne) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("noise down to 1e-6 and its error's scaling are below float resolution");
   // n = 2, f = sin t + uniform noise in [−ε, ε] (seeded), τ = 0.1 ms so that ε >> L τ³;
   // the least-squares slope of log error against log ε over 1e-6 … 1e-3
   const int n = 2;
@@ -330,6 +337,7 @@ TEST(LevantDifferentiator, ErrorWithBoundedNoiseScalesAsEpsToTheNPlusOneMinusIOv
 // ----------------------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ImplicitDoesNotChatterExplicitOscillatesWithLTauCubed) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the oscillation's amplitude is measured below float resolution");
   // quadratic f, n = 2: after convergence the implicit z_0 is f_k at every sample; the explicit
   // z_0 − f oscillates with an amplitude proportional to L τ³ (×8 when τ doubles)
   Polynomial f{{0.2, -0.5, 0.8}};
@@ -385,6 +393,7 @@ double convergence_time(std::vector<double> lambda, DifferentiatorDiscretization
 }
 
 TEST(LevantDifferentiator, PrintedRecursiveGainsConvergeMoreSlowlyThanTheNonRecursiveSet) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("convergence is detected at a double threshold");
   // Galicki's printed (1.1, 1.5, 2) in the non-recursive form vs the standard (1.1, 2.12, 2).
   // NOTES.md expects roughly 2–3× longer; the test only requires both to converge and prints
   // the ratio (docs/differentiators.md records it)
@@ -407,6 +416,7 @@ TEST(LevantDifferentiator, PrintedRecursiveGainsConvergeMoreSlowlyThanTheNonRecu
 // ----------------------------------------------------------------------
 
 TEST(LevantDifferentiator, ExplicitErrorGrowsWithLWhileImplicitDoesNot) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the error's growth is measured below float resolution");
   // τ = 1 ms, sin t. With a constant L the explicit form does not diverge (the discrete map is
   // homogeneous) but its chattering in z_2 grows like L τ; the implicit one slides and its error
   // does not depend on L
@@ -432,6 +442,7 @@ TEST(LevantDifferentiator, ExplicitErrorGrowsWithLWhileImplicitDoesNot) {
 }
 
 TEST(LevantDifferentiator, PerStepLipschitzEqualsTheConfiguredOneAndIsFrozenWithinTheStep) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("compares a Real state with a double-precision reference");
   for (auto disc : {kImplicit, kExplicit}) {
     auto a = make(params(2, 5.0, 1e-3, disc));
     auto b = make(params(2, 1.0, 1e-3, disc));

@@ -15,6 +15,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -113,6 +114,7 @@ TEST(SpoPoles, EulerSpectralRadiusAtTwoMilliseconds) {
 }
 
 TEST(Spo, PsiHatRateIsMinusEtaSquaredG2Sat) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the rate is checked at a double tolerance");
   // outside the layer, sat = ±1 over the whole sample: ΔΨ̂ = −η² g2 s h exactly (exact method),
   // whatever ū; inside, Euler's ΔΨ̂ = −h η² g2 x̃1/ε0. The first update makes x1 = 0 the held
   // measurement; the second is checked.
@@ -363,6 +365,7 @@ TEST(Spo, QuadReferenceExponentialMatchesClosedForms) {
 // (The dense double exponential of each step's own matrix, the method before, is off by up to
 // 2,300 times this bound on these trials: its input columns a v r, up to ~100, add squarings.)
 TEST(Spo, WholeSampleLayerStepEqualsTheExponentialToRounding) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the step is compared with a quadruple-precision exponential at double rounding");
   if (!kHaveQuad) GTEST_SKIP() << "no __float128: the reference would not be exact enough";
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -410,6 +413,7 @@ TEST(Spo, WholeSampleLayerStepEqualsTheExponentialToRounding) {
 // from its 3×3 blocks, bit for bit the dense double exponential (products by structural zeros
 // left out, sums in the order of Eigen's fixed-size products).
 TEST(Spo, LayerEntryPartWayEqualsTheDenseExponentialBitForBit) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the dense exponential it is compared with bit for bit is double");
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
@@ -494,6 +498,7 @@ TEST(Spo, NonFiniteInputHoldsTheEstimate) {
 // within two ordinary samples (a feed between samples that starts from the huge one may overflow
 // once more, and is held likewise) it advances again, finite.
 TEST(Spo, AnOverflowingStepHoldsTheLastFiniteState) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("its inputs are chosen to overflow double; in float they overflow already on entry");
   for (SpoMethod method : {SpoMethod::exact, SpoMethod::explicit_euler}) {
     SCOPED_TRACE(std::string(to_string(method)));
     SpoParams p;

@@ -7,6 +7,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -16,6 +17,7 @@ using robosmc::test::near;
 double signal(int k, double h) { return std::sin(2.3 * k * h) + 0.4 * k * h * k * h; }
 
 TEST(Composite, AlphaOneIsTheFirstDerivativeAsOneOperatorAndAsAFullChain) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("compared with the double backward difference exactly");
   const double h = 2e-3;
   robosmc::GrunwaldLetnikov one, one_window;
   ASSERT_FALSE(one.configure(robosmc::composite_gl_params(1.0, h, GlMemory::full(2.0))));
@@ -38,6 +40,7 @@ TEST(Composite, AlphaOneIsTheFirstDerivativeAsOneOperatorAndAsAFullChain) {
 }
 
 TEST(Composite, The50TermChainIsNotTheFirstDerivative) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the chain's and the operator's values are compared at a double tolerance");
   // the truncated D^{−1} is a moving sum: the chain gives (f_k − f_{k−1} − f_{k−50} + f_{k−51})/h
   const double h = 2e-3;
   robosmc::GlChain chain;
@@ -56,6 +59,7 @@ TEST(Composite, The50TermChainIsNotTheFirstDerivative) {
 }
 
 TEST(Composite, FullChainEqualsTheSingleOperatorForFractionalAlpha) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the chain's and the operator's values are compared at a double tolerance");
   const double h = 2e-3;
   for (double alpha : {0.7, 0.3}) {
     robosmc::GrunwaldLetnikov one;

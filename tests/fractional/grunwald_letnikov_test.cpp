@@ -12,6 +12,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -67,6 +68,7 @@ TEST(GlWeights, IntegerOrdersAreBinomials) {
 }
 
 TEST(GrunwaldLetnikov, OrderOneIsTheBackwardDifferenceExactly) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("compared with the double backward difference exactly");
   for (GlMemory memory : {GlMemory::window(50), GlMemory::window(2), GlMemory::full(1.0)}) {
     const double h = 2e-3;
     GrunwaldLetnikov d = make(1.0, h, memory);
@@ -82,6 +84,7 @@ TEST(GrunwaldLetnikov, OrderOneIsTheBackwardDifferenceExactly) {
 }
 
 TEST(GrunwaldLetnikov, PowerLawClosedFormWithFirstOrderConvergence) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the first-order convergence is measured below float resolution");
   // D^q t^p at t = 1 s, h = 1/100, 1/200, 1/400: the error halves with h (GL is O(h))
   for (double q : {-0.7, -0.3, 0.3, 0.4, 0.7, 1.3, 1.7}) {
     for (double p : {0.0, 1.0, 2.0, 1.5}) {
@@ -99,6 +102,7 @@ TEST(GrunwaldLetnikov, PowerLawClosedFormWithFirstOrderConvergence) {
 }
 
 TEST(GrunwaldLetnikov, PaperWindowVersusFullMemoryOnPowerLaws) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the window's error is compared with double closed forms");
   // the paper's 50-term operator (eq. (35)) against full memory at h = 2 ms, t = 1 s and 37.5 s;
   // printed for docs/fractional.md. The window's error does not fall with h: it is a truncation.
   const double h = 2e-3;
@@ -174,6 +178,7 @@ TEST(GrunwaldLetnikov, NonFiniteInputUsesTheLastFiniteSample) {
 }
 
 TEST(GrunwaldLetnikov, OverflowHoldsTheLastFiniteValue) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("its inputs are chosen to overflow double; in float they overflow already on entry");
   GrunwaldLetnikov d = make(1.0, 1e-3, GlMemory::window(50));
   const double y0 = d.update(1.0);
   EXPECT_EQ(d.update(1e308), y0);  // (1e308 − 1) / 1e-3 overflows
@@ -181,6 +186,7 @@ TEST(GrunwaldLetnikov, OverflowHoldsTheLastFiniteValue) {
 }
 
 TEST(GrunwaldLetnikov, PeekIsTheNextUpdateWithoutPushing) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("peek is compared with a double evaluation exactly");
   GrunwaldLetnikov d = make(0.4, 1e-2, GlMemory::full(2.0), true);
   d.reset(0.5);
   for (int k = 0; k < 150; ++k) {

@@ -15,6 +15,7 @@
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "robosmc/fractional/soe_operator.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -110,6 +111,7 @@ TEST(MittagLeffler, ImplicitGlSchemeConvergesToTheReference) {
 }
 
 TEST(MittagLeffler, FastOperatorSolvesItAsWellAsFullMemory) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the float GL full memory is compared with the double fast operator (tests/data/mittag_leffler.csv at double tolerances)");
   const auto refs = load();
   const double h = 0.05 / 16;
   for (const auto& [r, ref] : refs) {

@@ -13,6 +13,7 @@
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "robosmc/fractional/soe_operator.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -116,6 +117,7 @@ TEST(SoeBank, TheKernelsGiveTheSameBits) {
 }
 
 TEST(SoeBank, ChannelsFollowFullMemoryGrunwaldLetnikovWithinTheirBound) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the (double) SoeBank is compared with the float GL within a bound of 1e-6 relative and below");
   const std::vector<SoeParams> channels = {params(0.7, 1e-6, 20000, true), params(1.3, 1e-9, 20000),
                                            params(-0.3, 1e-6, 20000)};
   SoeBank bank;

@@ -27,6 +27,7 @@
 #include "robosmc/fractional/grunwald_letnikov.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -105,6 +106,7 @@ class Reference {
 };
 
 TEST(SoeReference, RecursionsEqualFullMemoryGl) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the (double) recursions are compared with the float GL at a double tolerance");
   const double h = 2e-3;
   for (double q : {0.3, 1.3, -0.7}) {
     for (Signal s : {Signal::sine, Signal::square, Signal::settle}) {
@@ -173,6 +175,7 @@ TEST(SoeOperator, WithinItsToleranceOfFullMemoryGlOverAMillionSteps) {
 }
 
 TEST(SoeOperator, MatchesTheGlOperatorOnAnIrregularSignal) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the (double) SoeOperator is compared with the float GL at a double tolerance");
   // a direct comparison with the GrunwaldLetnikov class at the paper's history (18,750 samples)
   const double h = 2e-3;
   const long n = 18750;

@@ -216,7 +216,7 @@ class SuboptimalController final : public InnerLoopController, public TruthSigna
   RealVector m_real_, s_, s_prev_, xi1_, sdot_hat_, u_;
   Vector ref_qdot_, ref_qddot_;  // the last sample's reference, for truth_signals
   RealVector du_, u_prev_;       // this sample's increment of u, and u before it
-  Vector push_, excess_;         // B Δu, B⁻¹(τ − τ_u): the model's double interface
+  Vector du_model_, push_, excess_;  // Δu, B Δu, B⁻¹(τ − τ_u): the model's double interface
   Eigen::LLT<Matrix> llt_;
   bool first_sample_ = true, started_ = false;
 };

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "support/tolerance.hpp"
+#include "support/float_build.hpp"
 
 namespace {
 
@@ -45,6 +46,7 @@ int run(const FracdiffOptions& o, const std::string& input, std::string& out, st
 }
 
 TEST(FracdiffCommand, RoundTripOfOrderAndMinusOrderGivesTheSignalBack) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the GL round trip over thousands of samples is checked to 1e-8, below float's accumulated rounding");
   // discrete GL weights of q and −q convolve to δ: D^{−q} D^{q} f = f exactly (full memory)
   const std::string input = csv(0.01, 200, [](double t) { return std::sin(3.0 * t) + t; });
   for (auto memory : {FracdiffOptions::Memory::full, FracdiffOptions::Memory::fast}) {

@@ -15,6 +15,7 @@
 #include "app/papers/registry.hpp"
 #include "app/scenario/limits.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -127,6 +128,7 @@ TEST_F(Replay, EveryControllerIsReproducedBitForBit) {
 }
 
 TEST_F(Replay, ChangedParametersChangeTheCommandsAndTheCsvShowsThem) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the change of the command is checked against 400 e in double to 1e-9 relative");
   EXPECT_EQ(replay({file("pd"), "", {"controllers.pd.kp=[800,200]"}, ""}), 1) << err_;
   EXPECT_NE(out_.find("of 249 samples differ, the first is sample 0"), std::string::npos) << out_;
   const ReplayFile f = ReplayFile::read(file("pd"));

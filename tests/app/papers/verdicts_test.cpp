@@ -34,6 +34,7 @@
 #include "support/scratch_dir.hpp"
 
 #include <yaml-cpp/yaml.h>
+#include "support/float_build.hpp"
 
 namespace robosmc::app {
 namespace {
@@ -101,6 +102,7 @@ double number(const nlohmann::json& v) {
 }
 
 TEST(PaperVerdicts, Wang2020Table2) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the verdicts' headline numbers and spreads are the double build's (the float build's numbers: docs/float.md)");
   const std::vector<Pinned> pinned = {
       {"Table 2 row 1: FFOTSMCSPO < FOTSMCSPO < TSMCSPO < FOSMCSPO < SMCSPO (MAE)", false},
       {"Table 2 row 1: FFOTSMCSPO has the lowest MAE", true},
@@ -256,6 +258,7 @@ TEST(PaperVerdicts, Wang2020CouplingStudyAtItsEnds) {
 // The feed-forward and bandwidth-limited presets over 4 of the 30 draws (section (h), NOT IN THE
 // PAPER).
 TEST(PaperVerdicts, Wang2020FeedForwardAndBandwidthLimited) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the verdicts' headline numbers and spreads are the double build's (the float build's numbers: docs/float.md)");
   const std::vector<Pinned> pinned = {
       {"FOSMCSPO_ff < TSMCSPO_ff < SMCSPO_ff < FOTSMCSPO_ff < FFOTSMCSPO_ff (||e||_RMS)", true},
       {"every *_ff preset has a lower ||e||_RMS than every *_bl preset", true},
@@ -330,6 +333,7 @@ TEST(PaperVerdicts, Ferrara2015Table3) {
 }
 
 TEST(PaperVerdicts, Galicki2015Experiment3) {
+  ROBOSMC_SKIP_IN_FLOAT_BUILD("the verdicts' headline numbers and spreads are the double build's (the float build's numbers: docs/float.md)");
   const std::vector<Pinned> pinned = {
       {"Good performance under 1e-8 noise (tsm_implicit_diff: every joint within 0.001 rad over "
        "the last 2 s)",
