@@ -5,7 +5,8 @@
 #   1. configures and builds build/float: ROBOSMC_SCALAR=float, the library, app and tests;
 #   2. runs its test suite (ctest);
 #   3. the table: each reproduction's main scenario with the double and the float robosmc, metric
-#      by metric (scripts/float_table.py), into out/float/float_table.md.
+#      by metric (scripts/float_table.py), into out/float/float_table.md;
+#   4. update() times of both builds (scripts/float_bench.py), into out/float/float_bench.md.
 # The double binary is $DOUBLE, default build/release/app/robosmc (scripts/run.sh's; built here
 # when missing). JOBS (default 2) sets the parallel jobs.
 set -euo pipefail
@@ -24,4 +25,5 @@ if [ ! -x "$double" ]; then
   double=build/release/app/robosmc
 fi
 /usr/bin/python3 scripts/float_table.py "$double" build/float/app/robosmc out/float
-echo "float check: the tests pass; the table is out/float/float_table.md"
+/usr/bin/python3 scripts/float_bench.py "$double" build/float/app/robosmc out/float
+echo "float check: the tests pass; out/float/float_table.md, out/float/float_bench.md"
