@@ -8,11 +8,13 @@ every controller's metrics from the two summary.json files and writes OUT_DIR/fl
 per scenario, per controller, per metric (per joint where the metric is), the double value, the
 float value and the relative difference |f - d| / |d| (the absolute one where d = 0).
 
-The Panda runs (wang2020/panda_7dof.yaml) are chaotic (docs/wang2020.md, section (e): a 1e-12 rad
-change moves an MAE by up to 22 %), so a float-vs-double difference there says nothing about float
-arithmetic by itself. For that scenario the double binary also runs from q(0) + k·1e-9 rad (k = 1,
-2, 3, every joint; the Table 2 ensemble's perturbation size), and each row shows the largest
-relative change of those runs: the chaos's own spread, against which the float difference is read.
+Some runs are chaotic (the Panda's, docs/wang2020.md, section (e): a 1e-12 rad change moves an
+MAE by up to 22 %; the switching laws under noise), so a float-vs-double difference says nothing
+about float arithmetic by itself. So the double binary also runs every scenario from
+q(0) + k·1e-9 rad (k = 1, 2, 3, every joint; the Table 2 ensemble's perturbation size), and each
+row shows the largest relative change of those runs: the scenario's own sensitivity, against
+which the float difference is read. The condensed table (first in the file) gives per controller
+the largest relative difference over the joints of each metric, float (and perturbed double).
 """
 import json
 import pathlib
@@ -29,8 +31,10 @@ SCENARIOS = [
     "galicki2015/experiment3",
     "ferrara2015/comau_table2_held_noise",
 ]
-CHAOTIC = {"wang2020/panda_7dof"}
 PERTURBATIONS = [1e-9, 2e-9, 3e-9]  # rad, added to every joint of q(0)
+# the metrics of the condensed table
+CONDENSED = ["rms_norm", "mae", "max_abs", "final_abs", "chattering", "control_energy",
+             "saturated_samples"]
 # run fields beside the metrics worth comparing
 COUNTS = ["saturated_samples", "held_commands"]
 
@@ -44,13 +48,22 @@ def run(binary, scenario, out, sets=()):
         return json.load(f)
 
 
-def initial_q(scenario):
-    """q(0) from the scenario file (a flow list on one line)."""
-    for line in (ROOT / "scenarios" / (scenario + ".yaml")).read_text().splitlines():
-        s = line.strip()
-        if s.startswith("q:") and "[" in s:
-            return [float(v) for v in s.split("[", 1)[1].split("]", 1)[0].split(",")]
-    raise SystemExit(f"{scenario}: no initial_state q: [...] line")
+def initial_q(scenario, dof):
+    """q(0) of the scenario file's initial_state (a flow list or a number on one line); without
+    one, zeros (the main scenarios without it start their trajectory at 0)."""
+    lines = (ROOT / "scenarios" / (scenario + ".yaml")).read_text().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("initial_state:"):
+            for inner in lines[i + 1:]:
+                s = inner.split("#", 1)[0].strip()
+                if s.startswith("q:"):
+                    value = s[2:].strip()
+                    if value.startswith("["):
+                        return [float(v) for v in value.strip("[]").split(",")]
+                    return [float(value)]
+                if inner and not inner.startswith(" "):
+                    break
+    return [0.0] * dof
 
 
 def flatten(run_entry):
@@ -92,6 +105,7 @@ def main():
         raise SystemExit(__doc__)
     dbl, flt, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
     out.mkdir(parents=True, exist_ok=True)
+    condensed = {}
     lines = ["# float vs double, metric by metric", "",
              f"double: `{dbl}`, float: `{flt}`; relative difference |f - d| / |d| "
              "(absolute where d = 0).", ""]
@@ -100,41 +114,56 @@ def main():
         d = by_controller(run(dbl, scenario, out / "double" / name))
         f = by_controller(run(flt, scenario, out / "float" / name))
         spread = {}
-        if scenario in CHAOTIC:
-            q0 = initial_q(scenario)
-            for k, delta in enumerate(PERTURBATIONS):
-                q = ", ".join(repr(v + delta) for v in q0)
-                p = by_controller(run(dbl, scenario, out / "perturbed" / f"{name}_{k + 1}",
-                                      [f"initial_state.q=[{q}]"]))
-                for c, (_, m) in p.items():
-                    for label, v in m.items():
-                        key = (c, label)
-                        spread[key] = max(spread.get(key, 0.0), rel(d[c][1][label], v))
+        with open(out / "double" / name / "summary.json") as fh:
+            dof = json.load(fh)["dof"]
+        q0 = initial_q(scenario, dof)
+        for k, delta in enumerate(PERTURBATIONS):
+            q = ", ".join(repr(v + delta) for v in q0)
+            p = by_controller(run(dbl, scenario, out / "perturbed" / f"{name}_{k + 1}",
+                                  [f"initial_state.q=[{q}]"]))
+            for c, (_, m) in p.items():
+                for label, v in m.items():
+                    if label not in d[c][1]:
+                        continue  # e.g. a settling time that exists in one run only
+                    key = (c, label)
+                    spread[key] = max(spread.get(key, 0.0), rel(d[c][1][label], v))
         lines += [f"## {scenario}", ""]
-        header = "| controller | metric | double | float | rel. diff |"
-        if spread:
-            header += " double, q(0) + 1..3e-9 rad: max rel. change |"
+        header = ("| controller | metric | double | float | rel. diff | double, q(0) + 1..3e-9 rad: "
+                  "max rel. change |")
         lines += [header, "|" + "---|" * (header.count("|") - 1)]
         worst = []
         for c, (status, m) in d.items():
             fstatus, fm = f[c]
             if status != fstatus:
-                lines.append(f"| {c} | status | {status} | {fstatus} | differs |" +
-                             (" |" if spread else ""))
+                lines.append(f"| {c} | status | {status} | {fstatus} | differs | |")
             for label, v in m.items():
-                fv = fm.get(label, float("nan"))
+                fv = fm.get(label, float("nan"))  # NaN: not in the float run (never settled)
                 r = rel(v, fv)
-                row = f"| {c} | {label} | {fmt(v)} | {fmt(fv)} | {r:.2e} |"
-                if spread:
-                    row += f" {spread.get((c, label), float('nan')):.2e} |"
-                lines.append(row)
-                worst.append((r, c, label))
+                sp = spread.get((c, label), float("nan"))
+                lines.append(f"| {c} | {label} | {fmt(v)} | {fmt(fv)} | {r:.2e} | {sp:.2e} |")
+                if r == r:  # not NaN
+                    worst.append((r, c, label))
+                base = label.split("[", 1)[0]
+                if base in CONDENSED:
+                    cell = condensed.setdefault(scenario, {}).setdefault(c, {})
+                    fr, pr = cell.get(base, (0.0, 0.0))
+                    cell[base] = (max(fr, r) if r == r else fr, max(pr, sp) if sp == sp else pr)
         worst.sort(reverse=True)
         lines.append("")
         lines.append("Largest relative differences: " + "; ".join(
             f"{c} {label} {r:.2e}" for r, c, label in worst[:5]) + ".")
         lines.append("")
-    text = "\n".join(lines) + "\n"
+    summary = ["## condensed: largest relative difference over the joints, float (perturbed double)",
+               ""]
+    for scenario, controllers in condensed.items():
+        summary += [f"### {scenario}", "", "| controller | " + " | ".join(CONDENSED) + " |",
+                    "|---|" + "---|" * len(CONDENSED)]
+        for c, cells in controllers.items():
+            summary.append(f"| {c} | " + " | ".join(
+                f"{cells[m][0]:.1e} ({cells[m][1]:.1e})" if m in cells else "-"
+                for m in CONDENSED) + " |")
+        summary.append("")
+    text = "\n".join(lines[:4] + summary + lines[4:]) + "\n"
     (out / "float_table.md").write_text(text)
     print(text)
 
