@@ -3,10 +3,11 @@
 
     /usr/bin/python3 scripts/float_bench.py DOUBLE_ROBOSMC FLOAT_ROBOSMC OUT_DIR [ROUNDS]
 
-runs `robosmc bench --json` of the two binaries in turn, ROUNDS times each (default 3, alternated
-so that both see the same load of a shared machine), and writes OUT_DIR/float_bench.md: per
-controller and variant of the bench's update() table, the smallest median over the rounds of
-each build [ns] and their ratio float / double.
+runs `robosmc bench --quick --json` of the two binaries in turn, ROUNDS times each (default 10,
+alternated so that both see the same load of a shared machine; the quick bench times 2,000 calls
+of each controller's update() after 200 warm-up calls, about a second a round), and writes
+OUT_DIR/float_bench.md: per controller and variant of the bench's update() table, the smallest
+median over the rounds of each build [ns] and their ratio float / double.
 """
 import json
 import pathlib
@@ -15,7 +16,7 @@ import sys
 
 
 def bench(binary, json_file):
-    subprocess.run([str(binary), "bench", "--json", str(json_file)], check=True,
+    subprocess.run([str(binary), "bench", "--quick", "--json", str(json_file)], check=True,
                    stdout=subprocess.DEVNULL)
     with open(json_file) as f:
         return json.load(f)["update"]
@@ -26,7 +27,7 @@ def main():
         raise SystemExit(__doc__)
     binaries = {"double": pathlib.Path(sys.argv[1]), "float": pathlib.Path(sys.argv[2])}
     out = pathlib.Path(sys.argv[3])
-    rounds = int(sys.argv[4]) if len(sys.argv) == 5 else 3
+    rounds = int(sys.argv[4]) if len(sys.argv) == 5 else 10
     out.mkdir(parents=True, exist_ok=True)
     best = {}  # (controller, variant, plant) -> {build: median us}
     order = []
@@ -44,7 +45,7 @@ def main():
         d, f = best[key].get("double"), best[key].get("float")
         ratio = f"{f / d:.2f}" if d and f else "-"
         lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {d * 1e3:.0f} | {f * 1e3:.0f} | {ratio} |")
-    text = (f"update() median per call, the smallest of {rounds} alternated `robosmc bench` "
+    text = (f"update() median per call, the smallest of {rounds} alternated `robosmc bench --quick` "
             "rounds per build (each call timed alone, one clock read included)\n\n" +
             "\n".join(lines) + "\n")
     (out / "float_bench.md").write_text(text)
