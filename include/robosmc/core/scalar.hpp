@@ -27,7 +27,4 @@ using RealMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
 /// A double (a parameter, a measurement) rounded to Real: the one explicit narrowing.
 constexpr Real real(double x) noexcept { return static_cast<Real>(x); }
 
-/// "float" or "double": what the library was built with (manifests, bench reports).
-constexpr const char* kRealName = sizeof(Real) == sizeof(float) ? "float" : "double";
-
 }  // namespace robosmc
