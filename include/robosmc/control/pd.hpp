@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "robosmc/control/controller.hpp"
+#include "robosmc/control/real_input.hpp"
 #include "robosmc/core/error.hpp"
 #include "robosmc/model/robot_model.hpp"
 
@@ -57,6 +58,8 @@ class PdController final : public Controller {
   void set_gains(const PdGains& g) noexcept {
     params_.kp = g.kp;
     params_.kd = g.kd;
+    kp_ = g.kp.cast<Real>();  // into the Real copies the law uses: no temporary
+    kd_ = g.kd.cast<Real>();
   }
 
  protected:
@@ -66,7 +69,9 @@ class PdController final : public Controller {
  private:
   PdParams params_;
   std::unique_ptr<RobotModel> model_;
-  Vector g_;
+  Vector g_;                  // the model's gravity (double)
+  RealVector kp_, kd_, tau_;  // the gains and the law's torque in Real
+  RealInput in_;
 };
 
 }  // namespace robosmc
