@@ -23,6 +23,7 @@
 #include "robosmc/model/planar_arm.hpp"
 #include "robosmc/model/siso_axis.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/float_build.hpp"
 
 namespace robosmc {
 namespace {
@@ -38,8 +39,11 @@ std::unique_ptr<PdController> pd(const Vector& kp, const Vector& kd,
 // ---- the blend, in closed form ----------------------------------------------------------------
 
 TEST(Bumpless, BlendKeepsTheLastCommandThenFadesTheOffsetLinearly) {
-  // a fixed error e = 0.01 rad: PD's command is kp e, so every sample is known
+  // a fixed error e = 0.01 rad: PD's command is kp e, so every sample is known. The blend is
+  // double arithmetic; the law's kp e is Real (float build: kp, e rounded, one product: 3 u
+  // relative, on each of the two commands the blend combines)
   const double h = 1e-3, e = 0.01, T = 0.01;
+  const double tol = 1e-12 + 6.0 * test::kRealRoundoff * 400.0 * e;
   JointState x(1);
   Reference r(1);
   r.q[0] = e;
@@ -47,29 +51,29 @@ TEST(Bumpless, BlendKeepsTheLastCommandThenFadesTheOffsetLinearly) {
   c->reset(x, 0.0);
   Vector tau(1);
   for (int k = 0; k < 5; ++k) ASSERT_EQ(c->update({k * h, x, r}, tau), Status::ok);
-  EXPECT_DOUBLE_EQ(tau[0], 100.0 * e);
+  EXPECT_NEAR(tau[0], 100.0 * e, tol);
   c->set_gains({Vector::Constant(1, 400.0), Vector::Zero(1)});
   c->blend_from_last_command(T);
   // t_s = 5 h: the offset 100 e − 400 e fades as 1 − (t − t_s)/T, gone from t_s + T on
   for (int k = 5; k < 25; ++k) {
     ASSERT_EQ(c->update({k * h, x, r}, tau), Status::ok);
     const double w = std::max(0.0, 1.0 - (k - 5) * h / T);
-    EXPECT_NEAR(tau[0], 400.0 * e + w * (100.0 - 400.0) * e, 1e-12) << "sample " << k;
+    EXPECT_NEAR(tau[0], 400.0 * e + w * (100.0 - 400.0) * e, tol) << "sample " << k;
   }
-  EXPECT_DOUBLE_EQ(tau[0], 400.0 * e);
+  EXPECT_NEAR(tau[0], 400.0 * e, tol);
   // without a blend (0, or not finite) the new gains act at once
   for (double none : {0.0, std::nan("")}) {
     c->set_gains({Vector::Constant(1, 50.0), Vector::Zero(1)});
     c->blend_from_last_command(none);
     static int k = 25;
     ASSERT_EQ(c->update({k++ * h, x, r}, tau), Status::ok);
-    EXPECT_DOUBLE_EQ(tau[0], 50.0 * e);
+    EXPECT_NEAR(tau[0], 50.0 * e, tol);
   }
   // reset() ends a blend
   c->blend_from_last_command(T);
   c->reset(x, 1.0);
   ASSERT_EQ(c->update({1.0, x, r}, tau), Status::ok);
-  EXPECT_DOUBLE_EQ(tau[0], 50.0 * e);
+  EXPECT_NEAR(tau[0], 50.0 * e, tol);
 }
 
 TEST(LiveGains, RefusedRequestsNameTheRuleAndChangeNothing) {
@@ -342,7 +346,9 @@ TEST(Bumpless, TakeOverIgnoresACommandOfTheWrongSize) {
   EXPECT_FALSE(c->take_over(x, 0.0, Vector::Constant(3, 1.0), 0.1));
   Vector tau(2);
   ASSERT_EQ(c->update({0.0, x, r}, tau), Status::ok);
-  EXPECT_EQ(tau, Vector::Constant(2, 10.0));  // no blend from a command it could not take
+  // no blend from a command it could not take: PD's own 100 × 0.1 (to Real's rounding)
+  EXPECT_LT((tau - Vector::Constant(2, 10.0)).cwiseAbs().maxCoeff(),
+            1e-12 + 6.0 * test::kRealRoundoff * 10.0);
 }
 
 }  // namespace
